@@ -1,0 +1,43 @@
+#pragma once
+/// @file The rover's geometry, read from the URDF (urdf/outdoor_merlin.urdf) with urdfdom.
+#include <Eigen/Geometry>
+#include <string>
+
+namespace rover_turn_assist::common
+{
+/// Everything the nodes need to know about the rover's shape. All lengths in metres, angles in
+/// radians, expressed in base_link (rear-axle midpoint on the ground, x forward, z up).
+struct VehicleGeometry
+{
+  double wheelbase_m = 0.0;         ///< rear axle to front steering axis
+  double track_m = 0.0;             ///< distance between the left and right wheel centres
+  double wheel_radius_m = 0.0;
+  double max_steering_rad = 0.0;    ///< smallest magnitude of the steering joint limits
+  double footprint_min_x_m = 0.0;   ///< chassis box extent along x (negative: behind the rear axle)
+  double footprint_max_x_m = 0.0;
+  double footprint_half_width_m = 0.0;
+  double ground_clearance_m = 0.0;  ///< lowest point of the chassis box above the ground
+  double height_m = 0.0;            ///< highest point of any collision geometry above the ground
+  Eigen::Isometry3d T_base_tilt_base = Eigen::Isometry3d::Identity();  ///< servo housing in base_link
+  Eigen::Isometry3d T_tilt_base_laser0 = Eigen::Isometry3d::Identity(); ///< laser at tilt angle 0
+  Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitY();  ///< tilt_joint axis in the laser frame
+  double tilt_min_rad = 0.0;
+  double tilt_max_rad = 0.0;
+
+  double lengthM() const { return footprint_max_x_m - footprint_min_x_m; }
+  double widthM() const { return 2.0 * footprint_half_width_m; }
+  /// Minimum turning radius of the rear-axle midpoint, rho = L / tan(phi_max).
+  double minTurningRadiusM() const;
+  /// Radius of the smallest circle about base_link that contains the footprint.
+  double circumscribedRadiusM() const;
+  /// Radius of the smallest circle about the footprint centre that contains the footprint.
+  double footprintCircleRadiusM() const;
+  /// Pose of the laser in base_link for a given tilt angle (REP-103, active transform).
+  Eigen::Isometry3d laserPose(double tilt_rad) const;
+};
+
+/// Parse a URDF document. @throw ConfigError naming the missing link/joint or the bad value.
+VehicleGeometry vehicleGeometryFromUrdf(const std::string& urdf_xml);
+/// Read and parse a URDF file. @throw ConfigError if the file cannot be read or is invalid.
+VehicleGeometry vehicleGeometryFromUrdfFile(const std::string& path);
+}  // namespace rover_turn_assist::common

@@ -1,0 +1,53 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>rover_turn_assist</name>
+  <version>0.1.0</version>
+  <description>
+    Teleoperation assistance for tight turns of an Ackermann-steered rover (Outdoor Merlin):
+    URG-04LX tilt-scan driver, point-cloud assembly and calibration, elevation mapping and
+    filtering, exact-cell-decomposition planning, 7-atomic and smooth Ackermann maneuvers,
+    the C167 base bridge and the rover_sim hardware emulator.
+  </description>
+  <maintainer email="rover-team@outdoor-merlin.org">Outdoor Merlin rover team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <build_depend>libgtest-dev</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>laser_geometry</depend>
+  <depend>interactive_markers</depend>
+  <depend>pcl_conversions</depend>
+  <depend>urdf</depend>
+  <depend>urdfdom</depend>
+  <depend>eigen</depend>
+  <depend>libpcl-all-dev</depend>
+  <depend>ompl</depend>
+  <depend>libopencv-dev</depend>
+  <depend>yaml-cpp</depend>
+
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>rosunit</test_depend>
+</package>

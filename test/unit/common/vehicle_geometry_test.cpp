@@ -1,0 +1,47 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+
+using rover_turn_assist::ConfigError;
+using rover_turn_assist::common::vehicleGeometryFromUrdf;
+using rover_turn_assist::common::vehicleGeometryFromUrdfFile;
+
+namespace
+{
+const std::string URDF = std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf";
+}
+
+TEST(VehicleGeometry, ReadsThePlaceholderDimensions)
+{
+  const auto g = vehicleGeometryFromUrdfFile(URDF);
+  EXPECT_NEAR(g.wheelbase_m, 0.40, 1e-9);
+  EXPECT_NEAR(g.track_m, 0.36, 1e-9);
+  EXPECT_NEAR(g.lengthM(), 0.62, 1e-9);
+  EXPECT_NEAR(g.widthM(), 0.44, 1e-9);
+  EXPECT_NEAR(g.max_steering_rad, 0.45, 1e-9);
+  EXPECT_NEAR(g.minTurningRadiusM(), 0.40 / std::tan(0.45), 1e-9);
+  EXPECT_NEAR(g.tilt_min_rad, -40.0 * M_PI / 180.0, 1e-6);
+  EXPECT_NEAR(g.tilt_max_rad, 10.0 * M_PI / 180.0, 1e-6);
+  EXPECT_NEAR(g.T_base_tilt_base.translation().x(), 0.45, 1e-9);
+  EXPECT_NEAR(g.T_base_tilt_base.translation().z(), 0.35, 1e-9);
+  EXPECT_GT(g.height_m, 0.35);
+  EXPECT_NEAR(g.ground_clearance_m, 0.10, 1e-9);
+}
+
+TEST(VehicleGeometry, NegativeTiltLooksDown)
+{
+  const auto g = vehicleGeometryFromUrdfFile(URDF);
+  const Eigen::Vector3d forward = g.laserPose(-0.5).linear() * Eigen::Vector3d::UnitX();
+  EXPECT_LT(forward.z(), -0.4);
+  EXPECT_GT(forward.x(), 0.8);
+}
+
+TEST(VehicleGeometry, RejectsBadDocuments)
+{
+  EXPECT_THROW(vehicleGeometryFromUrdf("<robot"), ConfigError);
+  EXPECT_THROW(vehicleGeometryFromUrdf("<robot name='r'><link name='base_link'/></robot>"), ConfigError);
+  EXPECT_THROW(vehicleGeometryFromUrdfFile("/nonexistent.urdf"), ConfigError);
+}
