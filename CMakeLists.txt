@@ -29,12 +29,13 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-add_message_files(FILES
-  SweepInfo.msg DriveCommand.msg ManeuverSegment.msg ManeuverMetrics.msg Maneuver.msg
-  ElevationLayer.msg ElevationMap.msg)
-add_service_files(FILES
-  SetTilt.srv CalibrateMount.srv PlanHolonomic.srv PlanManeuver.srv SaveMap.srv)
-add_action_files(FILES ExecuteManeuver.action)
+# Every definition in msg/, srv/ and action/ is generated (areas add their own files).
+file(GLOB RTA_MSGS RELATIVE ${PROJECT_SOURCE_DIR}/msg ${PROJECT_SOURCE_DIR}/msg/*.msg)
+file(GLOB RTA_SRVS RELATIVE ${PROJECT_SOURCE_DIR}/srv ${PROJECT_SOURCE_DIR}/srv/*.srv)
+file(GLOB RTA_ACTIONS RELATIVE ${PROJECT_SOURCE_DIR}/action ${PROJECT_SOURCE_DIR}/action/*.action)
+add_message_files(FILES ${RTA_MSGS})
+add_service_files(FILES ${RTA_SRVS})
+add_action_files(FILES ${RTA_ACTIONS})
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 
 catkin_package(
