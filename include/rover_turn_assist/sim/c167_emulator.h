@@ -1,6 +1,7 @@
 #pragma once
 /// @file Emulator of the rover's C167 microcontroller speaking docs/c167_protocol.md.
-/// Pure state machine: no I/O, no threads, time supplied by the caller.
+/// Pure state machine: no I/O, no threads, time supplied by the caller. The rover moves with
+/// Ackermann kinematics of base_link (rear-axle midpoint), integrated in steps of at most 2 ms.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,6 +24,11 @@ struct C167Options
   double encoder_ticks_per_m = 2000.0;
   double gyro_noise_rad_s = 0.0;
   std::uint32_t seed = 1;
+  std::uint8_t queue_capacity = 8;    ///< segments that may wait behind the active one
+  double battery_full_v = 12.6;       ///< battery voltage at t = 0, rover standing [V]
+  double battery_drain_v_per_s = 1e-4;  ///< linear discharge [V/s]
+  double battery_sag_v = 0.4;         ///< extra drop at max speed (internal resistance) [V]
+  double low_battery_v = 11.0;        ///< LOW_BATTERY fault below this [V]
 };
 
 /// Ground truth, for tests only (the nodes never see it).

@@ -30,6 +30,16 @@ struct UrgFaults
   std::uint32_t seed = 1;
 };
 
+/// What the fault injection did so far (tests compare a host's counters with these).
+struct UrgFaultCounters
+{
+  std::uint64_t scans_sent = 0;          ///< scan replies transmitted (GD/GS and MD/MS)
+  std::uint64_t corrupted_lines = 0;     ///< data lines sent with a wrong sum character
+  std::uint64_t corrupted_scans = 0;     ///< scan replies with at least one corrupted line
+  std::uint64_t truncated_replies = 0;   ///< scan replies cut short
+  std::uint64_t garbage_insertions = 0;  ///< runs of random bytes inserted between replies
+};
+
 /// One scan's raw values for steps 0..768 (index = step): distance in mm (>= 20) or an error code.
 using UrgRawScan = std::vector<std::uint32_t>;
 
@@ -56,6 +66,10 @@ public:
   /// Power-cycle (unplug and replug): back to the boot state of the profile, timer restarted.
   void powerCycle(double now_s);
   void setScanObserver(UrgScanObserver observer);
+  /// Counters of the injected faults since construction (not reset by powerCycle()).
+  const UrgFaultCounters& faultCounters() const;
+  /// Sensor clock [ms, 24 bits] at host time now_s (what TM1 would report).
+  std::uint32_t sensorClockMs(double now_s) const;
 
 private:
   struct Impl;

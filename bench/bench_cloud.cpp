@@ -1,0 +1,178 @@
+// bench_cloud --output FILE.json: assembling one sweep (91 scans x 682 rays, tf lookups included)
+// against laser_geometry's transformLaserScanToPointCloud on the same scans and tf, same run.
+#include <laser_geometry/laser_geometry.h>
+#include <sys/utsname.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2/buffer_core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rover_turn_assist/cloud/sweep_assembler.h"
+#include "rover_turn_assist/nodes/cloud_assembler_node.h"
+#include "synthetic_sweep.h"
+
+namespace rc = rover_turn_assist::cloud;
+namespace rn = rover_turn_assist::nodes;
+
+namespace
+{
+std::string machine()
+{
+  utsname u{};
+  uname(&u);
+  std::string cpu = "unknown cpu";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0)
+    {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  return std::string(u.sysname) + " " + u.release + " " + u.version + " " + u.machine + "; " + cpu;
+}
+
+geometry_msgs::TransformStamped stamped(const tf2::Transform& T, const std::string& parent, const std::string& child,
+                                        double t)
+{
+  geometry_msgs::TransformStamped m;
+  m.header.frame_id = parent;
+  m.header.stamp = ros::Time(t);
+  m.child_frame_id = child;
+  m.transform.translation.x = T.getOrigin().x();
+  m.transform.translation.y = T.getOrigin().y();
+  m.transform.translation.z = T.getOrigin().z();
+  const tf2::Quaternion q = T.getRotation();
+  m.transform.rotation.x = q.x();
+  m.transform.rotation.y = q.y();
+  m.transform.rotation.z = q.z();
+  m.transform.rotation.w = q.w();
+  return m;
+}
+
+struct Stats
+{
+  double min, median, max;
+};
+Stats stats(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return {v.front(), v[v.size() / 2], v.back()};
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string output;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--output" && i + 1 < argc)
+      output = argv[++i];
+  const auto g = rover_turn_assist::common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) +
+                                                                        "/urdf/outdoor_merlin.urdf");
+  const auto sweep = rc::test::synthesiseSweep(g, 91, {{3.0, -3.0, 3.0, 1.0}}, {{1.5, 1.0}, {-1.5, 1.0}});
+
+  // tf as on the rover: odom -> base_link at 50 Hz (driving at 0.1 m/s), the tilt joint per scan.
+  tf2::BufferCore tf(ros::Duration(100.0));
+  const double t0 = 100.0, scan_period = 0.2;
+  tf.setTransform(stamped(tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(0.45, 0, 0.35)), "base_link",
+                          "tilt_base", 0.0),
+                  "urdf", true);
+  for (double t = t0 - 1.0; t < t0 + scan_period * 92; t += 0.02)
+    tf.setTransform(stamped(tf2::Transform(tf2::Quaternion(tf2::Vector3(0, 0, 1), 0.01 * (t - t0)),
+                                           tf2::Vector3(0.1 * (t - t0), 0, 0)),
+                            "odom", "base_link", t),
+                    "bridge");
+  std::vector<sensor_msgs::LaserScan> scans;
+  for (std::size_t k = 0; k < sweep.size(); ++k)
+  {
+    const double t = t0 + scan_period * k;
+    for (double ts : {t - 0.04, t + 0.14})
+      tf.setTransform(stamped(tf2::Transform(tf2::Quaternion(tf2::Vector3(0, -1, 0), sweep[k].tilt_rad)), "tilt_base",
+                              "laser", ts),
+                      "rsp");
+    sensor_msgs::LaserScan s;
+    s.header.frame_id = "laser";
+    s.header.stamp = ros::Time(t);
+    s.angle_min = static_cast<float>(sweep[k].rays.angle_min_rad);
+    s.angle_increment = static_cast<float>(sweep[k].rays.angle_increment_rad);
+    s.angle_max = s.angle_min + s.angle_increment * 681;
+    s.time_increment = static_cast<float>(sweep[k].rays.time_increment_s);
+    s.scan_time = 0.1f;
+    s.range_min = 0.02f;
+    s.range_max = 5.6f;
+    s.ranges = sweep[k].rays.ranges_m;
+    scans.push_back(s);
+  }
+  const rn::TiltReference tilt = rn::TiltReference::fromGeometry(g);
+
+  using Clock = std::chrono::steady_clock;
+  const int repeats = 200;
+  std::vector<double> ours_ms, anchor_ms;
+  std::size_t ours_points = 0, anchor_points = 0;
+  laser_geometry::LaserProjection projector;
+  for (int r = 0; r < repeats; ++r)
+  {
+    // Interleaved so that both see the same machine state.
+    auto a = Clock::now();
+    rc::SweepAssembler assembler(rc::SweepAssembler::Config{});
+    for (const auto& s : scans)
+    {
+      std::vector<rc::SweepPoint> pts;
+      rn::projectLaserScan(s, tf, "odom", tilt, pts);
+      assembler.addScan(s.header.stamp.toNSec(), std::move(pts));
+    }
+    rc::SweepSpec spec;
+    spec.start_ns = scans.front().header.stamp.toNSec();
+    spec.end_ns = scans.back().header.stamp.toNSec() + 100000000ull;
+    spec.scan_count = static_cast<std::uint32_t>(scans.size());
+    assembler.addSweep(spec, spec.end_ns);
+    const auto ready = assembler.poll(spec.end_ns);
+    const sensor_msgs::PointCloud2 msg = rn::toPointCloud2(ready.at(0), "odom");
+    ours_points = msg.width;
+    ours_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
+
+    a = Clock::now();
+    anchor_points = 0;
+    for (const auto& s : scans)
+    {
+      sensor_msgs::PointCloud2 cloud;
+      projector.transformLaserScanToPointCloud("odom", s, cloud, tf, -1.0, laser_geometry::channel_option::None);
+      anchor_points += cloud.width;
+    }
+    anchor_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
+  }
+  const Stats o = stats(ours_ms), l = stats(anchor_ms);
+  nlohmann::json result{
+      {"name", "assemble sweep 91 scans x 682 rays incl. tf"},
+      {"unit", "ms"},
+      {"repeats", repeats},
+      {"min", o.min},
+      {"median", o.median},
+      {"max", o.max},
+      {"anchor", "laser_geometry::LaserProjection::transformLaserScanToPointCloud (tf2::BufferCore, high fidelity) on "
+                 "the same 91 scans, one cloud per scan, no channels"},
+      {"anchor_median", l.median},
+      {"ratio", o.median / l.median},
+      {"target", "<= 5 ms"},
+      {"note", "ours: 4 tf lookups per scan (odom and tilt_base at first and last ray), per-ray slerp, tilt and time "
+               "fields, sweep gathering and PointCloud2; " +
+                   std::to_string(ours_points) + " points (laser_geometry " + std::to_string(anchor_points) + ")"}};
+  const nlohmann::json doc{{"area", "cloud"}, {"machine", machine()}, {"results", nlohmann::json::array({result})}};
+  std::cout << doc.dump(2) << std::endl;
+  if (!output.empty())
+  {
+    std::ofstream out(output);
+    out << doc.dump(2) << "\n";
+    if (!out)
+    {
+      std::cerr << "bench_cloud: cannot write " << output << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}

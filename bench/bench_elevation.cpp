@@ -1,0 +1,208 @@
+// bench_elevation --output FILE.json: binning 62k points into 800 x 800 cells, each 3x3 filter
+// over 640k cells against its OpenCV counterpart on NaN-free input, and a full update (bin +
+// two filters + traversability + messages). Anchors are measured in the same run.
+#include <sys/utsname.h>
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "rover_turn_assist/elevation/filters.h"
+#include "rover_turn_assist/elevation/mapper.h"
+#include "rover_turn_assist/nodes/elevation_mapper_node.h"
+
+using namespace rover_turn_assist;
+using namespace rover_turn_assist::elevation;
+
+namespace
+{
+constexpr int REPEATS = 50;
+constexpr int SIDE = 800;
+
+/// CPU time of this thread [ms]: on a shared machine (several builds on two cores) wall time
+/// mostly measures preemption, which hits long calls harder than short ones and skews ratios.
+double threadMs()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+std::vector<double> time(const std::function<void()>& f, int repeats = REPEATS)
+{
+  f();  // warm-up: page faults and caches
+  std::vector<double> ms;
+  for (int i = 0; i < repeats; ++i)
+  {
+    const double t0 = threadMs();
+    f();
+    ms.push_back(threadMs() - t0);
+  }
+  return ms;
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+nlohmann::json entry(const std::string& name, const std::vector<double>& v, const std::string& anchor,
+                     double anchor_median, const std::string& target, const std::string& note = "")
+{
+  const double med = median(v);
+  return {{"name", name}, {"unit", "ms"}, {"repeats", v.size()}, {"min", *std::min_element(v.begin(), v.end())},
+          {"median", med}, {"max", *std::max_element(v.begin(), v.end())}, {"anchor", anchor},
+          {"anchor_median", anchor_median}, {"ratio", anchor_median > 0.0 ? med / anchor_median : 0.0},
+          {"target", target}, {"note", note}};
+}
+
+std::string machine()
+{
+  utsname u{};
+  uname(&u);
+  std::string cpu = "unknown cpu";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0)
+    {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  std::string load;
+  std::getline(std::ifstream("/proc/loadavg") >> std::ws, load);
+  return std::string(u.sysname) + " " + u.release + " " + u.machine + "; " + cpu + "; load average " +
+         load.substr(0, load.find(' '));
+}
+
+/// Rolling terrain with rocks: 62k points scattered over an 8 m x 8 m map.
+std::vector<Point3f> terrainPoints(std::size_t n, std::mt19937& rng)
+{
+  std::uniform_real_distribution<float> u(-3.99f, 3.99f);
+  std::normal_distribution<float> noise(0.0f, 0.005f);
+  std::vector<Point3f> pts(n);
+  for (auto& p : pts)
+  {
+    p.x = u(rng);
+    p.y = u(rng);
+    p.z = 0.05f * std::sin(p.x) * std::cos(0.7f * p.y) + noise(rng);
+    if (std::hypot(p.x - 1.0f, p.y - 0.5f) < 0.3f)
+      p.z += 0.2f;
+  }
+  return pts;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string output;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--output")
+      output = argv[i + 1];
+  if (output.empty())
+  {
+    std::cerr << "usage: bench_elevation --output FILE.json\n";
+    return 2;
+  }
+  cv::setNumThreads(1);  // "on one core"
+  std::mt19937 rng(5);
+  nlohmann::json results = nlohmann::json::array();
+
+  // Binning.
+  GridConfig gc;
+  gc.gap_clearance_m = 0.415;
+  GridGeometry g;
+  g.resolution_m = 0.01;
+  g.width = g.height = SIDE;
+  g.origin_x_m = g.origin_y_m = -4.0;
+  const auto pts = terrainPoints(62000, rng);
+  ElevationGrid grid(gc, g);
+  const auto bin_ms = time([&] { grid.integrate(pts); });
+  // Anchor: the plainest mean binning (sum and count arrays, cleared each time).
+  std::vector<float> sum(g.cells()), cnt(g.cells());
+  const auto naive_ms = time([&] {
+    std::fill(sum.begin(), sum.end(), 0.0f);
+    std::fill(cnt.begin(), cnt.end(), 0.0f);
+    for (const auto& p : pts)
+    {
+      const int cx = static_cast<int>((p.x - g.origin_x_m) / g.resolution_m);
+      const int cy = static_cast<int>((p.y - g.origin_y_m) / g.resolution_m);
+      const std::size_t i = static_cast<std::size_t>(cy) * SIDE + cx;
+      sum[i] += p.z;
+      cnt[i] += 1.0f;
+    }
+  });
+  results.push_back(entry("bin 62k points into 800x800 (mean, Welford, min/max, classes)", bin_ms,
+                          "naive sum/count binning with clearing", median(naive_ms), "<= 2 ms"));
+
+  // Filters on a NaN-free 800 x 800 map.
+  elevation::ElevationMap m(g);
+  auto& e = m.add(layer::ELEVATION);
+  m.add(layer::VARIANCE, 1e-4f);
+  m.add(layer::COUNT, 5.0f);
+  std::uniform_real_distribution<float> hu(-0.1f, 0.3f);
+  for (auto& v : e)
+    v = hu(rng);
+  const cv::Mat img(SIDE, SIDE, CV_32FC1, e.data());
+  cv::Mat dst;
+  const cv::Mat thesis = (cv::Mat_<float>(3, 3) << 1, 2, 1, 2, 4, 2, 1, 2, 1) / 16.0f;
+  const auto blur_ms = time([&] { cv::blur(img, dst, cv::Size(3, 3)); });
+  const auto median_ms = time([&] { cv::medianBlur(img, dst, 3); });
+  const auto median5_ms = time([&] { cv::medianBlur(img, dst, 5); });
+  const auto filter2d_ms = time([&] { cv::filter2D(img, dst, CV_32F, thesis); });
+  struct Case
+  {
+    std::string type, anchor;
+    double anchor_ms;
+    std::string target;
+  };
+  const std::vector<Case> cases{
+      {"mean", "cv::blur 3x3", median(blur_ms), "<= 5 ms and <= 1.5x OpenCV"},
+      {"median", "cv::medianBlur 3", median(median_ms), "<= 5 ms and <= 1.5x OpenCV"},
+      {"convolution", "cv::filter2D thesis kernel", median(filter2d_ms), "<= 5 ms and <= 1.5x OpenCV"},
+      {"weighted_convolution", "cv::filter2D thesis kernel", median(filter2d_ms), "<= 5 ms and <= 1.5x OpenCV"},
+      {"certainty", "cv::medianBlur 3", median(median_ms), "<= 5 ms"},
+      {"spike_median_5x5", "cv::medianBlur 5", median(median5_ms), "(5x5, no target)"},
+      {"fill_holes", "cv::blur 3x3", median(blur_ms), "(no target)"},
+  };
+  for (const auto& c : cases)
+  {
+    FilterChain chain({{c.type, c.type, ParamMap()}});
+    std::vector<float> out;
+    const auto ms = time([&] { chain.applyOne(0, m, e, out); });
+    results.push_back(entry("filter " + c.type + " over 640k cells (NaN-free)", ms, c.anchor, c.anchor_ms, c.target));
+  }
+
+  // Full update: bin + two filters + traversability + the two map messages.
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
+  const MapperConfig config = loadMapperConfigFile(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml", vehicle);
+  Mapper mapper(config, FilterChain({{"cas", "certainty", ParamMap()}, {"smooth", "weighted_convolution", ParamMap()}}), g);
+  std::size_t bytes = 0;
+  const auto full_ms = time(
+      [&] {
+        mapper.integrate(pts);
+        const auto out = mapper.compute("odom");
+        const auto map_msg = nodes::toMessage(out.map, {"mean", "variance", "count", "min", "max", "filtered", "class"},
+                                              ros::Time(0));
+        const auto grid_msg = nodes::toMessage(out.traversability, ros::Time(0));
+        bytes = map_msg.layers.size() * map_msg.layers[0].data.size() * 4 + grid_msg.data.size();
+      },
+      20);
+  results.push_back(entry("full update: bin + certainty + weighted_convolution + traversability + messages", full_ms,
+                          "bin only", median(bin_ms), "<= 25 ms",
+                          "messages " + std::to_string(bytes / 1000000) + " MB (7 layers + grid)"));
+
+  const nlohmann::json doc = {{"area", "elevation"}, {"machine", machine()}, {"results", results}};
+  std::ofstream(output) << doc.dump(2) << "\n";
+  std::cout << doc.dump(2) << "\n";
+  return 0;
+}

@@ -1,0 +1,421 @@
+// bench_maneuvers --output FILE.json: every customiser method on the shared Moving AI street maps
+// (0.1 m per cell), on rover_sim's corridor_turn and on an 8 x 8 m map at 1 cm, next to OMPL's
+// RRT* and BIT* in the Reeds-Shepp space with the same footprint check and a 2 s budget.
+#include <nlohmann/json.hpp>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/maneuvers/maneuver_planner.h"
+#include "rover_turn_assist/maneuvers/reeds_shepp.h"
+#include "rover_turn_assist/planning/cell_decomposition_planner.h"
+#include "rover_turn_assist/planning/map_io.h"
+
+using namespace rover_turn_assist;
+using namespace rover_turn_assist::maneuvers;
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+constexpr double STREET_RESOLUTION_M = 0.1;  // shared/bench-maps/README.md
+constexpr int SCENARIOS_PER_MAP = 8;
+constexpr double OMPL_BUDGET_S = 2.0;
+constexpr int ALTERNATIVES = 3;
+
+struct Query
+{
+  std::string map;
+  Pose2 start, goal;
+};
+
+struct Outcome
+{
+  bool success = false;
+  double time_ms = 0.0;
+  double length_ratio = 0.0;  // length / Reeds-Shepp lower bound
+  int cusps = 0;
+};
+
+double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+double median(std::vector<double> v)
+{
+  if (v.empty())
+    return 0.0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+std::string machine()
+{
+  utsname u{};
+  uname(&u);
+  std::string cpu;
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0)
+    {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  return std::string(u.sysname) + " " + u.release + " " + u.version + " " + u.machine + "; " + cpu;
+}
+
+// Path length with rejection-based informed sampling: OMPL's direct informed sampler treats SE2 as
+// Euclidean and, with the Reeds-Shepp metric, hands out headings outside SO2's bounds (assertion).
+class RsPathLength : public ompl::base::PathLengthOptimizationObjective
+{
+public:
+  using PathLengthOptimizationObjective::PathLengthOptimizationObjective;
+  ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr& problem,
+                                                           unsigned int max_calls) const override
+  {
+    return std::make_shared<ompl::base::RejectionInfSampler>(problem, max_calls);
+  }
+};
+
+// OMPL in the Reeds-Shepp space; validity = the same FootprintChecker, checked at <= half a cell.
+Outcome runOmpl(bool bit_star, const FootprintChecker& checker, const VehicleModel& v, const Query& q)
+{
+  namespace ob = ompl::base;
+  namespace og = ompl::geometric;
+  const auto& g = checker.grid();
+  auto space = std::make_shared<ob::ReedsSheppStateSpace>(v.min_radius_m);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, g.origin_x_m);
+  bounds.setHigh(0, g.origin_x_m + g.width * g.resolution_m);
+  bounds.setLow(1, g.origin_y_m);
+  bounds.setHigh(1, g.origin_y_m + g.height * g.resolution_m);
+  space->setBounds(bounds);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([&](const ob::State* s) {
+    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+    return !checker.collides({se2->getX(), se2->getY(), se2->getYaw()});
+  });
+  ss.getSpaceInformation()->setStateValidityCheckingResolution(0.5 * g.resolution_m / space->getMaximumExtent());
+  ob::ScopedState<> start(space), goal(space);
+  start[0] = q.start.x_m, start[1] = q.start.y_m, start[2] = q.start.yaw_rad;
+  goal[0] = q.goal.x_m, goal[1] = q.goal.y_m, goal[2] = q.goal.yaw_rad;
+  space->enforceBounds(start.get());
+  space->enforceBounds(goal.get());
+  ss.setStartAndGoalStates(start, goal);
+  ss.setOptimizationObjective(std::make_shared<RsPathLength>(ss.getSpaceInformation()));
+  if (bit_star)
+    ss.setPlanner(std::make_shared<og::BITstar>(ss.getSpaceInformation()));
+  else
+    ss.setPlanner(std::make_shared<og::RRTstar>(ss.getSpaceInformation()));
+  Outcome o;
+  const auto t0 = Clock::now();
+  const ob::PlannerStatus status = ss.solve(OMPL_BUDGET_S);
+  o.time_ms = ms(Clock::now() - t0);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION)
+    return o;
+  // Rebuild the solution as segments: the same length and cusp definitions as ours.
+  const auto& states = ss.getSolutionPath().getStates();
+  PathBuilder b(q.start, v.wheelbase_m);
+  for (std::size_t i = 1; i < states.size(); ++i)
+  {
+    const auto* s = states[i]->as<ob::SE2StateSpace::StateType>();
+    b.append(reedsSheppPath(v, b.pose(), {s->getX(), s->getY(), s->getYaw()}, v.min_radius_m));
+  }
+  o.success = checker.pathFree(b.path());
+  o.length_ratio = b.path().lengthM() / reedsSheppDistance(q.start, q.goal, v.min_radius_m);
+  o.cusps = b.path().cusps();
+  return o;
+}
+
+struct MapCase
+{
+  std::string name;
+  common::OccupancyGrid grid;
+  std::vector<Query> queries;
+};
+
+// Scenarios spread over the file (every k-th) whose start and goal footprints fit; the start faces
+// the goal and the goal heading is the same (a "drive there" task).
+std::vector<Query> pickScenarios(const common::OccupancyGrid& grid, const FootprintChecker& checker,
+                                 const std::vector<planning::MovingAiScenario>& scen, const std::string& name)
+{
+  std::vector<Query> out;
+  const std::size_t stride = std::max<std::size_t>(1, scen.size() / (4 * SCENARIOS_PER_MAP));
+  for (std::size_t i = scen.size() / 4; i < scen.size() && static_cast<int>(out.size()) < SCENARIOS_PER_MAP;
+       i += stride)
+  {
+    const auto s = planning::movingAiCellCentre(grid, scen[i].start_col, scen[i].start_row);
+    const auto g = planning::movingAiCellCentre(grid, scen[i].goal_col, scen[i].goal_row);
+    const double yaw = std::atan2(g.y_m - s.y_m, g.x_m - s.x_m);
+    const Query q{name, {s.x_m, s.y_m, yaw}, {g.x_m, g.y_m, yaw}};
+    if (!checker.collides(q.start) && !checker.collides(q.goal))
+      out.push_back(q);
+  }
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string output;
+  bool with_ompl = true;  // --no-ompl: only the customiser, for quick comparisons while tuning
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--output" && i + 1 < argc)
+      output = argv[++i];
+    else if (std::string(argv[i]) == "--no-ompl")
+      with_ompl = false;
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(1);
+
+  const VehicleModel vehicle = makeVehicleModel(
+      common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf"),
+      loadVehicleLimits(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml"));
+
+  std::vector<MapCase> cases;
+  {
+    MapCase c{"corridor_turn @0.05 m", planning::loadMapServerMap(std::string(RTA_SOURCE_DIR) +
+                                                                  "/test/data/maneuvers/corridor_turn.yaml"),
+              {}};
+    c.queries.push_back({c.name, {1.0, 0.0, 0.0}, {1.0, 0.0, M_PI}});
+    cases.push_back(c);
+  }
+  for (const char* name : {"Berlin_0_256", "Boston_2_512"})
+  {
+    const std::string base = std::string(RTA_BENCH_MAPS_DIR) + "/" + name + ".map";
+    MapCase c{std::string(name) + " @0.1 m", planning::loadMovingAiMap(base, STREET_RESOLUTION_M), {}};
+    const FootprintChecker checker(c.grid, vehicle);
+    c.queries = pickScenarios(c.grid, checker, planning::loadMovingAiScenarios(base + ".scen"), c.name);
+    cases.push_back(c);
+  }
+
+  const std::vector<Method> methods{Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp,
+                                    Method::Auto};
+  std::map<std::string, std::vector<Outcome>> outcomes;  // key: method name
+  for (const auto& c : cases)
+  {
+    planning::PlannerConfig hconfig;
+    hconfig.robot_radius_m = vehicle.footprint_half_width_m;
+    planning::CellDecompositionPlanner holonomic(hconfig);
+    holonomic.setMap(c.grid);
+    ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
+    planner.setMap(c.grid);
+    for (const auto& q : c.queries)
+    {
+      const auto h0 = Clock::now();
+      const auto hplan = holonomic.plan({q.start.x_m, q.start.y_m}, {q.goal.x_m, q.goal.y_m}, ALTERNATIVES);
+      const double holonomic_ms = ms(Clock::now() - h0);
+      std::vector<Waypoints> paths;
+      for (const auto& p : hplan.paths)
+      {
+        Waypoints w;
+        for (const auto& pt : p.waypoints)
+          w.push_back({pt.x_m, pt.y_m});
+        paths.push_back(w);
+      }
+      const double lower = reedsSheppDistance(q.start, q.goal, vehicle.min_radius_m);
+      for (Method m : methods)
+      {
+        const auto r = planner.plan(m, q.start, q.goal, paths);
+        Outcome o;
+        o.success = r.error == ManeuverError::Ok;
+        o.time_ms = 1e3 * r.metrics.planning_time_s + holonomic_ms;
+        o.length_ratio = o.success ? r.path.lengthM() / lower : 0.0;
+        o.cusps = r.path.cusps();
+        outcomes[toString(m)].push_back(o);
+        if (m == Method::Auto && !o.success)
+          std::cerr << q.map << " (" << q.start.x_m << ", " << q.start.y_m << ") -> (" << q.goal.x_m << ", "
+                    << q.goal.y_m << "): auto failed: " << r.message << "\n";
+      }
+      const FootprintChecker& checker = planner.checker();
+      outcomes["ompl_rrt_star"].push_back(with_ompl ? runOmpl(false, checker, vehicle, q) : Outcome{});
+      outcomes["ompl_bit_star"].push_back(with_ompl ? runOmpl(true, checker, vehicle, q) : Outcome{});
+      std::cerr << q.map << ": auto " << (outcomes["auto"].back().success ? "ok" : "fail") << ", BIT* "
+                << (outcomes["ompl_bit_star"].back().success ? "ok" : "fail") << "\n";
+    }
+  }
+
+  nlohmann::json results = nlohmann::json::array();
+  auto stats = [](const std::vector<Outcome>& v, auto field, bool only_success) {
+    std::vector<double> x;
+    for (const auto& o : v)
+      if (!only_success || o.success)
+        x.push_back(field(o));
+    return x;
+  };
+  const auto& bit = outcomes["ompl_bit_star"];
+  const std::string where = "Berlin_0_256 + Boston_2_512 (0.1 m per cell, " + std::to_string(SCENARIOS_PER_MAP) +
+                            " Moving AI scenarios each, start and goal heading = start->goal direction) + corridor_turn "
+                            "U-turn (0.05 m)";
+  for (const auto& [name, v] : outcomes)
+  {
+    const auto times = stats(v, [](const Outcome& o) { return o.time_ms; }, false);
+    const auto ratios = stats(v, [](const Outcome& o) { return o.length_ratio; }, true);
+    const auto cusps = stats(v, [](const Outcome& o) { return double(o.cusps); }, true);
+    int solved = 0;
+    for (const auto& o : v)
+      solved += o.success;
+    const double bit_time = median(stats(bit, [](const Outcome& o) { return o.time_ms; }, false));
+    const bool is_ompl = name.rfind("ompl", 0) == 0;
+    results.push_back({{"name", name + ": planning time"},
+                       {"unit", "ms"},
+                       {"repeats", v.size()},
+                       {"min", times.empty() ? 0 : *std::min_element(times.begin(), times.end())},
+                       {"median", median(times)},
+                       {"max", times.empty() ? 0 : *std::max_element(times.begin(), times.end())},
+                       {"anchor", "OMPL BIT* (Reeds-Shepp space, same footprint check, 2 s budget), median time"},
+                       {"anchor_median", bit_time},
+                       {"ratio", bit_time > 0 ? median(times) / bit_time : 0.0},
+                       {"target", is_ompl ? "reference" : "a fraction of BIT*'s time"},
+                       {"note", where + (is_ompl ? "" : "; includes the holonomic planner")}});
+    results.push_back({{"name", name + ": solved"},
+                       {"unit", "scenarios"},
+                       {"repeats", v.size()},
+                       {"min", solved},
+                       {"median", solved},
+                       {"max", solved},
+                       {"anchor", "OMPL BIT* solved"},
+                       {"anchor_median", stats(bit, [](const Outcome&) { return 1.0; }, true).size()},
+                       {"ratio", double(solved) / std::max<std::size_t>(1, v.size())},
+                       {"target", "auto solves every scenario BIT* solves"},
+                       {"note", "success rate = ratio; collision-free under the full footprint"}});
+    results.push_back({{"name", name + ": length / Reeds-Shepp lower bound"},
+                       {"unit", "ratio"},
+                       {"repeats", ratios.size()},
+                       {"min", ratios.empty() ? 0 : *std::min_element(ratios.begin(), ratios.end())},
+                       {"median", median(ratios)},
+                       {"max", ratios.empty() ? 0 : *std::max_element(ratios.begin(), ratios.end())},
+                       {"anchor", "OMPL BIT* length ratio (solved scenarios)"},
+                       {"anchor_median", median(stats(bit, [](const Outcome& o) { return o.length_ratio; }, true))},
+                       {"ratio", 0.0},
+                       {"target", name == "smooth" ? "<= 1.3 on open maps" : name == "auto" ? "<= 1.1 where the direct curve is blocked" : ""},
+                       {"note", "solved scenarios only"}});
+    results.back()["ratio"] = results.back()["anchor_median"].get<double>() > 0
+                                  ? median(ratios) / results.back()["anchor_median"].get<double>()
+                                  : 0.0;
+    results.push_back({{"name", name + ": cusps"},
+                       {"unit", "cusps"},
+                       {"repeats", cusps.size()},
+                       {"min", cusps.empty() ? 0 : *std::min_element(cusps.begin(), cusps.end())},
+                       {"median", median(cusps)},
+                       {"max", cusps.empty() ? 0 : *std::max_element(cusps.begin(), cusps.end())},
+                       {"anchor", "OMPL BIT* cusps (solved scenarios)"},
+                       {"anchor_median", median(stats(bit, [](const Outcome& o) { return double(o.cusps); }, true))},
+                       {"ratio", 0.0},
+                       {"target", name == "auto" ? "no more cusps than BIT*" : ""},
+                       {"note", "solved scenarios only"}});
+  }
+
+  // Scenario by scenario against BIT*: what auto must never miss, and its cusps where both solve.
+  {
+    const auto& au = outcomes["auto"];
+    int missed = 0, more_cusps = 0, both = 0;
+    for (std::size_t i = 0; i < au.size(); ++i)
+    {
+      missed += bit[i].success && !au[i].success;
+      if (bit[i].success && au[i].success)
+      {
+        ++both;
+        more_cusps += au[i].cusps > bit[i].cusps;
+      }
+    }
+    results.push_back({{"name", "auto vs BIT*: scenarios BIT* solved and auto did not"},
+                       {"unit", "scenarios"},
+                       {"repeats", au.size()},
+                       {"min", missed},
+                       {"median", missed},
+                       {"max", missed},
+                       {"anchor", "scenarios BIT* solved"},
+                       {"anchor_median", stats(bit, [](const Outcome&) { return 1.0; }, true).size()},
+                       {"ratio", 0.0},
+                       {"target", "0"},
+                       {"note", where}});
+    results.push_back({{"name", "auto vs BIT*: scenarios where auto has more cusps"},
+                       {"unit", "scenarios"},
+                       {"repeats", both},
+                       {"min", more_cusps},
+                       {"median", more_cusps},
+                       {"max", more_cusps},
+                       {"anchor", "scenarios both solved"},
+                       {"anchor_median", both},
+                       {"ratio", both > 0 ? double(more_cusps) / both : 0.0},
+                       {"target", "0"},
+                       {"note", where}});
+  }
+
+  // 8 x 8 m at 1 cm: customiser time for a U-shaped route, with and without the holonomic planner.
+  {
+    common::OccupancyGrid g;
+    g.frame_id = "map";
+    g.resolution_m = 0.01;
+    g.width = g.height = 800;
+    g.data.assign(800 * 800, common::OccupancyGrid::FREE);
+    for (int cy = 0; cy < 520; ++cy)
+      for (int cx = 380; cx < 420; ++cx)
+        g.at(cx, cy) = common::OccupancyGrid::LETHAL;  // a wall from the bottom to y = 5.2 m
+    planning::PlannerConfig hconfig;
+    hconfig.robot_radius_m = vehicle.footprint_half_width_m;
+    planning::CellDecompositionPlanner holonomic(hconfig);
+    holonomic.setMap(g);
+    ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
+    const auto s0 = Clock::now();
+    planner.setMap(g);
+    const double set_map_ms = ms(Clock::now() - s0);
+    const Pose2 start{2.0, 1.5, M_PI / 2}, goal{6.0, 1.5, -M_PI / 2};
+    for (Method m : {Method::Smooth, Method::Auto})
+    {
+      std::vector<double> t;
+      bool ok = true;
+      for (int rep = 0; rep < 5; ++rep)
+      {
+        const auto t0 = Clock::now();
+        const auto h = holonomic.plan({start.x_m, start.y_m}, {goal.x_m, goal.y_m}, ALTERNATIVES);
+        std::vector<Waypoints> paths;
+        for (const auto& p : h.paths)
+        {
+          Waypoints w;
+          for (const auto& pt : p.waypoints)
+            w.push_back({pt.x_m, pt.y_m});
+          paths.push_back(w);
+        }
+        ok = ok && planner.plan(m, start, goal, paths).error == ManeuverError::Ok;
+        t.push_back(ms(Clock::now() - t0));
+      }
+      results.push_back({{"name", std::string(toString(m)) + ": 8 x 8 m map at 1 cm, U-turn around a wall"},
+                         {"unit", "ms"},
+                         {"repeats", t.size()},
+                         {"min", *std::min_element(t.begin(), t.end())},
+                         {"median", median(t)},
+                         {"max", *std::max_element(t.begin(), t.end())},
+                         {"anchor", "FootprintChecker construction (distance transform) on the same map"},
+                         {"anchor_median", set_map_ms},
+                         {"ratio", set_map_ms > 0 ? median(t) / set_map_ms : 0.0},
+                         {"target", "<= 50 ms"},
+                         {"note", std::string(ok ? "solved" : "NOT solved") +
+                                      "; holonomic query + customiser, map preprocessing excluded"}});
+    }
+  }
+
+  const nlohmann::json doc{{"area", "maneuvers"}, {"machine", machine()}, {"results", results}};
+  if (output.empty())
+    std::cout << doc.dump(2) << "\n";
+  else
+  {
+    std::ofstream(output) << doc.dump(2) << "\n";
+  }
+  return 0;
+}

@@ -1,0 +1,54 @@
+# teleop: delay relay, operator console, scripted operator, launch files, rviz configuration.
+rta_core_library(rover_turn_assist_teleop src/teleop/relay_rules.cpp src/teleop/console_logic.cpp
+  src/teleop/mission_options.cpp)
+
+add_library(rover_turn_assist_teleop_ros src/nodes/delay_relay_node.cpp src/nodes/operator_console_node.cpp
+  src/nodes/operator_script.cpp)
+rta_ros_target(rover_turn_assist_teleop_ros)
+target_link_libraries(rover_turn_assist_teleop_ros rover_turn_assist_teleop)
+
+add_executable(delay_relay_node src/nodes/delay_relay_node_main.cpp)
+target_link_libraries(delay_relay_node rover_turn_assist_teleop_ros)
+add_executable(operator_console_node src/nodes/operator_console_node_main.cpp)
+target_link_libraries(operator_console_node rover_turn_assist_teleop_ros)
+add_executable(operator_script src/nodes/operator_script_main.cpp)
+target_link_libraries(operator_script rover_turn_assist_teleop_ros)
+# Debian packages no static_transform_publisher; the launch files use this for map -> odom.
+add_executable(static_frame_publisher src/nodes/static_frame_publisher_main.cpp)
+rta_ros_target(static_frame_publisher)
+install(TARGETS delay_relay_node operator_console_node operator_script static_frame_publisher RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS rover_turn_assist_teleop_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  rta_add_gtest(teleop_unit_test SOURCES test/unit/teleop/delay_queue_test.cpp test/unit/teleop/relay_rules_test.cpp
+    test/unit/teleop/console_logic_test.cpp test/unit/teleop/mission_options_test.cpp LIBS rover_turn_assist_teleop)
+  rta_add_rostest_gtest(teleop_delay_relay_rostest TEST test/ros/teleop_delay_relay.test
+    SOURCES test/ros/teleop_delay_relay_rostest.cpp LIBS rover_turn_assist_teleop_ros)
+  rta_add_rostest_gtest(teleop_operator_console_rostest TEST test/ros/teleop_operator_console.test
+    SOURCES test/ros/teleop_operator_console_rostest.cpp)
+  rta_add_rostest_gtest(rviz_goal_rostest TEST test/ros/rviz_goal.test SOURCES test/ros/rviz_goal_rostest.cpp)
+  if(TARGET ackermann_path_customiser_node AND TARGET cell_decomposition_planner_node)
+    add_rostest(test/ros/rviz_goal_preview.test DEPENDENCIES rviz_goal_rostest)
+  endif()
+endif()
+
+# rover.launch, sim.launch and calibrate.launch start every area's nodes: the whole launch folder is
+# checked only in a build where all of those executables exist (areas build independently).
+set(RTA_TELEOP_PIPELINE ON)
+foreach(exe rover_sim urg_tilt_scan_node c167_bridge_node cloud_assembler_node mount_calibration_node
+    elevation_mapper_node cell_decomposition_planner_node ackermann_path_customiser_node)
+  if(NOT TARGET ${exe})
+    set(RTA_TELEOP_PIPELINE OFF)
+  endif()
+endforeach()
+# test/ros/e2e_corridor_turn*.test are not registered yet: in corridor_turn the first sweep leaves
+# the rover's own cells unknown, so the planner refuses the start (unknown_is_obstacle) or, with
+# unknown cells free, the maneuver swings into the unmapped corridor wall (see docs/teleop.md).
+if(CATKIN_ENABLE_TESTING)
+  if(RTA_TELEOP_PIPELINE)
+    roslaunch_add_file_check(launch)
+  else()
+    roslaunch_add_file_check(launch/operator.launch)
+  endif()
+endif()

@@ -1,0 +1,46 @@
+#pragma once
+/// @file Projection of one planar laser scan into a fixed frame with per-ray pose interpolation.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+namespace rover_turn_assist::cloud
+{
+/// The geometry and ranges of one scan (REP-117: NaN = error, +Inf = no return, -Inf = too close).
+struct ScanRays
+{
+  double angle_min_rad = 0.0;        ///< beam angle of ranges_m[0] in the laser frame [rad]
+  double angle_increment_rad = 0.0;  ///< beam angle step [rad]
+  double time_increment_s = 0.0;     ///< time between two rays [s]
+  double range_min_m = 0.0;          ///< shorter ranges are not points [m]
+  double range_max_m = 0.0;          ///< longer ranges are not points [m]
+  std::vector<float> ranges_m;
+};
+
+/// One point of a sweep cloud.
+struct SweepPoint
+{
+  float x = 0.0f, y = 0.0f, z = 0.0f;  ///< position in the cloud's fixed frame [m]
+  float tilt_rad = 0.0f;                ///< tilt_joint position when the ray was measured [rad]
+  float time_offset_s = 0.0f;           ///< ray time minus the reference stamp (scan or sweep) [s]
+};
+
+/// Laser pose and tilt at the first and the last ray of a scan; rays in between are interpolated
+/// linearly in time (translation and tilt linearly, rotation by slerp), as laser_geometry's
+/// high-fidelity projection does.
+struct ScanPoses
+{
+  Eigen::Isometry3d T_fixed_laser_first = Eigen::Isometry3d::Identity();  ///< laser in the fixed frame, first ray
+  Eigen::Isometry3d T_fixed_laser_last = Eigen::Isometry3d::Identity();   ///< laser in the fixed frame, last ray
+  double tilt_first_rad = 0.0;
+  double tilt_last_rad = 0.0;
+};
+
+/// Append the valid rays of a scan to out. Non-finite ranges and ranges outside
+/// [range_min_m, range_max_m] are skipped. time_offset_s of a point = index * time_increment_s.
+/// @param[in] scan ranges in the laser frame.
+/// @param[in] poses laser poses in the fixed frame at the first and last ray.
+/// @param[out] out points in the fixed frame (appended).
+/// @return the number of points appended.
+std::size_t projectScan(const ScanRays& scan, const ScanPoses& poses, std::vector<SweepPoint>& out);
+}  // namespace rover_turn_assist::cloud

@@ -1,0 +1,121 @@
+#pragma once
+/// @file The accumulating elevation grid: thesis binning, optional inverse-variance fusion of
+/// successive sweeps, Pfaff classes, and a circular buffer that follows the robot.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "rover_turn_assist/elevation/elevation_map.h"
+
+namespace rover_turn_assist::elevation
+{
+/// A point in the map frame [m].
+struct Point3f
+{
+  float x = 0.0f;
+  float y = 0.0f;
+  float z = 0.0f;
+};
+
+/// Binning, fusion and classification settings (YAML section elevation_mapper, see docs/elevation.md).
+struct GridConfig
+{
+  double resolution_m = 0.01;     ///< cell edge (thesis: 1 cm)
+  double length_x_m = 8.0;        ///< map extent along x (node; the CLI sizes the grid from the cloud)
+  double length_y_m = 8.0;
+  bool fuse_sweeps = false;       ///< false: each sweep replaces the map (thesis); true: inverse-variance fusion
+  double mahalanobis_threshold = 2.5;   ///< gate |z - h| / sigma for fusion (elevation_mapping)
+  double point_noise_m = 0.028;         ///< height noise of one point (URG-04LX range noise, libpointmatcher model)
+  double min_variance_m2 = 9.0e-6;      ///< clamp of the estimate variance
+  double max_variance_m2 = 9.0e-4;
+  double multi_height_noise_m2 = 9.0e-6;  ///< added to a cell whose new sweep fails the gate
+  double vertical_spread_m = 0.10;      ///< tau: max - min above this (and the variance test) -> not from above
+  double vertical_std_m = 0.03;         ///< point-height standard deviation above which a spread cell is vertical
+  double interval_join_m = 0.10;        ///< sorted heights closer than this form one interval
+  double gap_clearance_m = 0.5;         ///< a gap taller than this is an overhang (rover height + margin)
+  double overhang_search_m = 0.10;      ///< a cell floating more than gap_clearance above the floor this close to a GAP cell is one too
+  std::size_t max_cells = 16u * 1024u * 1024u;  ///< refuse grids larger than this (memory guard)
+
+  /// @throw ConfigError naming the first bad field.
+  void validate() const;
+};
+
+/// What happened to the points of one integrate() call.
+struct BinningStats
+{
+  std::size_t accepted = 0;
+  std::size_t non_finite = 0;   ///< NaN or infinite coordinates (skipped)
+  std::size_t outside = 0;      ///< outside the grid (skipped)
+  std::size_t cells_updated = 0;
+  std::size_t cells_rejected = 0;  ///< fusion: sweep mean failed the Mahalanobis gate
+};
+
+/// Per-cell statistics in a circular buffer. Not thread-safe.
+class ElevationGrid
+{
+public:
+  /// A grid of config.length_x_m x length_y_m centred near (center_x_m, center_y_m); the origin
+  /// is a multiple of the resolution so cells keep their place when the grid moves.
+  /// @throw ConfigError if the configuration is invalid or the grid exceeds max_cells.
+  ElevationGrid(const GridConfig& config, double center_x_m, double center_y_m);
+  /// A grid with an explicit geometry (config.length_* are ignored). @throw ConfigError
+  ElevationGrid(const GridConfig& config, const GridGeometry& geometry);
+
+  /// Bin one sweep (points in the map frame). Replace mode: cells hit by the sweep get the
+  /// thesis average of its points, every other cell becomes empty. Fusion mode: the sweep's cell
+  /// mean (variance point_noise^2 / n) is fused into the estimate if it passes the gate.
+  /// Non-finite and outside points are skipped and counted.
+  BinningStats integrate(const std::vector<Point3f>& points);
+
+  /// Move the grid so that (x, y) [m] is near its centre. Kept cells are not copied; cells
+  /// that leave are cleared, cells that enter are empty. Cost O(cells that change).
+  void moveTo(double center_x_m, double center_y_m);
+  /// Change the gate, noise and class thresholds and keep the data. resolution, lengths and
+  /// fuse_sweeps must be unchanged. @throw ConfigError if they differ or a value is invalid.
+  void updateThresholds(const GridConfig& config);
+  /// Forget everything.
+  void clear();
+
+  GridGeometry geometry() const;
+  const GridConfig& config() const { return config_; }
+  /// Unwrapped snapshot with layers mean, variance, count, min, max, estimate_variance,
+  /// gap_floor, ceiling, class and elevation (see elevation_map.h). A cell whose points all
+  /// float more than gap_clearance above the lowest floor within overhang_search_m, next to a
+  /// cell with a seen gap, becomes GAP too (the laser sees a bar's face and the floor under it
+  /// in different cells).
+  ElevationMap toMap() const;
+
+private:
+  void allocate();
+  void resetCell(std::size_t s);
+  std::size_t storageIndex(int cx, int cy) const;
+  void classifySweepCell(const float* z_sorted, std::size_t n, float& gap_floor, float& ceiling, std::int8_t& cls) const;
+  void inferOverhangs(ElevationMap& map) const;
+
+  GridConfig config_;
+  GridGeometry geometry_;
+  int offset_x_ = 0;  ///< storage column of cell column 0
+  int offset_y_ = 0;
+  /// Everything about one cell in one cache line: a sweep touches cells at random, so one
+  /// miss per cell instead of one per layer.
+  struct alignas(64) Cell
+  {
+    double pts_mean = 0.0;  ///< Welford accumulators of the point heights
+    double pts_m2 = 0.0;
+    float h = NAN, est_var = NAN, min = NAN, max = NAN, gap_floor = NAN, ceiling = NAN;
+    std::uint32_t count = 0;
+    std::int8_t cls = -1;  ///< CellClass, -1 = empty
+  };
+  /// Counting-sort scratch of one sweep; count is zero between calls.
+  struct SweepSlot
+  {
+    std::uint32_t count = 0;
+    std::uint32_t offset = 0;
+  };
+  std::vector<Cell> cells_;
+  std::vector<SweepSlot> sweep_;
+  std::vector<std::uint32_t> touched_, last_touched_;
+  std::vector<std::uint32_t> point_cell_;
+  std::vector<float> sorted_z_;
+};
+}  // namespace rover_turn_assist::elevation

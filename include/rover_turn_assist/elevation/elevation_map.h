@@ -1,0 +1,97 @@
+#pragma once
+/// @file A snapshot of the elevation map: named float32 layers on one axis-aligned grid.
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace rover_turn_assist::elevation
+{
+/// Layer names written by ElevationGrid::toMap(), FilterChain::apply() and computeTraversability().
+namespace layer
+{
+inline const std::string MEAN = "mean";                   ///< [m] thesis average of the point heights (fused estimate when fusing)
+inline const std::string VARIANCE = "variance";           ///< [m^2] spread of the point heights (Welford, n-1; 0 for one point)
+inline const std::string COUNT = "count";                 ///< points accumulated in the cell
+inline const std::string MIN = "min";                     ///< [m] lowest point height
+inline const std::string MAX = "max";                     ///< [m] highest point height
+inline const std::string ESTIMATE_VARIANCE = "estimate_variance";  ///< [m^2] variance of the height estimate (noise model)
+inline const std::string GAP_FLOOR = "gap_floor";         ///< [m] lowest traversable elevation under an overhang (GAP cells only)
+inline const std::string CEILING = "ceiling";             ///< [m] bottom of the surface above the cell's lowest gap (VERTICAL/GAP cells)
+inline const std::string ELEVATION = "elevation";         ///< [m] class-aware height: mean, max (vertical) or gap_floor (gap)
+inline const std::string FILTERED = "filtered";           ///< [m] elevation after the filter chain
+inline const std::string CLASS = "class";                 ///< CellClass as a float, NaN = no data
+}  // namespace layer
+
+/// Extended elevation classes (Pfaff et al.), stored as floats in layer::CLASS.
+enum class CellClass : int
+{
+  FROM_ABOVE = 0,   ///< point heights agree: a surface sensed from above
+  VERTICAL = 1,     ///< points spread vertically without a gap the rover fits through: an obstacle
+  GAP = 2,          ///< a vertical gap taller than the rover (overhang); the floor under it is used
+  TRAVERSABLE = 3,  ///< set by computeTraversability() on cells that are not lethal
+};
+
+/// Grid geometry with common::OccupancyGrid's conventions: cell (cx, cy) covers
+/// [origin_x + cx*res, origin_x + (cx+1)*res) x the same in y; row-major, row 0 at the lowest y.
+struct GridGeometry
+{
+  double resolution_m = 0.01;
+  int width = 0;   ///< cells along x
+  int height = 0;  ///< cells along y
+  double origin_x_m = 0.0;  ///< lower-left corner of cell (0,0) in the map frame
+  double origin_y_m = 0.0;
+
+  std::size_t cells() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+  bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width && cy < height; }
+  /// Cell containing (x, y) [m]; may lie outside the grid.
+  void worldToCell(double x_m, double y_m, int& cx, int& cy) const
+  {
+    cx = static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m));
+    cy = static_cast<int>(std::floor((y_m - origin_y_m) / resolution_m));
+  }
+  double cellCenterX(int cx) const { return origin_x_m + (cx + 0.5) * resolution_m; }
+  double cellCenterY(int cy) const { return origin_y_m + (cy + 0.5) * resolution_m; }
+  bool operator==(const GridGeometry& o) const
+  {
+    return resolution_m == o.resolution_m && width == o.width && height == o.height && origin_x_m == o.origin_x_m &&
+           origin_y_m == o.origin_y_m;
+  }
+};
+
+/// Named float32 layers sharing one geometry; NaN = unknown. Layers keep their insertion order.
+class ElevationMap
+{
+public:
+  static constexpr float NaN = std::numeric_limits<float>::quiet_NaN();
+
+  ElevationMap() = default;
+  explicit ElevationMap(const GridGeometry& geometry) : geometry_(geometry) {}
+
+  const GridGeometry& geometry() const { return geometry_; }
+  std::string frame_id = "odom";
+
+  /// Add a layer filled with fill, or reset an existing one to fill. @return the layer; the
+  /// reference stays valid when more layers are added.
+  std::vector<float>& add(const std::string& name, float fill = NaN);
+  bool has(const std::string& name) const;
+  /// @throw DataError naming the layer if it does not exist.
+  std::vector<float>& layer(const std::string& name);
+  /// @throw DataError naming the layer if it does not exist.
+  const std::vector<float>& layer(const std::string& name) const;
+  const std::vector<std::string>& names() const { return names_; }
+
+  /// Value of a layer at cell (cx, cy), which must be inside. @throw DataError if the layer is missing.
+  float at(const std::string& name, int cx, int cy) const
+  {
+    return layer(name)[static_cast<std::size_t>(cy) * geometry_.width + cx];
+  }
+
+private:
+  GridGeometry geometry_;
+  std::vector<std::string> names_;
+  std::deque<std::vector<float>> data_;  ///< deque: add() keeps references to other layers valid
+};
+}  // namespace rover_turn_assist::elevation

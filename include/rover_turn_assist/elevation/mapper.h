@@ -1,0 +1,45 @@
+#pragma once
+/// @file The whole update used by the node, the CLI and the benchmark: bin -> classes ->
+/// filter chain -> traversability.
+#include "rover_turn_assist/common/occupancy_grid.h"
+#include "rover_turn_assist/elevation/config.h"
+#include "rover_turn_assist/elevation/elevation_grid.h"
+#include "rover_turn_assist/elevation/filters.h"
+
+namespace rover_turn_assist::elevation
+{
+/// Owns the grid and the chain. Not thread-safe.
+class Mapper
+{
+public:
+  /// A grid of config.grid's size centred near (center_x_m, center_y_m). @throw ConfigError
+  Mapper(const MapperConfig& config, FilterChain chain, double center_x_m, double center_y_m);
+  /// A grid with an explicit geometry (the CLI sizes it from the cloud). @throw ConfigError
+  Mapper(const MapperConfig& config, FilterChain chain, const GridGeometry& geometry);
+
+  /// Swap in a new configuration and chain. The accumulated grid is kept if its size,
+  /// resolution and mode are unchanged, otherwise it restarts empty at the same centre.
+  /// @throw ConfigError (the old configuration stays in force).
+  void reconfigure(const MapperConfig& config, FilterChain chain);
+
+  BinningStats integrate(const std::vector<Point3f>& points) { return grid_.integrate(points); }
+  void moveTo(double x_m, double y_m) { grid_.moveTo(x_m, y_m); }
+
+  struct Output
+  {
+    ElevationMap map;
+    common::OccupancyGrid traversability;
+  };
+  /// Snapshot, filter and classify. @throw DataError if a filter lacks a layer.
+  Output compute(const std::string& frame_id) const;
+
+  const ElevationGrid& grid() const { return grid_; }
+  const MapperConfig& config() const { return config_; }
+  const FilterChain& chain() const { return chain_; }
+
+private:
+  MapperConfig config_;
+  FilterChain chain_;
+  ElevationGrid grid_;
+};
+}  // namespace rover_turn_assist::elevation

@@ -1,0 +1,37 @@
+#pragma once
+/// @file Traversability grid from the filtered elevation and the Pfaff classes.
+#include "rover_turn_assist/common/occupancy_grid.h"
+#include "rover_turn_assist/elevation/elevation_map.h"
+
+namespace rover_turn_assist::elevation
+{
+/// Thresholds (YAML section elevation_mapper). A cell is lethal (100) if it is a vertical
+/// structure, rises more than max_step_m above the lowest known cell within step_window_m, or
+/// its slope or roughness over slope_window_m exceeds the limit; otherwise its cost is
+/// a ceiling (layer::CEILING) within ceiling_window_m is between max_step_m and gap_clearance_m
+/// above it (under a low table), or it belongs to a plateau: a 4-connected region of
+/// non-lethal cells whose lowest cell is more than max_step_m above the lowest cell within
+/// step_window_m + slope_window_m of the region (the top of a wide box). Otherwise its cost is 99 x the largest of step/max_step, slope/max_slope, roughness/max_roughness (0 = flat).
+struct TraversabilityConfig
+{
+  double max_step_m = 0.05;        ///< climbable step
+  double step_window_m = 0.15;     ///< radius of the window the step is measured in
+  double max_slope_rad = 0.35;
+  double max_roughness_m = 0.03;   ///< RMS deviation from the local plane
+  double slope_window_m = 0.05;    ///< half size of the slope/roughness window (plane fit)
+  double gap_clearance_m = 0.415;  ///< headroom the rover needs (URDF height + overhang margin)
+  double ceiling_window_m = 0.10;  ///< radius in which a ceiling lower than that makes a cell lethal
+  int unknown_value = common::OccupancyGrid::UNKNOWN;  ///< what cells without data become (-1, 0..100)
+
+  /// @throw ConfigError naming the first bad field.
+  void validate() const;
+};
+
+/// Compute the grid from layer::FILTERED (layer::ELEVATION if there is no filtered layer) and
+/// layer::CLASS; GAP cells use their floor (already in elevation). FROM_ABOVE cells (and cells
+/// without a class, e.g. filled holes) that end up below lethal become CellClass::TRAVERSABLE;
+/// GAP cells keep their class.
+/// @return a grid with the map's geometry and frame, identity orientation.
+/// @throw DataError if the map lacks the elevation or class layer.
+common::OccupancyGrid computeTraversability(ElevationMap& map, const TraversabilityConfig& config);
+}  // namespace rover_turn_assist::elevation

@@ -1,0 +1,54 @@
+#pragma once
+/// @file Collision checking of the rover's oriented rectangle against an occupancy grid.
+#include <vector>
+
+#include "rover_turn_assist/common/occupancy_grid.h"
+#include "rover_turn_assist/maneuvers/path.h"
+#include "rover_turn_assist/maneuvers/vehicle_model.h"
+
+namespace rover_turn_assist::maneuvers
+{
+struct CheckerConfig
+{
+  int lethal_threshold = 50;        ///< cells with a value >= this are obstacles, 1..100
+  bool unknown_is_obstacle = true;  ///< treat -1 cells as obstacles
+};
+
+/// Exact footprint test: a pose collides if the rectangle's interior overlaps any obstacle cell
+/// or any cell outside the grid. A distance transform accepts poses far from every obstacle
+/// without visiting the footprint's cells.
+class FootprintChecker
+{
+public:
+  /// @throw DataError if the grid is inconsistent; ConfigError if the threshold is outside 1..100.
+  FootprintChecker(const common::OccupancyGrid& grid, const VehicleModel& vehicle, const CheckerConfig& config = {});
+
+  const common::OccupancyGrid& grid() const { return grid_; }
+  /// true if the cell is an obstacle or outside the grid.
+  bool blocked(int cx, int cy) const
+  {
+    return !grid_.inside(cx, cy) || blocked_[static_cast<std::size_t>(cy) * grid_.width + cx];
+  }
+  /// true if the footprint at the pose (grid frame) touches an obstacle cell or leaves the grid.
+  bool collides(const Pose2& pose) const;
+  /// true if every sample (spacing <= half a cell, at most 2 cm) is collision-free.
+  bool pathFree(const Path& path) const;
+  /// Distance from a point to the nearest obstacle cell (or the grid border) [m]; 0 inside an obstacle.
+  double obstacleDistanceM(double x_m, double y_m) const;
+  /// Approximate distance from the footprint at the pose to the nearest obstacle [m] (boundary samples).
+  double clearanceM(const Pose2& pose) const;
+  /// Sample spacing pathFree() uses [m].
+  double sampleStepM() const;
+
+private:
+  common::OccupancyGrid grid_;
+  VehicleModel vehicle_;
+  CheckerConfig config_;
+  std::vector<std::uint8_t> blocked_;
+  std::vector<float> distance_m_;  ///< centre of cell to centre of nearest blocked cell (border ring blocked)
+  double half_length_m_;
+  double half_width_m_;
+  double centre_offset_m_;  ///< footprint centre ahead of base_link
+  double circle_radius_m_;
+};
+}  // namespace rover_turn_assist::maneuvers

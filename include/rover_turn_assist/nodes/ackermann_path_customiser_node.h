@@ -1,0 +1,80 @@
+#pragma once
+/// @file ackermann_path_customiser_node: turns holonomic paths into Ackermann maneuvers and shows
+/// them to the operator (topics, services and parameters in docs/maneuvers.md).
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/PlanManeuver.h"
+#include "rover_turn_assist/maneuvers/maneuver_planner.h"
+
+namespace rover_turn_assist::nodes
+{
+class AckermannPathCustomiserNode
+{
+public:
+  /// Reads and validates every parameter before subscribing.
+  /// @param[in] nh   topics and services (relative names), `robot_description`
+  /// @param[in] pnh  private parameters
+  /// @throw ConfigError naming the bad parameter (or the unreadable robot_description)
+  AckermannPathCustomiserNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  AckermannPathCustomiserNode(const AckermannPathCustomiserNode&) = delete;
+  AckermannPathCustomiserNode& operator=(const AckermannPathCustomiserNode&) = delete;
+
+private:
+  struct Outcome
+  {
+    uint8_t error_code = PlanManeuver::Response::NO_PATH;
+    std::string message;
+    Maneuver maneuver;
+  };
+
+  void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  bool onPlanManeuver(PlanManeuver::Request& req, PlanManeuver::Response& res);
+  /// Plan in the grid's frame and publish the preview; never throws.
+  Outcome planAndPublish(const std::optional<geometry_msgs::PoseStamped>& start, const geometry_msgs::PoseStamped& goal,
+                         const std::string& method_name);
+  Outcome plan(const std::optional<geometry_msgs::PoseStamped>& start, const geometry_msgs::PoseStamped& goal,
+               const std::string& method_name);
+  std::vector<maneuvers::Waypoints> holonomicPaths(const maneuvers::Pose2& start, const maneuvers::Pose2& goal,
+                                                   std::string& note);
+  void publish(const Maneuver& maneuver, const maneuvers::Path& path);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  std::string base_frame_;
+  std::string default_method_;
+  int alternatives_ = 3;
+  double tf_timeout_s_ = 0.5;
+  double holonomic_timeout_s_ = 5.0;
+  double marker_step_m_ = 0.25;
+  std::unique_ptr<maneuvers::ManeuverPlanner> planner_;
+  std::string grid_frame_;
+  uint32_t next_id_ = 1;
+  unsigned failures_ = 0;      ///< requests without a maneuver (bad input, no path, internal errors)
+  unsigned bad_grids_ = 0;
+  std::string last_error_;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber grid_sub_;
+  ros::Subscriber goal_sub_;
+  ros::Publisher preview_pub_;
+  ros::Publisher path_pub_;
+  ros::Publisher markers_pub_;
+  ros::ServiceServer plan_srv_;
+  ros::ServiceClient holonomic_client_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+};
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,187 @@
+#pragma once
+/// @file c167_bridge_node: the only node that moves the rover. Talks docs/c167_protocol.md to the
+/// C167 (odometry, tf, joint states, IMU, battery, tilt servo, teleop drive, maneuver execution,
+/// emergency stop) and fails safe: heartbeats feed the C167 watchdog only while this node runs.
+/// Topics, services, actions and parameters: docs/base_protocol.md.
+#include <actionlib/server/simple_action_server.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/update_functions.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rover_turn_assist/DriveCommand.h"
+#include "rover_turn_assist/ExecuteManeuverAction.h"
+#include "rover_turn_assist/SetTilt.h"
+#include "rover_turn_assist/base_protocol/device.h"
+#include "rover_turn_assist/base_protocol/maneuver_plan.h"
+#include "rover_turn_assist/base_protocol/odometry.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+
+namespace rover_turn_assist::nodes
+{
+/// Parameters of c167_bridge_node (private namespace; units in the names).
+struct C167BridgeConfig
+{
+  std::string port = "/dev/ttyUSB0";
+  int baud = 115200;
+  double max_speed_mps = 0.4;          ///< forward limit for cmd_drive and maneuvers
+  double max_reverse_speed_mps = 0.25; ///< reverse limit (magnitude)
+  double max_steering_rad = 0.0;       ///< virtual centre wheel; 0 = the URDF limit
+  double maneuver_speed_mps = 0.15;    ///< cruise speed of maneuver segments
+  double cmd_timeout_s = 0.5;          ///< cmd_drive older than this: the bridge stops the rover
+  double heartbeat_period_s = 0.1;
+  double telemetry_timeout_s = 0.5;    ///< no telemetry for this long: link lost, reconnect
+  double reconnect_period_s = 0.5;
+  double handshake_timeout_s = 1.0;
+  double command_timeout_s = 0.2;      ///< wait for a command's ACK/NACK
+  double tilt_tolerance_rad = 0.005;   ///< set_tilt_angle with wait: |reported - target| below this
+  double tilt_timeout_s = 5.0;
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  bool publish_tf = true;
+};
+
+/// Read and validate the private parameters against the rover geometry.
+/// @throw ConfigError naming the first invalid parameter.
+C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::VehicleGeometry& geometry);
+
+/// The ROS node. Construct, spin(), destroy to stop (the destructor sends ABORT).
+/// One I/O thread owns the C167Device; callbacks hand it commands and read the shared state.
+class C167BridgeNode
+{
+public:
+  /// Reads robot_description (on nh) and the parameters (on pnh), then advertises, subscribes and
+  /// starts the I/O thread, which connects and reconnects by itself.
+  /// @throw ConfigError on a missing robot_description or an invalid parameter, before anything
+  /// is advertised or the port is opened.
+  C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~C167BridgeNode();
+  C167BridgeNode(const C167BridgeNode&) = delete;
+  C167BridgeNode& operator=(const C167BridgeNode&) = delete;
+
+  /// Serve callbacks on several threads until ROS shuts down (set_tilt_angle with wait and
+  /// clear_emergency_stop block their thread while the C167 answers).
+  void spin();
+
+private:
+  using ActionServer = actionlib::SimpleActionServer<rover_turn_assist::ExecuteManeuverAction>;
+  /// A command for the I/O thread; called with nullptr when the link is down.
+  using Command = std::function<void(base_protocol::C167Device*)>;
+
+  /// Maneuver execution state, shared between the action thread and the I/O thread.
+  struct ManeuverRun
+  {
+    enum class State
+    {
+      RUNNING,
+      SUCCEEDED,
+      FAILED,
+      STOPPING  ///< cancel requested: ABORT sent, waiting for the rover to stand
+    };
+    std::vector<base_protocol::PlannedSegment> plan;
+    std::vector<std::uint16_t> ids;
+    double total_m = 0.0;
+    std::size_t sent = 0;
+    std::size_t completed = 0;
+    double progress_m = 0.0;
+    bool seen_running = false;  ///< telemetry showed one of our segments
+    bool abort_requested = false;
+    bool canceled = false;  ///< by the action client (preempt), not by a fault
+    bool abort_sent = false;
+    bool stopped = false;  ///< after an abort: telemetry shows the rover standing
+    State state = State::RUNNING;
+    std::string message;
+    base_protocol::PlanarPose start_odom;
+  };
+
+  // I/O thread.
+  void ioLoop();
+  void tryConnect();
+  void linkLost(const std::string& why);
+  void runCommands();
+  void onTelemetry(const base_protocol::Telemetry& t);
+  void serviceDrive();
+  void serviceManeuver();
+  void publishState(const base_protocol::Telemetry& t);
+  void post(Command command, bool urgent = false);
+
+  // ROS callbacks.
+  void onDrive(const rover_turn_assist::DriveCommand::ConstPtr& msg);
+  bool onSetTilt(rover_turn_assist::SetTilt::Request& req, rover_turn_assist::SetTilt::Response& res);
+  bool onEmergencyStop(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  bool onClearEmergencyStop(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  void onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr& goal);
+  void onPreempt();
+  void diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  /// Fail the running maneuver (caller holds mutex_).
+  void failManeuverLocked(const std::string& why);
+  std::uint16_t nextSegmentIdLocked(std::size_t count);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  common::VehicleGeometry geometry_;
+  C167BridgeConfig config_;
+  base_protocol::ManeuverLimits limits_;
+
+  ros::Publisher odom_pub_;
+  ros::Publisher joint_pub_;
+  ros::Publisher imu_pub_;
+  ros::Publisher battery_pub_;
+  ros::Subscriber drive_sub_;
+  ros::ServiceServer tilt_srv_;
+  ros::ServiceServer estop_srv_;
+  ros::ServiceServer clear_estop_srv_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  diagnostic_updater::Updater updater_;
+  double telemetry_rate_min_hz_ = 45.0;
+  double telemetry_rate_max_hz_ = 55.0;
+  std::unique_ptr<diagnostic_updater::FrequencyStatus> telemetry_freq_;
+  ros::Timer diag_timer_;
+
+  // Owned by the I/O thread only.
+  std::unique_ptr<base_protocol::C167Device> device_;
+  double next_connect_s_ = 0.0;
+  double last_heartbeat_s_ = 0.0;
+  double last_telemetry_s_ = 0.0;
+  bool first_telemetry_ = true;
+  bool drive_moving_ = false;  ///< the last DRIVE sent had a non-zero speed
+
+  // Shared, guarded by mutex_.
+  mutable std::mutex mutex_;
+  std::deque<Command> commands_;
+  bool connected_ = false;
+  bool estop_ = false;
+  bool have_telemetry_ = false;
+  base_protocol::Telemetry latest_;
+  std::uint64_t telemetry_count_ = 0;
+  base_protocol::WheelOdometry odometry_;
+  base_protocol::LinkStats stats_;
+  base_protocol::LinkStats stats_total_;  ///< of closed sessions
+  std::uint64_t connects_ = 0;
+  std::uint64_t link_losses_ = 0;
+  std::uint64_t refused_commands_ = 0;
+  std::string last_error_;
+  bool drive_pending_ = false;
+  base_protocol::Drive drive_cmd_;
+  double drive_stamp_s_ = 0.0;
+  std::shared_ptr<ManeuverRun> run_;
+  std::uint16_t next_segment_id_ = 1;
+
+  std::atomic<bool> running_{true};
+  std::unique_ptr<ActionServer> action_server_;
+  std::thread io_thread_;
+};
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,96 @@
+#pragma once
+/// @file cloud_assembler_node: tilted laser scans -> one sensor_msgs/PointCloud2 per tilt sweep.
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <message_filters/subscriber.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2/buffer_core.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rover_turn_assist/SweepInfo.h"
+#include "rover_turn_assist/cloud/scan_projection.h"
+#include "rover_turn_assist/cloud/sweep_assembler.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+
+namespace rover_turn_assist::nodes
+{
+/// How to read the tilt angle from the tilt_base -> laser transform.
+struct TiltReference
+{
+  std::string tilt_base_frame = "tilt_base";
+  Eigen::Matrix3d R_origin = Eigen::Matrix3d::Identity();  ///< tilt_joint origin rotation (mount correction included)
+  Eigen::Vector3d axis = -Eigen::Vector3d::UnitY();         ///< tilt_joint axis (unit)
+
+  /// From the robot description (VehicleGeometry::T_tilt_base_laser0, tilt_axis).
+  static TiltReference fromGeometry(const common::VehicleGeometry& geometry);
+  /// Tilt angle [rad] of a tilt_base -> laser rotation R = R_origin * AngleAxis(tilt, axis).
+  double tiltOf(const Eigen::Matrix3d& R_tilt_base_laser) const;
+};
+
+/// The scan's rays in core form (no copy of the ranges' meaning: REP-117 values are kept).
+cloud::ScanRays toScanRays(const sensor_msgs::LaserScan& scan);
+
+/// Project one scan into fixed_frame: tf at the first ray (header.stamp) and at the last ray
+/// (stamp + (n-1) * time_increment), rays in between interpolated, tilt from tilt_base -> laser.
+/// @param[in] tf transforms (fixed_frame <- scan frame, tilt_base <- scan frame at both times).
+/// @param[out] out points appended, time_offset_s relative to header.stamp.
+/// @return points appended.
+/// @throw tf2::TransformException if a transform is not available (nothing is appended then).
+std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
+                             const std::string& fixed_frame, const TiltReference& tilt,
+                             std::vector<cloud::SweepPoint>& out);
+
+/// PointCloud2 with float32 fields x, y, z [m, frame_id], tilt [rad], time_offset [s from header.stamp];
+/// header.stamp = the sweep's start stamp; one row, dense.
+sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const std::string& frame_id);
+
+/// ROS wrapper of cloud::SweepAssembler. Subscribes `scan` (through a tf2 message filter) and
+/// `sweep`; publishes `sweep_cloud` (latched) and diagnostics. Parameters: docs/cloud.md.
+class CloudAssemblerNode
+{
+public:
+  /// Reads and validates the parameters and robot_description, then subscribes.
+  /// @throw ConfigError for an invalid parameter or robot description.
+  CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  CloudAssemblerNode(const CloudAssemblerNode&) = delete;
+  CloudAssemblerNode& operator=(const CloudAssemblerNode&) = delete;
+
+private:
+  void scanCallback(const sensor_msgs::LaserScanConstPtr& scan);
+  void scanDropped(const sensor_msgs::LaserScanConstPtr& scan, tf2_ros::filter_failure_reasons::FilterFailureReason reason);
+  void sweepCallback(const rover_turn_assist::SweepInfoConstPtr& sweep);
+  void poll(const ros::TimerEvent&);
+  void publishReady();
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  std::string fixed_frame_;
+  TiltReference tilt_;
+  std::unique_ptr<cloud::SweepAssembler> assembler_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> tf_filter_;
+  ros::Subscriber sweep_sub_;
+  ros::Publisher cloud_pub_;
+  ros::Timer timer_;
+  diagnostic_updater::Updater diagnostics_;
+  std::uint64_t scans_received_ = 0;
+  std::uint64_t scans_tf_dropped_ = 0;
+  std::uint64_t scans_tf_dropped_reported_ = 0;
+  std::uint64_t sweeps_published_ = 0;
+  std::uint64_t bad_sweeps_ = 0;
+  std::uint64_t empty_sweeps_ = 0;
+  std::size_t last_cloud_points_ = 0;
+};
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,87 @@
+#pragma once
+/// @file elevation_mapper_node: sweep clouds -> elevation map, traversability grid, 3-D view.
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/Marker.h>
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rover_turn_assist/ElevationMap.h"
+#include "rover_turn_assist/SaveMap.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/elevation/mapper.h"
+
+namespace rover_turn_assist::nodes
+{
+/// XmlRpc scalar struct -> ParamMap. @throw ConfigError naming context and key for a non-scalar.
+elevation::ParamMap toParamMap(const XmlRpc::XmlRpcValue& value, const std::string& context);
+/// XmlRpc list of {name, type, params} -> filter specs. @throw ConfigError naming the entry.
+std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list);
+
+/// Core map -> message (selected layers; all if layers is empty). @throw DataError for a missing layer.
+rover_turn_assist::ElevationMap toMessage(const elevation::ElevationMap& map, const std::vector<std::string>& layers,
+                                          const ros::Time& stamp);
+/// Core grid -> nav_msgs/OccupancyGrid (identity origin orientation).
+nav_msgs::OccupancyGrid toMessage(const common::OccupancyGrid& grid, const ros::Time& stamp);
+/// Cell centres of the finite cells of a height layer, fields x y z rgb (colour = height).
+sensor_msgs::PointCloud2 toCloud(const elevation::ElevationMap& map, const std::string& layer, const ros::Time& stamp);
+/// TRIANGLE_LIST over every stride-th cell: two triangles per quad of four finite corners
+/// (none across unknown cells), vertex colours from a height colour map.
+visualization_msgs::Marker toMesh(const elevation::ElevationMap& map, const std::string& layer, int stride,
+                                  const ros::Time& stamp);
+
+/// Subscribes `sweep_cloud`; publishes `elevation_map`, `traversability` (latched),
+/// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`. Parameters:
+/// docs/elevation.md. Single-threaded: every callback runs on the global queue.
+class ElevationMapperNode
+{
+public:
+  /// Reads and validates every parameter before subscribing. @throw ConfigError
+  ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  struct Settings
+  {
+    elevation::MapperConfig mapper;
+    std::vector<elevation::FilterSpec> filters;
+  };
+  /// Filter chain and thresholds from the parameter server. @throw ConfigError
+  Settings readSettings() const;
+  void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg);
+  void processCloud(const sensor_msgs::PointCloud2& msg);
+  bool saveMap(rover_turn_assist::SaveMap::Request& req, rover_turn_assist::SaveMap::Response& res);
+  bool reloadConfig(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void fault(const std::string& what);
+
+  ros::NodeHandle nh_, pnh_;
+  common::VehicleGeometry vehicle_;
+  std::string fixed_frame_ = "odom";
+  std::string robot_frame_ = "base_link";
+  bool follow_robot_ = true;
+  int mesh_cell_stride_ = 4;
+  std::vector<std::string> map_layers_;
+  std::unique_ptr<elevation::Mapper> mapper_;
+  std::optional<elevation::Mapper::Output> last_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber cloud_sub_;
+  ros::Publisher map_pub_, trav_pub_, cloud_pub_, mesh_pub_;
+  ros::ServiceServer save_srv_, reload_srv_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+  std::size_t clouds_ = 0, faults_ = 0, reloads_ = 0;
+  elevation::BinningStats last_stats_;
+  double last_update_s_ = 0.0;
+  std::string last_error_;
+};
+}  // namespace rover_turn_assist::nodes

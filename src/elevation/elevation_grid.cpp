@@ -1,0 +1,428 @@
+#include "rover_turn_assist/elevation/elevation_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "rover_turn_assist/common/errors.h"
+#include "window_ops.h"
+
+namespace rover_turn_assist::elevation
+{
+namespace
+{
+constexpr float NaNf = std::numeric_limits<float>::quiet_NaN();
+
+void requirePositive(double v, const char* name)
+{
+  if (!std::isfinite(v) || v <= 0.0)
+    throw ConfigError(std::string("elevation grid: ") + name + " = " + std::to_string(v) + " must be positive");
+}
+
+int positiveMod(int a, int m)
+{
+  const int r = a % m;
+  return r < 0 ? r + m : r;
+}
+}  // namespace
+
+void GridConfig::validate() const
+{
+  requirePositive(resolution_m, "resolution_m");
+  requirePositive(length_x_m, "length_x_m");
+  requirePositive(length_y_m, "length_y_m");
+  requirePositive(mahalanobis_threshold, "mahalanobis_threshold");
+  requirePositive(point_noise_m, "point_noise_m");
+  requirePositive(min_variance_m2, "min_variance_m2");
+  requirePositive(max_variance_m2, "max_variance_m2");
+  if (max_variance_m2 < min_variance_m2)
+    throw ConfigError("elevation grid: max_variance_m2 must be >= min_variance_m2");
+  if (!std::isfinite(multi_height_noise_m2) || multi_height_noise_m2 < 0.0)
+    throw ConfigError("elevation grid: multi_height_noise_m2 must be >= 0");
+  requirePositive(vertical_spread_m, "vertical_spread_m");
+  if (!std::isfinite(vertical_std_m) || vertical_std_m < 0.0)
+    throw ConfigError("elevation grid: vertical_std_m must be >= 0");
+  requirePositive(interval_join_m, "interval_join_m");
+  requirePositive(gap_clearance_m, "gap_clearance_m");
+}
+
+ElevationGrid::ElevationGrid(const GridConfig& config, double center_x_m, double center_y_m) : config_(config)
+{
+  config_.validate();
+  const double wx = std::ceil(config_.length_x_m / config_.resolution_m - 1e-9);
+  const double wy = std::ceil(config_.length_y_m / config_.resolution_m - 1e-9);
+  if (wx * wy > static_cast<double>(config_.max_cells))
+    throw ConfigError("elevation grid: " + std::to_string(wx) + " x " + std::to_string(wy) +
+                      " cells exceed max_cells = " + std::to_string(config_.max_cells));
+  if (!std::isfinite(center_x_m) || !std::isfinite(center_y_m))
+    throw ConfigError("elevation grid: centre is not finite");
+  geometry_.resolution_m = config_.resolution_m;
+  geometry_.width = static_cast<int>(wx);
+  geometry_.height = static_cast<int>(wy);
+  geometry_.origin_x_m = std::floor((center_x_m - 0.5 * geometry_.width * geometry_.resolution_m) / geometry_.resolution_m) *
+                         geometry_.resolution_m;
+  geometry_.origin_y_m = std::floor((center_y_m - 0.5 * geometry_.height * geometry_.resolution_m) / geometry_.resolution_m) *
+                         geometry_.resolution_m;
+  allocate();
+}
+
+ElevationGrid::ElevationGrid(const GridConfig& config, const GridGeometry& geometry) : config_(config), geometry_(geometry)
+{
+  config_.resolution_m = geometry.resolution_m;
+  config_.validate();
+  if (geometry.width <= 0 || geometry.height <= 0 || !std::isfinite(geometry.origin_x_m) ||
+      !std::isfinite(geometry.origin_y_m))
+    throw ConfigError("elevation grid: geometry must have positive size and a finite origin");
+  if (geometry.cells() > config_.max_cells)
+    throw ConfigError("elevation grid: " + std::to_string(geometry.width) + " x " + std::to_string(geometry.height) +
+                      " cells exceed max_cells = " + std::to_string(config_.max_cells));
+  allocate();
+}
+
+void ElevationGrid::allocate()
+{
+  const std::size_t n = geometry_.cells();
+  cells_.assign(n, Cell{});
+  sweep_.assign(n, SweepSlot{});
+  touched_.clear();
+  last_touched_.clear();
+}
+
+void ElevationGrid::resetCell(std::size_t s)
+{
+  cells_[s] = Cell{};
+}
+
+void ElevationGrid::updateThresholds(const GridConfig& config)
+{
+  config.validate();
+  if (config.resolution_m != config_.resolution_m || config.fuse_sweeps != config_.fuse_sweeps)
+    throw ConfigError("elevation grid: resolution_m and fuse_sweeps cannot change without a new grid");
+  const double lx = config_.length_x_m, ly = config_.length_y_m;
+  const std::size_t max_cells = config_.max_cells;
+  config_ = config;
+  // The explicit-geometry constructor ignores the lengths; keep what the grid was built with.
+  config_.length_x_m = lx;
+  config_.length_y_m = ly;
+  config_.max_cells = max_cells;
+}
+
+void ElevationGrid::clear()
+{
+  allocate();
+}
+
+GridGeometry ElevationGrid::geometry() const
+{
+  return geometry_;
+}
+
+std::size_t ElevationGrid::storageIndex(int cx, int cy) const
+{
+  int sx = cx + offset_x_;
+  if (sx >= geometry_.width)
+    sx -= geometry_.width;
+  int sy = cy + offset_y_;
+  if (sy >= geometry_.height)
+    sy -= geometry_.height;
+  return static_cast<std::size_t>(sy) * geometry_.width + sx;
+}
+
+void ElevationGrid::classifySweepCell(const float* z, std::size_t n, float& gap_floor, float& ceiling,
+                                      std::int8_t& cls) const
+{
+  gap_floor = NaNf;
+  ceiling = NaNf;
+  const float spread = z[n - 1] - z[0];
+  if (spread <= config_.vertical_spread_m)
+  {
+    cls = static_cast<std::int8_t>(CellClass::FROM_ABOVE);
+    return;
+  }
+  // Intervals of heights joined across small gaps; the first gap the rover fits through makes
+  // the cell an overhang whose floor is the top of the stack below it (Pfaff et al.).
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    const float gap = z[i] - z[i - 1];
+    if (gap > config_.interval_join_m && std::isnan(ceiling))
+      ceiling = z[i];
+    if (gap > config_.interval_join_m && gap > config_.gap_clearance_m)
+    {
+      gap_floor = z[i - 1];
+      ceiling = z[i];
+      cls = static_cast<std::int8_t>(CellClass::GAP);
+      return;
+    }
+  }
+  double mean = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    mean += z[i];
+  mean /= static_cast<double>(n);
+  double var = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    var += (z[i] - mean) * (z[i] - mean);
+  var /= static_cast<double>(n);
+  // Range noise alone can spread a well-sampled flat cell beyond tau; only a real spread of
+  // heights (an edge, a wall) makes it vertical.
+  cls = static_cast<std::int8_t>(std::sqrt(var) > config_.vertical_std_m ? CellClass::VERTICAL : CellClass::FROM_ABOVE);
+  if (cls != static_cast<std::int8_t>(CellClass::VERTICAL))
+    ceiling = NaNf;  // one stray point above a flat cell is not a ceiling
+}
+
+BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
+{
+  BinningStats stats;
+  const auto& g = geometry_;
+  const float inv_res = static_cast<float>(1.0 / g.resolution_m);
+  const double ox = g.origin_x_m, oy = g.origin_y_m;
+  point_cell_.resize(points.size());
+  touched_.clear();
+  // Pass 1: cell of every point and the count per cell (counting sort).
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Point3f& p = points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    {
+      ++stats.non_finite;
+      point_cell_[i] = UINT32_MAX;
+      continue;
+    }
+    const float fx = static_cast<float>((p.x - ox) * inv_res);
+    const float fy = static_cast<float>((p.y - oy) * inv_res);
+    if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(g.width) && fy < static_cast<float>(g.height)))
+    {
+      ++stats.outside;
+      point_cell_[i] = UINT32_MAX;
+      continue;
+    }
+    const std::size_t s = storageIndex(static_cast<int>(fx), static_cast<int>(fy));
+    point_cell_[i] = static_cast<std::uint32_t>(s);
+    if (sweep_[s].count++ == 0)
+      touched_.push_back(static_cast<std::uint32_t>(s));
+    ++stats.accepted;
+  }
+  std::uint32_t offset = 0;
+  for (std::uint32_t s : touched_)
+  {
+    sweep_[s].offset = offset;
+    offset += sweep_[s].count;
+  }
+  sorted_z_.resize(offset);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (point_cell_[i] != UINT32_MAX)
+      sorted_z_[sweep_[point_cell_[i]].offset++] = points[i].z;
+
+  if (!config_.fuse_sweeps)
+  {
+    for (std::uint32_t s : last_touched_)
+      resetCell(s);
+  }
+  const double point_var = config_.point_noise_m * config_.point_noise_m;
+  for (std::uint32_t s : touched_)
+  {
+    const std::uint32_t n = sweep_[s].count;
+    float* z = sorted_z_.data() + (sweep_[s].offset - n);
+    sweep_[s].count = 0;
+    // Welford over the sweep's points, in double: the thesis average and the point spread.
+    double mean = 0.0, m2 = 0.0;
+    for (std::uint32_t k = 0; k < n; ++k)
+    {
+      const double d = z[k] - mean;
+      mean += d / (k + 1);
+      m2 += d * (z[k] - mean);
+    }
+    std::sort(z, z + n);
+    float gap_floor, ceiling;
+    std::int8_t cls;
+    classifySweepCell(z, n, gap_floor, ceiling, cls);
+    const double meas_var = std::clamp(point_var / n, config_.min_variance_m2, config_.max_variance_m2);
+
+    if (cells_[s].count == 0)
+    {
+      cells_[s].h = static_cast<float>(mean);
+      cells_[s].est_var = static_cast<float>(meas_var);
+      cells_[s].pts_mean = mean;
+      cells_[s].pts_m2 = m2;
+      cells_[s].count = n;
+      cells_[s].min = z[0];
+      cells_[s].max = z[n - 1];
+      cells_[s].gap_floor = gap_floor;
+      cells_[s].ceiling = ceiling;
+      cells_[s].cls = cls;
+      ++stats.cells_updated;
+      continue;
+    }
+    const double h = cells_[s].h;
+    const double var = cells_[s].est_var;
+    if (std::fabs(mean - h) / std::sqrt(var) > config_.mahalanobis_threshold)
+    {
+      // Disagreement with the estimate: grow its uncertainty instead of averaging two surfaces,
+      // so a persistent change is fused after a few sweeps (elevation_mapping's rule).
+      cells_[s].est_var = static_cast<float>(std::min(var + config_.multi_height_noise_m2, config_.max_variance_m2));
+      ++stats.cells_rejected;
+      continue;
+    }
+    cells_[s].h = static_cast<float>((var * mean + meas_var * h) / (var + meas_var));
+    cells_[s].est_var = static_cast<float>(std::max(var * meas_var / (var + meas_var), config_.min_variance_m2));
+    // Chan et al.'s merge of two Welford accumulators.
+    const double na = cells_[s].count, nb = n, nt = na + nb;
+    const double delta = mean - cells_[s].pts_mean;
+    cells_[s].pts_mean += delta * nb / nt;
+    cells_[s].pts_m2 += m2 + delta * delta * na * nb / nt;
+    cells_[s].count += n;
+    cells_[s].min = std::min(cells_[s].min, z[0]);
+    cells_[s].max = std::max(cells_[s].max, z[n - 1]);
+    cells_[s].gap_floor = gap_floor;
+    cells_[s].ceiling = ceiling;
+    cells_[s].cls = cls;
+    ++stats.cells_updated;
+  }
+  last_touched_.swap(touched_);
+  return stats;
+}
+
+void ElevationGrid::moveTo(double center_x_m, double center_y_m)
+{
+  if (!std::isfinite(center_x_m) || !std::isfinite(center_y_m))
+    return;
+  auto& g = geometry_;
+  const double new_ox = std::floor((center_x_m - 0.5 * g.width * g.resolution_m) / g.resolution_m) * g.resolution_m;
+  const double new_oy = std::floor((center_y_m - 0.5 * g.height * g.resolution_m) / g.resolution_m) * g.resolution_m;
+  const long dx = std::lround((new_ox - g.origin_x_m) / g.resolution_m);
+  const long dy = std::lround((new_oy - g.origin_y_m) / g.resolution_m);
+  if (dx == 0 && dy == 0)
+    return;
+  if (std::labs(dx) >= g.width || std::labs(dy) >= g.height)
+  {
+    for (std::size_t s = 0; s < g.cells(); ++s)
+      resetCell(s);
+    offset_x_ = offset_y_ = 0;
+  }
+  else
+  {
+    // Columns that leave on one side re-enter on the other: clear their storage.
+    for (long k = 0; k < std::labs(dx); ++k)
+    {
+      const int col = dx > 0 ? static_cast<int>(k) : static_cast<int>(g.width - 1 - k);
+      const int sx = positiveMod(col + offset_x_, g.width);
+      for (int sy = 0; sy < g.height; ++sy)
+        resetCell(static_cast<std::size_t>(sy) * g.width + sx);
+    }
+    for (long k = 0; k < std::labs(dy); ++k)
+    {
+      const int row = dy > 0 ? static_cast<int>(k) : static_cast<int>(g.height - 1 - k);
+      const int sy = positiveMod(row + offset_y_, g.height);
+      for (int sx = 0; sx < g.width; ++sx)
+        resetCell(static_cast<std::size_t>(sy) * g.width + sx);
+    }
+    offset_x_ = positiveMod(offset_x_ + static_cast<int>(dx), g.width);
+    offset_y_ = positiveMod(offset_y_ + static_cast<int>(dy), g.height);
+  }
+  g.origin_x_m += static_cast<double>(dx) * g.resolution_m;
+  g.origin_y_m += static_cast<double>(dy) * g.resolution_m;
+}
+
+ElevationMap ElevationGrid::toMap() const
+{
+  ElevationMap map(geometry_);
+  auto& mean = map.add(layer::MEAN);
+  auto& variance = map.add(layer::VARIANCE);
+  auto& count = map.add(layer::COUNT, 0.0f);
+  auto& mn = map.add(layer::MIN);
+  auto& mx = map.add(layer::MAX);
+  auto& est = map.add(layer::ESTIMATE_VARIANCE);
+  auto& gap = map.add(layer::GAP_FLOOR);
+  auto& ceil = map.add(layer::CEILING);
+  auto& cls = map.add(layer::CLASS);
+  auto& elev = map.add(layer::ELEVATION);
+  const int w = geometry_.width, h = geometry_.height;
+  auto write = [&](std::size_t s, std::size_t o) {
+    const Cell& c = cells_[s];
+    const std::uint32_t n = c.count;
+    if (n == 0)
+      return;
+    mean[o] = c.h;
+    variance[o] = n > 1 ? static_cast<float>(c.pts_m2 / (n - 1)) : 0.0f;
+    count[o] = static_cast<float>(n);
+    mn[o] = c.min;
+    mx[o] = c.max;
+    est[o] = c.est_var;
+    gap[o] = c.gap_floor;
+    ceil[o] = c.ceiling;
+    cls[o] = c.cls;
+    switch (static_cast<CellClass>(c.cls))
+    {
+      case CellClass::VERTICAL:
+        elev[o] = c.max;
+        break;
+      case CellClass::GAP:
+        elev[o] = c.gap_floor;
+        break;
+      default:
+        elev[o] = c.h;
+    }
+  };
+  if (!config_.fuse_sweeps)
+  {
+    // Replace mode: only the last sweep's cells hold data, so visit just those.
+    for (std::uint32_t s : last_touched_)
+    {
+      const int cx = positiveMod(static_cast<int>(s % w) - offset_x_, w);
+      const int cy = positiveMod(static_cast<int>(s / w) - offset_y_, h);
+      write(s, static_cast<std::size_t>(cy) * w + cx);
+    }
+  }
+  else
+  {
+    for (int cy = 0; cy < h; ++cy)
+      for (int cx = 0; cx < w; ++cx)
+        write(storageIndex(cx, cy), static_cast<std::size_t>(cy) * w + cx);
+  }
+  inferOverhangs(map);
+  return map;
+}
+
+void ElevationGrid::inferOverhangs(ElevationMap& map) const
+{
+  if (config_.overhang_search_m <= 0.0)
+    return;
+  const int w = geometry_.width, h = geometry_.height;
+  const int r = std::max(1, static_cast<int>(std::lround(config_.overhang_search_m / geometry_.resolution_m)));
+  auto& cls = map.layer(layer::CLASS);
+  auto& mn = map.layer(layer::MIN);
+  auto& gap = map.layer(layer::GAP_FLOOR);
+  auto& ceil = map.layer(layer::CEILING);
+  auto& elev = map.layer(layer::ELEVATION);
+  const float gap_class = static_cast<float>(CellClass::GAP);
+  bool any_gap = false;
+  // -1 where a proven gap is, so the window minimum finds GAP cells nearby.
+  std::vector<float> gap_mark(cls.size(), NaNf);
+  for (std::size_t i = 0; i < cls.size(); ++i)
+    if (cls[i] == gap_class)
+    {
+      gap_mark[i] = -1.0f;
+      any_gap = true;
+    }
+  if (!any_gap)
+    return;
+  const std::vector<float> near_gap = detail::windowMin(gap_mark, w, h, r);
+  // The floor near a cell: the lowest point of the ordinary cells and the floors under gaps.
+  std::vector<float> floor(mn.size(), NaNf);
+  for (std::size_t i = 0; i < mn.size(); ++i)
+    floor[i] = cls[i] == gap_class ? gap[i] : mn[i];
+  const std::vector<float> low = detail::windowMin(floor, w, h, r);
+  for (std::size_t i = 0; i < cls.size(); ++i)
+  {
+    if (!(near_gap[i] < 0.0f) || cls[i] == gap_class || !std::isfinite(mn[i]) || !std::isfinite(low[i]))
+      continue;
+    if (mn[i] - low[i] > config_.gap_clearance_m)
+    {
+      cls[i] = gap_class;
+      gap[i] = low[i];
+      ceil[i] = mn[i];
+      elev[i] = low[i];
+    }
+  }
+}
+}  // namespace rover_turn_assist::elevation

@@ -1,0 +1,47 @@
+#include "rover_turn_assist/elevation/mapper.h"
+
+#include "rover_turn_assist/elevation/traversability.h"
+
+namespace rover_turn_assist::elevation
+{
+Mapper::Mapper(const MapperConfig& config, FilterChain chain, double center_x_m, double center_y_m)
+  : config_(config), chain_(std::move(chain)), grid_(config.grid, center_x_m, center_y_m)
+{
+  config_.traversability.validate();
+}
+
+Mapper::Mapper(const MapperConfig& config, FilterChain chain, const GridGeometry& geometry)
+  : config_(config), chain_(std::move(chain)), grid_(config.grid, geometry)
+{
+  config_.traversability.validate();
+}
+
+void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
+{
+  config.grid.validate();
+  config.traversability.validate();
+  const GridConfig& a = config_.grid;
+  const GridConfig& b = config.grid;
+  const bool same_grid = a.resolution_m == b.resolution_m && a.length_x_m == b.length_x_m &&
+                         a.length_y_m == b.length_y_m && a.fuse_sweeps == b.fuse_sweeps;
+  if (!same_grid)
+  {
+    const GridGeometry g = grid_.geometry();
+    grid_ = ElevationGrid(b, g.origin_x_m + 0.5 * g.width * g.resolution_m, g.origin_y_m + 0.5 * g.height * g.resolution_m);
+  }
+  else
+    grid_.updateThresholds(b);
+  config_ = config;
+  chain_ = std::move(chain);
+}
+
+Mapper::Output Mapper::compute(const std::string& frame_id) const
+{
+  Output out;
+  out.map = grid_.toMap();
+  out.map.frame_id = frame_id;
+  chain_.apply(out.map);
+  out.traversability = computeTraversability(out.map, config_.traversability);
+  return out;
+}
+}  // namespace rover_turn_assist::elevation

@@ -1,0 +1,843 @@
+#include "rover_turn_assist/maneuvers/maneuver_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <unordered_map>
+#include <sstream>
+
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/maneuvers/atomic_maneuvers.h"
+#include "rover_turn_assist/maneuvers/reeds_shepp.h"
+
+namespace rover_turn_assist::maneuvers
+{
+namespace
+{
+// Waypoints closer than this are one point: a leg that short has no direction.
+constexpr double SAME_POINT_M = 1e-3;
+// Turn needs the goal on the start position and shift the goal on the start heading; the
+// invariant tolerances (1 cm, 0.5 deg) are looser than these.
+constexpr double TURN_POSITION_TOL_M = 1e-3;
+constexpr double SHIFT_HEADING_TOL_RAD = 1e-3;
+// smooth: most distance between consecutive configurations along a leg [m].
+constexpr double CONFIG_SPACING_M = 1.0;
+
+struct MethodName
+{
+  Method method;
+  const char* name;
+};
+constexpr MethodName METHOD_NAMES[] = {{Method::Turn, "turn"},
+                                       {Method::Shift, "shift"},
+                                       {Method::SixAtomic, "six_atomic"},
+                                       {Method::SevenAtomic, "seven_atomic"},
+                                       {Method::Smooth, "smooth"},
+                                       {Method::ReedsShepp, "reeds_shepp"},
+                                       {Method::Auto, "auto"}};
+
+bool finitePose(const Pose2& p)
+{
+  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
+}
+
+// A candidate or the reason there is none.
+struct Attempt
+{
+  std::optional<Path> path;
+  std::string reason;
+  Waypoints holonomic;
+  std::string detail;  // method-specific note for the result message
+};
+}  // namespace
+
+const char* toString(Method method)
+{
+  for (const auto& m : METHOD_NAMES)
+    if (m.method == method)
+      return m.name;
+  return "unknown";
+}
+
+bool parseMethod(const std::string& name, Method& method)
+{
+  for (const auto& m : METHOD_NAMES)
+    if (name == m.name)
+    {
+      method = m.method;
+      return true;
+    }
+  return false;
+}
+
+const char* toString(ManeuverError error)
+{
+  switch (error)
+  {
+    case ManeuverError::Ok:
+      return "ok";
+    case ManeuverError::StartInvalid:
+      return "start invalid";
+    case ManeuverError::GoalInvalid:
+      return "goal invalid";
+    case ManeuverError::StartInObstacle:
+      return "start in obstacle";
+    case ManeuverError::GoalInObstacle:
+      return "goal in obstacle";
+    case ManeuverError::NoPath:
+      return "no path";
+    case ManeuverError::NoMap:
+      return "no map";
+  }
+  return "unknown";
+}
+
+void validate(const ManeuverPlannerConfig& config)
+{
+  if (config.checker.lethal_threshold < 1 || config.checker.lethal_threshold > 100)
+    throw ConfigError("lethal_threshold must be in 1..100");
+  if (config.max_turn_pieces < 1 || config.max_turn_pieces > 64)
+    throw ConfigError("max_turn_pieces must be in 1..64");
+  if (config.max_subdivision_depth < 0 || config.max_subdivision_depth > 8)
+    throw ConfigError("max_subdivision_depth must be in 0..8");
+}
+
+struct ManeuverPlanner::Impl
+{
+  // Copies, so the planner can be moved without leaving dangling references.
+  const VehicleModel vehicle;
+  const ManeuverPlannerConfig config;
+  std::optional<FootprintChecker> checker;
+
+  Impl(const VehicleModel& v, const ManeuverPlannerConfig& c) : vehicle(v), config(c) {}
+
+  // ---- shared pieces ------------------------------------------------------------------------
+
+  // Turning maneuver to target_yaw at the pose's position: fewest repetitions first, both gears.
+  std::optional<Path> rotateTo(const Pose2& pose, double target_yaw) const
+  {
+    const double delta = wrapAngle(target_yaw - pose.yaw_rad);
+    if (std::abs(delta) < 1e-9)
+      return Path{};
+    for (int pieces = 1; pieces <= config.max_turn_pieces; ++pieces)
+      for (bool reverse_arcs : {false, true})
+      {
+        Path p = turnManeuver(vehicle, pose, delta, pieces, reverse_arcs);
+        if (checker->pathFree(p))
+          return p;
+      }
+    return std::nullopt;
+  }
+
+  // start, the interior waypoints, goal; coincident points merged (the goal may coincide with the
+  // start: then the only leg has zero length).
+  static std::vector<Point2d> legPoints(const Pose2& start, const Pose2& goal, const Waypoints& wp)
+  {
+    std::vector<Point2d> pts{{start.x_m, start.y_m}};
+    for (std::size_t i = 1; i + 1 < wp.size(); ++i)
+      if (std::hypot(wp[i].x_m - pts.back().x_m, wp[i].y_m - pts.back().y_m) > SAME_POINT_M)
+        pts.push_back(wp[i]);
+    const Point2d g{goal.x_m, goal.y_m};
+    if (pts.size() > 1 && std::hypot(g.x_m - pts.back().x_m, g.y_m - pts.back().y_m) <= SAME_POINT_M)
+      pts.back() = g;
+    else
+      pts.push_back(g);
+    return pts;
+  }
+
+  // Configurations along the path: start, waypoints heading along the bisector of their legs, goal.
+  static std::vector<Pose2> configurations(const Pose2& start, const Pose2& goal, const std::vector<Point2d>& pts)
+  {
+    std::vector<Pose2> q{start};
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i)
+    {
+      const double in = std::atan2(pts[i].y_m - pts[i - 1].y_m, pts[i].x_m - pts[i - 1].x_m);
+      const double out = std::atan2(pts[i + 1].y_m - pts[i].y_m, pts[i + 1].x_m - pts[i].x_m);
+      q.push_back({pts[i].x_m, pts[i].y_m, wrapAngle(in + 0.5 * wrapAngle(out - in))});
+    }
+    q.push_back(goal);
+    return q;
+  }
+
+  // ---- methods ------------------------------------------------------------------------------
+
+  Attempt turn(const Pose2& start, const Pose2& goal) const
+  {
+    Attempt a;
+    if (std::hypot(goal.x_m - start.x_m, goal.y_m - start.y_m) > TURN_POSITION_TOL_M)
+    {
+      a.reason = "turn only changes the heading: the goal must be at the start position";
+      return a;
+    }
+    a.path = rotateTo(start, goal.yaw_rad);
+    if (!a.path)
+      a.reason = "turn: no free space for up to " + std::to_string(config.max_turn_pieces) + " repetitions";
+    return a;
+  }
+
+  std::optional<Path> shiftTo(const Pose2& pose, const Point2d& target) const
+  {
+    const double dx = target.x_m - pose.x_m, dy = target.y_m - pose.y_m;
+    const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+    const double forward = dx * c + dy * s, left = -dx * s + dy * c;
+    for (bool straight_first : {true, false})
+      for (bool reverse_arcs : {false, true})
+      {
+        Path p = shiftManeuver(vehicle, pose, forward, std::abs(left) < 1e-9 ? 0.0 : left, reverse_arcs, straight_first);
+        if (checker->pathFree(p))
+          return p;
+      }
+    return std::nullopt;
+  }
+
+  Attempt shift(const Pose2& start, const Pose2& goal) const
+  {
+    Attempt a;
+    if (std::abs(wrapAngle(goal.yaw_rad - start.yaw_rad)) > SHIFT_HEADING_TOL_RAD)
+    {
+      a.reason = "shift keeps the heading: the goal heading must equal the start heading";
+      return a;
+    }
+    a.path = shiftTo(start, {goal.x_m, goal.y_m});
+    if (a.path)
+      a.path = PathBuilder(start, vehicle.wheelbase_m).append(*a.path).path();
+    else
+      a.reason = "shift: every variant collides";
+    return a;
+  }
+
+  // Heading to drive a leg with: along it or reversed, whichever needs the smaller rotation first.
+  static std::vector<double> legHeadings(double yaw, double psi)
+  {
+    const double back = wrapAngle(psi + M_PI);
+    if (std::abs(wrapAngle(psi - yaw)) <= std::abs(wrapAngle(back - yaw)))
+      return {psi, back};
+    return {back, psi};
+  }
+
+  Attempt sevenAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp) const
+  {
+    Attempt a;
+    const auto pts = legPoints(start, goal, wp);
+    PathBuilder b(start, vehicle.wheelbase_m);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    {
+      const double dx = pts[i + 1].x_m - pts[i].x_m, dy = pts[i + 1].y_m - pts[i].y_m;
+      const double dist = std::hypot(dx, dy), psi = std::atan2(dy, dx);
+      if (dist <= SAME_POINT_M)
+        continue;
+      bool done = false;
+      for (double heading : legHeadings(b.pose().yaw_rad, psi))
+      {
+        const auto rot = rotateTo(b.pose(), heading);
+        if (!rot)
+          continue;
+        const Pose2 at = rot->empty() ? b.pose() : rot->endPose();
+        const int gear = std::abs(wrapAngle(heading - psi)) < 1e-6 ? 1 : -1;
+        Path straight = PathBuilder(at, vehicle.wheelbase_m).drive(0.0, gear * dist).path();
+        if (!checker->pathFree(straight))
+          continue;
+        b.append(*rot).append(straight);
+        done = true;
+        break;
+      }
+      if (!done)
+      {
+        a.reason = "seven_atomic: no free turn + straight towards waypoint " + std::to_string(i + 1);
+        return a;
+      }
+    }
+    const auto last = rotateTo(b.pose(), goal.yaw_rad);
+    if (!last)
+    {
+      a.reason = "seven_atomic: no free turn to the goal heading";
+      return a;
+    }
+    a.path = b.append(*last).path();
+    return a;
+  }
+
+  Attempt sixAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp) const
+  {
+    Attempt a;
+    const auto pts = legPoints(start, goal, wp);
+    PathBuilder b(start, vehicle.wheelbase_m);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    {
+      const auto sh = shiftTo(b.pose(), pts[i + 1]);
+      if (!sh)
+      {
+        a.reason = "six_atomic: every shift towards waypoint " + std::to_string(i + 1) + " collides";
+        return a;
+      }
+      b.append(*sh);
+      std::vector<double> targets{goal.yaw_rad};
+      if (i + 2 < pts.size())
+        targets = legHeadings(b.pose().yaw_rad,
+                              std::atan2(pts[i + 2].y_m - pts[i + 1].y_m, pts[i + 2].x_m - pts[i + 1].x_m));
+      std::optional<Path> rot;
+      for (double t : targets)
+        if ((rot = rotateTo(b.pose(), t)))
+          break;
+      if (!rot)
+      {
+        a.reason = "six_atomic: no free turn at waypoint " + std::to_string(i + 1);
+        return a;
+      }
+      b.append(*rot);
+    }
+    a.path = b.path();
+    return a;
+  }
+
+  // D_min of the thesis: distance between the obstacles on either side of (x, y) along the unit
+  // normal (nx, ny) of the path, marched cell by cell. Each side stops at the swept width at full
+  // lock: beyond it D_min no longer changes the steering (radiusForFreeWidth gives rho).
+  double freeWidth(double x, double y, double nx, double ny) const
+  {
+    const auto& g = checker->grid();
+    const double step = g.resolution_m, cap = sweptWidth(vehicle.max_steering_rad) + step;
+    double width = 0.0;
+    for (double side : {1.0, -1.0})
+    {
+      double d = 0.0;
+      for (; d < cap; d += step)
+      {
+        int cx, cy;
+        g.worldToCell(x + side * d * nx, y + side * d * ny, cx, cy);
+        if (checker->blocked(cx, cy))
+          break;
+      }
+      width += d;
+    }
+    return width;
+  }
+
+  // Swept width of the turning rover at steering alpha (planning.md 2.6) [m].
+  double sweptWidth(double alpha) const
+  {
+    const double b = vehicle.footprint_half_width_m;
+    const double l = std::max(vehicle.footprint_max_x_m, -vehicle.footprint_min_x_m);
+    const double r = vehicle.wheelbase_m / std::tan(alpha);
+    return std::hypot(r + b, l) - (r - b);
+  }
+
+  // Largest steering with D_min - w_s(alpha) > 0 (the thesis' inequality), as a turning radius.
+  double radiusForFreeWidth(double d_min) const
+  {
+    if (sweptWidth(vehicle.max_steering_rad) < d_min)
+      return vehicle.min_radius_m;
+    double lo = 1e-3, hi = vehicle.max_steering_rad;  // w_s grows with alpha
+    for (int i = 0; i < 40; ++i)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (sweptWidth(mid) < d_min ? lo : hi) = mid;
+    }
+    return vehicle.wheelbase_m / std::tan(lo);
+  }
+
+  enum class Transfer
+  {
+    Direct,
+    Indirect,
+    Reversal
+  };
+  static Transfer classify(const Path& p)
+  {
+    if (p.cusps() > 0)
+      return Transfer::Reversal;
+    int sign = 0;
+    for (const auto& s : p.segments)
+    {
+      const int k = (s.curvature_1pm > 0) - (s.curvature_1pm < 0);
+      if (k != 0 && sign != 0 && k != sign)
+        return Transfer::Indirect;
+      if (k != 0)
+        sign = k;
+    }
+    return Transfer::Direct;
+  }
+
+  // Reeds-Shepp transfer at the given radius, then at the minimum radius; a blocked transfer is
+  // split at an intermediate configuration (mean position and heading) up to `depth` times.
+  bool transfer(const Pose2& qa, const Pose2& qb, double radius, int depth, PathBuilder& out, int counts[3]) const
+  {
+    for (double r : {radius, vehicle.min_radius_m})
+    {
+      Path p = reedsSheppPath(vehicle, qa, qb, r);
+      if (checker->pathFree(p))
+      {
+        ++counts[static_cast<int>(classify(p))];
+        out.append(p);
+        return true;
+      }
+      if (r == vehicle.min_radius_m)
+        break;
+    }
+    if (depth == 0)
+      return false;
+    // Split at the midpoint; its heading is the mean of the two, or along / against the chord
+    // (the first fits turns in open space, the others narrow streets).
+    const double mx = 0.5 * (qa.x_m + qb.x_m), my = 0.5 * (qa.y_m + qb.y_m);
+    std::vector<double> headings{wrapAngle(qa.yaw_rad + 0.5 * wrapAngle(qb.yaw_rad - qa.yaw_rad))};
+    if (std::hypot(qb.x_m - qa.x_m, qb.y_m - qa.y_m) > SAME_POINT_M)
+    {
+      const double chord = std::atan2(qb.y_m - qa.y_m, qb.x_m - qa.x_m);
+      for (double h : {chord, wrapAngle(chord + M_PI)})
+        if (std::abs(wrapAngle(h - headings.front())) > 1e-6)
+          headings.push_back(h);
+    }
+    for (double h : headings)
+    {
+      const Pose2 qm{mx, my, h};
+      if (checker->collides(qm))
+        continue;
+      // Reassembling the halves from out's pose keeps the path exactly continuous.
+      PathBuilder trial = out;
+      int trial_counts[3] = {counts[0], counts[1], counts[2]};
+      if (transfer(qa, qm, radius, depth - 1, trial, trial_counts) &&
+          transfer(trial.pose(), qb, radius, depth - 1, trial, trial_counts))
+      {
+        out = trial;
+        std::copy(trial_counts, trial_counts + 3, counts);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Bounded local search for a transfer the Reeds-Shepp curves cannot make: A* over exact
+  // primitives (arcs at full lock and straights, both gears) on a grid of poses, with the
+  // Reeds-Shepp distance as heuristic and a Reeds-Shepp shot to qb as the last piece.
+  std::optional<Path> localSearch(const Pose2& qa, const Pose2& qb) const
+  {
+    const auto& g = checker->grid();
+    const double step = std::max(0.1, 1.5 * g.resolution_m);
+    const double cell = std::max(0.05, g.resolution_m);
+    constexpr int HEADINGS = 72;
+    constexpr int MAX_EXPANSIONS = 4000;
+    const double k = vehicle.maxCurvature1pm();
+    struct Node
+    {
+      Pose2 pose;
+      int parent;
+      double curvature, distance;  // primitive from the parent
+      double cost;
+    };
+    std::vector<Node> nodes{{qa, -1, 0.0, 0.0, 0.0}};
+    auto key = [&](const Pose2& p) {
+      const long ix = std::lround(p.x_m / cell), iy = std::lround(p.y_m / cell);
+      const long it = std::lround(wrapAngle(p.yaw_rad) / (2 * M_PI / HEADINGS)) % HEADINGS;
+      return (ix * 100003L + iy) * 101L + it;
+    };
+    std::unordered_map<long, double> best{{key(qa), 0.0}};
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    open.push({reedsSheppDistance(qa, qb, vehicle.min_radius_m), 0});
+    for (int expansions = 0; !open.empty() && expansions < MAX_EXPANSIONS; ++expansions)
+    {
+      const int n = open.top().second;
+      open.pop();
+      const Node cur = nodes[n];
+      Path shot = reedsSheppPath(vehicle, cur.pose, qb, vehicle.min_radius_m);
+      if (checker->pathFree(shot))
+      {
+        std::vector<int> chain;
+        for (int i = n; i > 0; i = nodes[i].parent)
+          chain.push_back(i);
+        PathBuilder b(qa, vehicle.wheelbase_m);
+        for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+          b.drive(nodes[*it].curvature, nodes[*it].distance);
+        return b.append(shot).path();
+      }
+      for (double gear : {1.0, -1.0})
+        for (double curvature : {k, 0.0, -k})
+        {
+          Path prim = PathBuilder(cur.pose, vehicle.wheelbase_m).drive(curvature, gear * step).path();
+          const Pose2 end = prim.endPose();
+          // Gear changes cost extra, so the search prefers few cusps.
+          const bool cusp = cur.parent >= 0 && (cur.distance > 0) != (gear > 0);
+          const double cost = cur.cost + step + (cusp ? vehicle.limits.cusp_penalty_m : 0.0);
+          const long id = key(end);
+          const auto found = best.find(id);
+          if ((found != best.end() && found->second <= cost) || !checker->pathFree(prim))
+            continue;
+          best[id] = cost;
+          nodes.push_back({end, n, curvature, gear * step, cost});
+          open.push({cost + reedsSheppDistance(end, qb, vehicle.min_radius_m), static_cast<int>(nodes.size()) - 1});
+        }
+    }
+    return std::nullopt;
+  }
+
+  // Jiang's configurations are laid locally; afterwards a single Reeds-Shepp curve often joins two
+  // of them directly. Greedily replace a stretch between segment boundaries by that curve when it
+  // is collision-free and lowers length + cusp penalty.
+  Path shortcut(const Path& path) const
+  {
+    // Looking at most this many segments ahead bounds the work at O(n) Reeds-Shepp solutions.
+    constexpr std::size_t WINDOW = 16;
+    const double penalty = vehicle.limits.cusp_penalty_m;
+    Path best = path;
+    for (std::size_t i = 0; i + 1 < best.segments.size(); ++i)
+    {
+      const auto& segs = best.segments;
+      for (std::size_t j = std::min(segs.size(), i + 1 + WINDOW); j > i + 1; --j)
+      {
+        const Pose2 to = j == segs.size() ? best.endPose() : segs[j].start;
+        const Path rs = reedsSheppPath(vehicle, segs[i].start, to, vehicle.min_radius_m);
+        if (rs.empty())
+          continue;
+        // Cost of the stretch i..j-1 and of its replacement, cusps at both joins included.
+        auto joins = [&](int first_dir, int last_dir) {
+          return (i > 0 && segs[i - 1].direction != first_dir) + (j < segs.size() && segs[j].direction != last_dir);
+        };
+        double old_cost = penalty * joins(segs[i].direction, segs[j - 1].direction);
+        for (std::size_t k = i; k < j; ++k)
+          old_cost += segs[k].length_m + (k > i && segs[k].direction != segs[k - 1].direction ? penalty : 0.0);
+        const double new_cost = rs.lengthM() + penalty * (rs.cusps() + joins(rs.segments.front().direction,
+                                                                               rs.segments.back().direction));
+        if (new_cost >= old_cost - 1e-9 || !checker->pathFree(rs))
+          continue;
+        PathBuilder b(best.startPose(), vehicle.wheelbase_m);
+        for (std::size_t k = 0; k < i; ++k)
+          b.drive(segs[k].curvature_1pm, segs[k].direction * segs[k].length_m);
+        b.append(rs);
+        for (std::size_t k = j; k < segs.size(); ++k)
+          b.drive(segs[k].curvature_1pm, segs[k].direction * segs[k].length_m);
+        best = b.path();
+        break;
+      }
+    }
+    return best;
+  }
+
+  Attempt smooth(const Pose2& start, const Pose2& goal, const Waypoints& wp) const
+  {
+    Attempt a;
+    const auto pts = legPoints(start, goal, wp);
+    const double res = checker->grid().resolution_m;
+    const double b2 = 2.0 * vehicle.footprint_half_width_m;
+    // Local free-space evaluation: D_min, the free width across the path, at every cell along it.
+    std::vector<double> d_min(pts.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    {
+      const double dx = pts[i + 1].x_m - pts[i].x_m, dy = pts[i + 1].y_m - pts[i].y_m;
+      const double len = std::hypot(dx, dy);
+      if (len <= SAME_POINT_M)
+        continue;
+      const int n = std::max(1, static_cast<int>(std::ceil(len / res)));
+      for (int j = 0; j <= n; ++j)
+      {
+        const double t = static_cast<double>(j) / n;
+        const double x = pts[i].x_m + t * dx, y = pts[i].y_m + t * dy;
+        const double d = freeWidth(x, y, -dy / len, dx / len);
+        // The start and goal footprints were checked exactly; the test matters between them.
+        if (d - b2 <= 0.0 && !((i == 0 && j == 0) || (i + 2 == pts.size() && j == n)))
+        {
+          std::ostringstream m;
+          m << "smooth: local free space " << d << " m < rover width " << b2 << " m at (" << x << ", " << y << ")";
+          a.reason = m.str();
+          return a;
+        }
+        d_min[i] = std::min(d_min[i], d);
+        d_min[i + 1] = std::min(d_min[i + 1], d);
+      }
+    }
+    auto q = configurations(start, goal, pts);
+    // Lay configurations along the legs too (heading along the leg), at most CONFIG_SPACING_M apart,
+    // so each transfer is local.
+    std::vector<Pose2> dense{q.front()};
+    std::vector<double> dense_dmin{d_min.front()};
+    for (std::size_t i = 0; i + 1 < q.size(); ++i)
+    {
+      const double dx = q[i + 1].x_m - q[i].x_m, dy = q[i + 1].y_m - q[i].y_m;
+      const int n = static_cast<int>(std::ceil(std::hypot(dx, dy) / CONFIG_SPACING_M));
+      const double along = std::atan2(dy, dx);
+      for (int j = 1; j < n; ++j)
+      {
+        dense.push_back({q[i].x_m + dx * j / n, q[i].y_m + dy * j / n, along});
+        dense_dmin.push_back(std::min(d_min[i], d_min[i + 1]));
+      }
+      dense.push_back(q[i + 1]);
+      dense_dmin.push_back(d_min[i + 1]);
+    }
+    // A configuration must be free: try the headings of its incoming and outgoing legs before
+    // dropping it (start and goal were checked already).
+    q.clear();
+    d_min.clear();
+    for (std::size_t i = 0; i < dense.size(); ++i)
+    {
+      Pose2 c = dense[i];
+      if (i > 0 && i + 1 < dense.size() && checker->collides(c))
+      {
+        const double in = std::atan2(c.y_m - dense[i - 1].y_m, c.x_m - dense[i - 1].x_m);
+        const double out = std::atan2(dense[i + 1].y_m - c.y_m, dense[i + 1].x_m - c.x_m);
+        bool found = false;
+        for (double h : {in, out})
+          if (!found && !checker->collides({c.x_m, c.y_m, h}))
+          {
+            c.yaw_rad = h;
+            found = true;
+          }
+        if (!found)
+          continue;
+      }
+      q.push_back(c);
+      d_min.push_back(dense_dmin[i]);
+    }
+    PathBuilder out(start, vehicle.wheelbase_m);
+    int counts[3] = {0, 0, 0};
+    // A blocked transfer may skip a few configurations and aim at a later one instead.
+    constexpr std::size_t MAX_SKIP = 3;
+    for (std::size_t i = 0; i + 1 < q.size();)
+    {
+      bool ok = false;
+      for (std::size_t next = i + 1; !ok && next < q.size() && next <= i + 1 + MAX_SKIP; ++next)
+      {
+        const double radius = std::max(radiusForFreeWidth(d_min[i]), radiusForFreeWidth(d_min[next]));
+        if (transfer(out.pose(), q[next], radius, config.max_subdivision_depth, out, counts))
+        {
+          ok = true;
+          i = next;
+        }
+      }
+      for (std::size_t next = i + 1; !ok && next < q.size() && next <= i + 1 + MAX_SKIP; ++next)
+      {
+        const auto p = localSearch(out.pose(), q[next]);
+        if (p)
+        {
+          ++counts[static_cast<int>(classify(*p))];
+          out.append(*p);
+          ok = true;
+          i = next;
+        }
+      }
+      if (!ok)
+      {
+        a.reason = "smooth: no collision-free transfer from configuration " + std::to_string(i);
+        return a;
+      }
+    }
+    a.path = shortcut(out.path());
+    a.detail = std::to_string(counts[0]) + " direct, " + std::to_string(counts[1]) + " indirect, " +
+               std::to_string(counts[2]) + " reversal transfers before the shortcut";
+    return a;
+  }
+
+  Attempt reedsShepp(const Pose2& start, const Pose2& goal, const std::vector<Waypoints>& paths) const
+  {
+    Attempt a;
+    Path direct = reedsSheppPath(vehicle, start, goal, vehicle.min_radius_m);
+    if (checker->pathFree(direct))
+    {
+      a.path = direct;
+      a.detail = "direct";
+      return a;
+    }
+    for (const auto& wp : paths)
+    {
+      const auto q = configurations(start, goal, legPoints(start, goal, wp));
+      PathBuilder out(start, vehicle.wheelbase_m);
+      bool ok = true;
+      for (std::size_t i = 0; ok && i + 1 < q.size(); ++i)
+      {
+        Path p = reedsSheppPath(vehicle, out.pose(), q[i + 1], vehicle.min_radius_m);
+        ok = checker->pathFree(p);
+        out.append(p);
+      }
+      if (ok)
+      {
+        a.path = out.path();
+        a.holonomic = wp;
+        a.detail = "through the waypoints";
+        return a;
+      }
+    }
+    a.reason = paths.empty() ? "reeds_shepp: the direct curve collides and there is no holonomic path"
+                             : "reeds_shepp: the direct curve and every waypoint chain collide";
+    return a;
+  }
+
+  // Try a waypoint method on each holonomic path, shortest first (Jiang's "next shortest path").
+  template <typename F>
+  Attempt overPaths(const char* name, const std::vector<Waypoints>& paths, F method) const
+  {
+    Attempt a;
+    if (paths.empty())
+    {
+      a.reason = std::string(name) + " needs a holonomic path and there is none";
+      return a;
+    }
+    std::string reasons;
+    for (std::size_t i = 0; i < paths.size(); ++i)
+    {
+      Attempt t = method(paths[i]);
+      if (t.path)
+      {
+        t.holonomic = paths[i];
+        t.detail = "holonomic path " + std::to_string(i + 1) + "/" + std::to_string(paths.size()) +
+                   (t.detail.empty() ? "" : ", " + t.detail);
+        return t;
+      }
+      reasons += (reasons.empty() ? "" : "; ") + t.reason;
+    }
+    a.reason = reasons;
+    return a;
+  }
+
+  Attempt run(Method method, const Pose2& start, const Pose2& goal, const std::vector<Waypoints>& paths) const
+  {
+    switch (method)
+    {
+      case Method::Turn:
+        return turn(start, goal);
+      case Method::Shift:
+        return shift(start, goal);
+      case Method::SixAtomic:
+        return overPaths("six_atomic", paths, [&](const Waypoints& w) { return sixAtomic(start, goal, w); });
+      case Method::SevenAtomic:
+        return overPaths("seven_atomic", paths, [&](const Waypoints& w) { return sevenAtomic(start, goal, w); });
+      case Method::Smooth:
+        return overPaths("smooth", paths, [&](const Waypoints& w) { return smooth(start, goal, w); });
+      case Method::ReedsShepp:
+        return reedsShepp(start, goal, paths);
+      case Method::Auto:
+        break;
+    }
+    return {};
+  }
+
+  // The guarantees of plan(), checked on every candidate so a wrong path is never returned.
+  std::string violation(const Path& p, const Pose2& start, const Pose2& goal) const
+  {
+    if (p.empty())
+      return std::hypot(goal.x_m - start.x_m, goal.y_m - start.y_m) < 1e-6 &&
+                     std::abs(wrapAngle(goal.yaw_rad - start.yaw_rad)) < 1e-6
+                 ? ""
+                 : "empty path";
+    const Pose2 s = p.startPose(), e = p.endPose();
+    if (std::hypot(s.x_m - start.x_m, s.y_m - start.y_m) > 1e-6 || std::abs(wrapAngle(s.yaw_rad - start.yaw_rad)) > 1e-6)
+      return "path does not start at the start pose";
+    if (std::hypot(e.x_m - goal.x_m, e.y_m - goal.y_m) > 1e-3 || std::abs(wrapAngle(e.yaw_rad - goal.yaw_rad)) > 1e-3)
+      return "path does not end at the goal pose";
+    if (p.maxAbsCurvature1pm() > vehicle.maxCurvature1pm() * (1.0 + 1e-9))
+      return "curvature above 1/rho";
+    if (!checker->pathFree(p))
+      return "footprint collides";
+    return "";
+  }
+};
+
+ManeuverPlanner::ManeuverPlanner(const VehicleModel& vehicle, const ManeuverPlannerConfig& config)
+  : vehicle_(vehicle), config_(config)
+{
+  validate(config_);
+  validate(vehicle_.limits);
+  if (!(vehicle_.min_radius_m > 0.0 && vehicle_.wheelbase_m > 0.0))
+    throw ConfigError("vehicle model: wheelbase and minimum radius must be > 0");
+  impl_ = std::make_unique<Impl>(vehicle_, config_);
+}
+
+ManeuverPlanner::~ManeuverPlanner() = default;
+ManeuverPlanner::ManeuverPlanner(ManeuverPlanner&&) noexcept = default;
+
+void ManeuverPlanner::setMap(const common::OccupancyGrid& grid)
+{
+  impl_->checker.emplace(grid, vehicle_, config_.checker);
+}
+
+bool ManeuverPlanner::hasMap() const
+{
+  return impl_->checker.has_value();
+}
+
+const FootprintChecker& ManeuverPlanner::checker() const
+{
+  return *impl_->checker;
+}
+
+ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Pose2& goal,
+                                     const std::vector<Waypoints>& holonomic_paths) const
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  ManeuverResult r;
+  r.method = method;
+  auto fail = [&](ManeuverError e, const std::string& msg) {
+    r.error = e;
+    r.message = msg;
+    r.metrics.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
+  if (!hasMap())
+    return fail(ManeuverError::NoMap, "no occupancy grid received yet");
+  const auto& grid = impl_->checker->grid();
+  auto inside = [&](const Pose2& p) {
+    int cx, cy;
+    grid.worldToCell(p.x_m, p.y_m, cx, cy);
+    return grid.inside(cx, cy);
+  };
+  if (!finitePose(start))
+    return fail(ManeuverError::StartInvalid, "start pose is not finite");
+  if (!finitePose(goal))
+    return fail(ManeuverError::GoalInvalid, "goal pose is not finite");
+  if (!inside(start))
+    return fail(ManeuverError::StartInvalid, "start is outside the map");
+  if (!inside(goal))
+    return fail(ManeuverError::GoalInvalid, "goal is outside the map");
+  if (impl_->checker->collides(start))
+    return fail(ManeuverError::StartInObstacle, "the rover's footprint at the start touches an obstacle");
+  if (impl_->checker->collides(goal))
+    return fail(ManeuverError::GoalInObstacle, "the rover's footprint at the goal touches an obstacle");
+
+  std::vector<Method> methods{method};
+  if (method == Method::Auto)
+    methods = {Method::Turn, Method::Shift, Method::ReedsShepp, Method::Smooth, Method::SevenAtomic, Method::SixAtomic};
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::string reasons;
+  for (Method m : methods)
+  {
+    Attempt a = impl_->run(m, start, goal, holonomic_paths);
+    if (a.path)
+    {
+      const std::string bad = impl_->violation(*a.path, start, goal);
+      if (!bad.empty())
+      {
+        a.reason = std::string(toString(m)) + ": internal check failed: " + bad;
+        a.path.reset();
+      }
+    }
+    if (!a.path)
+    {
+      reasons += (reasons.empty() ? "" : "; ") + a.reason;
+      continue;
+    }
+    const double cost = a.path->lengthM() + vehicle_.limits.cusp_penalty_m * a.path->cusps();
+    if (cost < best_cost)
+    {
+      best_cost = cost;
+      r.method = m;
+      r.path = *a.path;
+      r.holonomic = a.holonomic;
+      r.message = std::string(toString(m)) + (a.detail.empty() ? "" : ": " + a.detail);
+    }
+  }
+  if (!std::isfinite(best_cost))
+    return fail(ManeuverError::NoPath, reasons);
+
+  r.error = ManeuverError::Ok;
+  r.metrics.length_m = r.path.lengthM();
+  r.metrics.cusps = r.path.cusps();
+  r.metrics.max_curvature_1pm = r.path.maxAbsCurvature1pm();
+  r.metrics.duration_s = r.metrics.length_m / vehicle_.limits.maneuver_speed_mps;
+  double clearance = impl_->checker->clearanceM(start);
+  for (const auto& s : samplePath(r.path, impl_->checker->sampleStepM()))
+    clearance = std::min(clearance, impl_->checker->clearanceM(s.pose));
+  r.metrics.min_clearance_m = clearance;
+  r.metrics.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+}  // namespace rover_turn_assist::maneuvers

@@ -1,0 +1,429 @@
+#include "rover_turn_assist/nodes/ackermann_path_customiser_node.h"
+
+#include <geometry_msgs/Point.h>
+#include <nav_msgs/Path.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "rover_turn_assist/PlanHolonomic.h"
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+
+namespace rover_turn_assist::nodes
+{
+namespace
+{
+namespace mv = maneuvers;
+using Response = PlanManeuver::Response;
+
+uint8_t toSrvCode(mv::ManeuverError e)
+{
+  switch (e)
+  {
+    case mv::ManeuverError::Ok:
+      return Response::OK;
+    case mv::ManeuverError::StartInvalid:
+      return Response::START_INVALID;
+    case mv::ManeuverError::GoalInvalid:
+      return Response::GOAL_INVALID;
+    case mv::ManeuverError::StartInObstacle:
+      return Response::START_IN_OBSTACLE;
+    case mv::ManeuverError::GoalInObstacle:
+      return Response::GOAL_IN_OBSTACLE;
+    case mv::ManeuverError::NoPath:
+      return Response::NO_PATH;
+    case mv::ManeuverError::NoMap:
+      return Response::NO_MAP;
+  }
+  return Response::NO_PATH;
+}
+
+geometry_msgs::Pose2D toPose2D(const mv::Pose2& p)
+{
+  geometry_msgs::Pose2D m;
+  m.x = p.x_m;
+  m.y = p.y_m;
+  m.theta = p.yaw_rad;
+  return m;
+}
+
+geometry_msgs::Pose toPoseMsg(const mv::Pose2& p)
+{
+  geometry_msgs::Pose m;
+  m.position.x = p.x_m;
+  m.position.y = p.y_m;
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, p.yaw_rad);
+  m.orientation = tf2::toMsg(q);
+  return m;
+}
+
+geometry_msgs::PoseStamped toPoseStamped(const mv::Pose2& p, const std::string& frame)
+{
+  geometry_msgs::PoseStamped m;
+  m.header.frame_id = frame;
+  m.header.stamp = ros::Time::now();
+  m.pose = toPoseMsg(p);
+  return m;
+}
+
+template <typename T>
+T param(const ros::NodeHandle& pnh, const std::string& name, const T& fallback)
+{
+  T value;
+  pnh.param<T>(name, value, fallback);
+  return value;
+}
+
+geometry_msgs::Point point(double x, double y)
+{
+  geometry_msgs::Point p;
+  p.x = x;
+  p.y = y;
+  return p;
+}
+}  // namespace
+
+AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_)
+{
+  std::string urdf;
+  if (!nh_.getParam("robot_description", urdf))
+    throw ConfigError("parameter robot_description is not set");
+  mv::VehicleLimits limits;
+  limits.maneuver_speed_mps = param(pnh_, "maneuver_speed_mps", limits.maneuver_speed_mps);
+  limits.cusp_penalty_m = param(pnh_, "cusp_penalty_m", limits.cusp_penalty_m);
+  limits.clearance_margin_m = param(pnh_, "clearance_margin_m", limits.clearance_margin_m);
+  const mv::VehicleModel vehicle = mv::makeVehicleModel(common::vehicleGeometryFromUrdf(urdf), limits);
+
+  mv::ManeuverPlannerConfig config;
+  config.checker.lethal_threshold = param(pnh_, "lethal_threshold", config.checker.lethal_threshold);
+  config.checker.unknown_is_obstacle = param(pnh_, "unknown_is_obstacle", config.checker.unknown_is_obstacle);
+  config.max_turn_pieces = param(pnh_, "max_turn_pieces", config.max_turn_pieces);
+  config.max_subdivision_depth = param(pnh_, "max_subdivision_depth", config.max_subdivision_depth);
+  planner_ = std::make_unique<mv::ManeuverPlanner>(vehicle, config);
+
+  base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
+  default_method_ = param<std::string>(pnh_, "default_method", "auto");
+  alternatives_ = param(pnh_, "alternatives", alternatives_);
+  tf_timeout_s_ = param(pnh_, "tf_timeout_s", tf_timeout_s_);
+  holonomic_timeout_s_ = param(pnh_, "holonomic_timeout_s", holonomic_timeout_s_);
+  marker_step_m_ = param(pnh_, "marker_step_m", marker_step_m_);
+  mv::Method unused;
+  if (!mv::parseMethod(default_method_, unused))
+    throw ConfigError("~default_method '" + default_method_ + "' is not a method");
+  if (alternatives_ < 0 || alternatives_ > 32)
+    throw ConfigError("~alternatives must be in 0..32");
+  if (!(tf_timeout_s_ >= 0.0 && tf_timeout_s_ <= 10.0))
+    throw ConfigError("~tf_timeout_s must be in [0, 10]");
+  if (!(holonomic_timeout_s_ > 0.0 && holonomic_timeout_s_ <= 60.0))
+    throw ConfigError("~holonomic_timeout_s must be in (0, 60]");
+  if (!(marker_step_m_ >= 0.05 && marker_step_m_ <= 5.0))
+    throw ConfigError("~marker_step_m must be in [0.05, 5]");
+  if (base_frame_.empty())
+    throw ConfigError("~base_frame must not be empty");
+
+  preview_pub_ = nh_.advertise<Maneuver>("maneuver_preview", 1, true);
+  path_pub_ = nh_.advertise<nav_msgs::Path>("ackermann_path", 1, true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("maneuver_markers", 1, true);
+  holonomic_client_ = nh_.serviceClient<PlanHolonomic>("plan_holonomic");
+  grid_sub_ = nh_.subscribe("traversability", 1, &AckermannPathCustomiserNode::onGrid, this);
+  goal_sub_ = nh_.subscribe("/move_base_simple/goal", 1, &AckermannPathCustomiserNode::onGoal, this);
+  plan_srv_ = nh_.advertiseService("plan_maneuver", &AckermannPathCustomiserNode::onPlanManeuver, this);
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("planning", this, &AckermannPathCustomiserNode::diagnose);
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+}
+
+void AckermannPathCustomiserNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  if (!planner_->hasMap())
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no traversability grid yet");
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "ready");
+  status.add("maneuvers planned", next_id_ - 1);
+  status.add("requests without a maneuver", failures_);
+  status.add("grids rejected", bad_grids_);
+  status.add("last error", last_error_);
+}
+
+void AckermannPathCustomiserNode::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg)
+{
+  const auto& q = msg->info.origin.orientation;
+  if (std::abs(tf2::getYaw(q)) > 1e-6)
+  {
+    ++bad_grids_;
+    ROS_ERROR_THROTTLE(10.0, "traversability: rotated grid origins are not supported; grid ignored");
+    return;
+  }
+  common::OccupancyGrid grid;
+  grid.frame_id = msg->header.frame_id;
+  grid.resolution_m = msg->info.resolution;
+  grid.width = static_cast<int>(msg->info.width);
+  grid.height = static_cast<int>(msg->info.height);
+  grid.origin_x_m = msg->info.origin.position.x;
+  grid.origin_y_m = msg->info.origin.position.y;
+  grid.data = msg->data;
+  try
+  {
+    planner_->setMap(grid);
+    grid_frame_ = grid.frame_id;
+  }
+  catch (const std::exception& e)
+  {
+    ++bad_grids_;
+    ROS_ERROR_THROTTLE(10.0, "traversability: %s; grid ignored", e.what());
+  }
+}
+
+void AckermannPathCustomiserNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
+{
+  const Outcome o = planAndPublish(std::nullopt, *msg, default_method_);
+  if (o.error_code == Response::OK)
+    ROS_INFO("maneuver %u (%s): %s", o.maneuver.id, o.maneuver.method.c_str(), o.message.c_str());
+  else
+    ROS_WARN_THROTTLE(1.0, "no maneuver to the goal: %s", o.message.c_str());
+}
+
+bool AckermannPathCustomiserNode::onPlanManeuver(PlanManeuver::Request& req, PlanManeuver::Response& res)
+{
+  const Outcome o = planAndPublish(req.use_start ? std::optional(req.start) : std::nullopt, req.goal, req.method);
+  res.error_code = o.error_code;
+  res.message = o.message;
+  res.maneuver = o.maneuver;
+  return true;
+}
+
+AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::planAndPublish(
+    const std::optional<geometry_msgs::PoseStamped>& start, const geometry_msgs::PoseStamped& goal,
+    const std::string& method_name)
+{
+  try
+  {
+    Outcome o = plan(start, goal, method_name);
+    if (o.error_code != Response::OK)
+    {
+      ++failures_;
+      last_error_ = o.message;
+    }
+    return o;
+  }
+  catch (const std::exception& e)
+  {
+    ++failures_;
+    Outcome o;
+    o.message = std::string("internal error: ") + e.what();
+    last_error_ = o.message;
+    ROS_ERROR_THROTTLE(1.0, "%s", o.message.c_str());
+    return o;
+  }
+}
+
+AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::plan(
+    const std::optional<geometry_msgs::PoseStamped>& start_msg, const geometry_msgs::PoseStamped& goal_msg,
+    const std::string& method_name)
+{
+  Outcome o;
+  mv::Method method;
+  if (!mv::parseMethod(method_name, method))
+  {
+    o.error_code = Response::UNKNOWN_METHOD;
+    o.message = "unknown method '" + method_name + "'";
+    return o;
+  }
+  if (!planner_->hasMap())
+  {
+    o.error_code = Response::NO_MAP;
+    o.message = "no traversability grid received yet";
+    return o;
+  }
+  const ros::Duration timeout(tf_timeout_s_);
+  // Plan in the grid's frame: poses given in another frame are transformed into it.
+  auto toGrid = [&](const geometry_msgs::PoseStamped& p, uint8_t code, const char* what, mv::Pose2& out) {
+    const auto& q = p.pose.orientation;
+    const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    if (!std::isfinite(p.pose.position.x) || !std::isfinite(p.pose.position.y) || !std::isfinite(norm) || norm < 1e-6)
+    {
+      o.error_code = code;
+      o.message = std::string(what) + " pose is not finite or has no valid orientation";
+      return false;
+    }
+    geometry_msgs::PoseStamped in = p, t;
+    if (in.header.frame_id.empty())
+      in.header.frame_id = grid_frame_;
+    in.header.stamp = ros::Time(0);  // latest transform: goals are static in the planning frame
+    try
+    {
+      t = tf_buffer_.transform(in, grid_frame_, timeout);
+    }
+    catch (const tf2::TransformException& e)
+    {
+      o.error_code = code;
+      o.message = std::string(what) + " pose: cannot transform from '" + in.header.frame_id + "' to '" + grid_frame_ +
+                  "': " + e.what();
+      return false;
+    }
+    out = {t.pose.position.x, t.pose.position.y, tf2::getYaw(t.pose.orientation)};
+    return true;
+  };
+  mv::Pose2 start, goal;
+  if (start_msg)
+  {
+    if (!toGrid(*start_msg, Response::START_INVALID, "start", start))
+      return o;
+  }
+  else
+  {
+    try
+    {
+      const auto T = tf_buffer_.lookupTransform(grid_frame_, base_frame_, ros::Time(0), timeout);
+      start = {T.transform.translation.x, T.transform.translation.y, tf2::getYaw(T.transform.rotation)};
+    }
+    catch (const tf2::TransformException& e)
+    {
+      o.error_code = Response::NO_POSE;
+      o.message = "no current pose (" + grid_frame_ + " -> " + base_frame_ + "): " + e.what();
+      return o;
+    }
+  }
+  if (!toGrid(goal_msg, Response::GOAL_INVALID, "goal", goal))
+    return o;
+
+  std::string note;
+  const bool uses_waypoints = method != mv::Method::Turn && method != mv::Method::Shift;
+  const auto paths = uses_waypoints ? holonomicPaths(start, goal, note) : std::vector<mv::Waypoints>{};
+  const mv::ManeuverResult r = planner_->plan(method, start, goal, paths);
+  o.error_code = toSrvCode(r.error);
+  o.message = r.message + note;
+
+  Maneuver& m = o.maneuver;
+  m.header.stamp = ros::Time::now();
+  m.header.frame_id = grid_frame_;
+  m.method = mv::toString(r.method);
+  m.start = toPose2D(start);
+  m.goal = toPose2D(goal);
+  m.metrics.planning_time_s = r.metrics.planning_time_s;
+  if (r.error != mv::ManeuverError::Ok)
+    return o;
+  m.id = next_id_++;
+  for (const auto& s : r.path.segments)
+  {
+    ManeuverSegment seg;
+    seg.type = s.type == mv::SegmentType::Arc ? ManeuverSegment::ARC : ManeuverSegment::STRAIGHT;
+    seg.direction = s.direction > 0 ? ManeuverSegment::FORWARD : ManeuverSegment::REVERSE;
+    seg.steering_rad = s.steering_rad;
+    seg.curvature_1pm = s.curvature_1pm;
+    seg.length_m = s.length_m;
+    seg.start_pose = toPose2D(s.start);
+    m.segments.push_back(seg);
+  }
+  m.metrics.length_m = r.metrics.length_m;
+  m.metrics.cusps = static_cast<uint32_t>(r.metrics.cusps);
+  m.metrics.max_curvature_1pm = r.metrics.max_curvature_1pm;
+  m.metrics.min_clearance_m = r.metrics.min_clearance_m;
+  publish(m, r.path);
+  return o;
+}
+
+std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(const mv::Pose2& start,
+                                                                              const mv::Pose2& goal, std::string& note)
+{
+  std::vector<mv::Waypoints> out;
+  PlanHolonomic srv;
+  srv.request.start = toPoseStamped(start, grid_frame_);
+  srv.request.goal = toPoseStamped(goal, grid_frame_);
+  srv.request.alternatives = static_cast<uint32_t>(alternatives_);
+  // Without a holonomic planner the direct methods (reeds_shepp) still work.
+  if (!holonomic_client_.waitForExistence(ros::Duration(holonomic_timeout_s_)) || !holonomic_client_.call(srv))
+  {
+    note = " (plan_holonomic unavailable)";
+    return out;
+  }
+  if (srv.response.error_code != PlanHolonomic::Response::OK)
+  {
+    note = " (plan_holonomic: " + srv.response.message + ")";
+    return out;
+  }
+  for (const auto& path : srv.response.paths)
+  {
+    mv::Waypoints w;
+    for (const auto& p : path.poses)
+      w.push_back({p.pose.position.x, p.pose.position.y});
+    out.push_back(w);
+  }
+  return out;
+}
+
+void AckermannPathCustomiserNode::publish(const Maneuver& maneuver, const mv::Path& path)
+{
+  preview_pub_.publish(maneuver);
+
+  nav_msgs::Path nav;
+  nav.header = maneuver.header;
+  for (const auto& s : mv::samplePath(path, 0.02))
+  {
+    geometry_msgs::PoseStamped p;
+    p.header = maneuver.header;
+    p.pose = toPoseMsg(s.pose);
+    nav.poses.push_back(p);
+  }
+  path_pub_.publish(nav);
+
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker clear;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+  auto base = [&](const std::string& ns, int type) {
+    visualization_msgs::Marker m;
+    m.header = maneuver.header;
+    m.ns = ns;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.color.a = 1.0;
+    return m;
+  };
+  auto forward = base("footprint_forward", visualization_msgs::Marker::LINE_LIST);
+  forward.scale.x = 0.01;
+  forward.color.g = 0.8;
+  auto reverse = base("footprint_reverse", visualization_msgs::Marker::LINE_LIST);
+  reverse.scale.x = 0.01;
+  reverse.color.r = 0.9;
+  const auto& v = planner_->vehicle();
+  for (const auto& s : mv::samplePath(path, marker_step_m_))
+  {
+    const double c = std::cos(s.pose.yaw_rad), sn = std::sin(s.pose.yaw_rad), hw = v.footprint_half_width_m;
+    const double lx[4] = {v.footprint_min_x_m, v.footprint_max_x_m, v.footprint_max_x_m, v.footprint_min_x_m};
+    const double ly[4] = {-hw, -hw, hw, hw};
+    auto& m = s.direction > 0 ? forward : reverse;
+    for (int i = 0; i < 4; ++i)
+      for (int j : {i, (i + 1) % 4})
+        m.points.push_back(point(s.pose.x_m + lx[j] * c - ly[j] * sn, s.pose.y_m + lx[j] * sn + ly[j] * c));
+  }
+  auto cusps = base("cusps", visualization_msgs::Marker::SPHERE_LIST);
+  cusps.scale.x = cusps.scale.y = cusps.scale.z = 0.08;
+  cusps.color.r = cusps.color.b = 1.0;
+  for (std::size_t i = 1; i < path.segments.size(); ++i)
+    if (path.segments[i].direction != path.segments[i - 1].direction)
+      cusps.points.push_back(point(path.segments[i].start.x_m, path.segments[i].start.y_m));
+  auto text = base("summary", visualization_msgs::Marker::TEXT_VIEW_FACING);
+  text.scale.z = 0.15;
+  text.color.r = text.color.g = text.color.b = 1.0;
+  text.pose.position.x = maneuver.goal.x;
+  text.pose.position.y = maneuver.goal.y;
+  text.pose.position.z = 0.5;
+  std::ostringstream label;
+  label.precision(3);
+  label << maneuver.method << ": " << maneuver.metrics.length_m << " m, " << maneuver.metrics.cusps << " cusps";
+  text.text = label.str();
+  for (auto* m : {&forward, &reverse, &cusps})
+    if (!m->points.empty())
+      markers.markers.push_back(*m);
+  markers.markers.push_back(text);
+  markers_pub_.publish(markers);
+}
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,18 @@
+#include <ros/ros.h>
+
+#include "rover_turn_assist/nodes/ackermann_path_customiser_node.h"
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "ackermann_path_customiser");
+  try
+  {
+    rover_turn_assist::nodes::AckermannPathCustomiserNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("ackermann_path_customiser: %s", e.what());
+    return 1;
+  }
+}

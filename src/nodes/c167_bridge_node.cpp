@@ -1,0 +1,921 @@
+#include "rover_turn_assist/nodes/c167_bridge_node.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/BatteryState.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <limits>
+
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/serial_port.h"
+
+namespace rover_turn_assist::nodes
+{
+namespace bp = base_protocol;
+
+namespace
+{
+double steadyNowS()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+common::VehicleGeometry geometryFromParam(const ros::NodeHandle& nh)
+{
+  std::string urdf;
+  if (!nh.getParam("robot_description", urdf))
+    throw ConfigError("parameter 'robot_description' is not set (load urdf/outdoor_merlin.urdf)");
+  return common::vehicleGeometryFromUrdf(urdf);
+}
+
+template <class T>
+void param(const ros::NodeHandle& pnh, const std::string& name, T& value)
+{
+  if (!pnh.hasParam(name))
+    return;
+  if (!pnh.getParam(name, value))
+    throw ConfigError("parameter '" + pnh.resolveName(name) + "' has the wrong type");
+}
+
+void requireRange(const ros::NodeHandle& pnh, const std::string& name, double value, double lo, double hi)
+{
+  if (!std::isfinite(value) || value <= lo || value > hi)
+    throw ConfigError("parameter '" + pnh.resolveName(name) + "' = " + std::to_string(value) + " must lie in (" +
+                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+geometry_msgs::Quaternion toQuaternion(double roll, double pitch, double yaw)
+{
+  tf2::Quaternion q;
+  q.setRPY(roll, pitch, yaw);
+  geometry_msgs::Quaternion out;
+  out.x = q.x();
+  out.y = q.y();
+  out.z = q.z();
+  out.w = q.w();
+  return out;
+}
+
+// Variances for quantities the rover does not observe: large, so fusion ignores them.
+constexpr double UNOBSERVED_VAR = 1e6;
+
+void accumulate(bp::LinkStats& total, const bp::LinkStats& s)
+{
+  total.frames_ok += s.frames_ok;
+  total.crc_errors += s.crc_errors;
+  total.length_errors += s.length_errors;
+  total.unknown_ids += s.unknown_ids;
+  total.sequence_gaps += s.sequence_gaps;
+  total.garbage_bytes += s.garbage_bytes;
+  total.nacks += s.nacks;
+  total.telemetry_frames += s.telemetry_frames;
+}
+}  // namespace
+
+C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::VehicleGeometry& geometry)
+{
+  C167BridgeConfig c;
+  param(pnh, "port", c.port);
+  param(pnh, "baud", c.baud);
+  param(pnh, "max_speed_mps", c.max_speed_mps);
+  param(pnh, "max_reverse_speed_mps", c.max_reverse_speed_mps);
+  param(pnh, "max_steering_rad", c.max_steering_rad);
+  param(pnh, "maneuver_speed_mps", c.maneuver_speed_mps);
+  param(pnh, "cmd_timeout_s", c.cmd_timeout_s);
+  param(pnh, "heartbeat_period_s", c.heartbeat_period_s);
+  param(pnh, "telemetry_timeout_s", c.telemetry_timeout_s);
+  param(pnh, "reconnect_period_s", c.reconnect_period_s);
+  param(pnh, "handshake_timeout_s", c.handshake_timeout_s);
+  param(pnh, "command_timeout_s", c.command_timeout_s);
+  param(pnh, "tilt_tolerance_rad", c.tilt_tolerance_rad);
+  param(pnh, "tilt_timeout_s", c.tilt_timeout_s);
+  param(pnh, "odom_frame", c.odom_frame);
+  param(pnh, "base_frame", c.base_frame);
+  param(pnh, "publish_tf", c.publish_tf);
+
+  if (c.port.empty())
+    throw ConfigError("parameter '" + pnh.resolveName("port") + "' is empty");
+  if (!common::SerialPort::isSupportedBaud(c.baud))
+    throw ConfigError("parameter '" + pnh.resolveName("baud") + "' = " + std::to_string(c.baud) +
+                      " is not a supported rate (9600 .. 921600)");
+  // 1.0 m/s is far above anything the rover may do near obstacles; a larger value is a typo.
+  requireRange(pnh, "max_speed_mps", c.max_speed_mps, 0.0, 1.0);
+  requireRange(pnh, "max_reverse_speed_mps", c.max_reverse_speed_mps, 0.0, 1.0);
+  if (c.max_steering_rad == 0.0)
+    c.max_steering_rad = geometry.max_steering_rad;
+  requireRange(pnh, "max_steering_rad", c.max_steering_rad, 0.0, geometry.max_steering_rad);
+  requireRange(pnh, "maneuver_speed_mps", c.maneuver_speed_mps, 0.0, c.max_speed_mps);
+  requireRange(pnh, "cmd_timeout_s", c.cmd_timeout_s, 0.0, 10.0);
+  // The C167 watchdog is 0.3 s: two heartbeats must fit into it.
+  requireRange(pnh, "heartbeat_period_s", c.heartbeat_period_s, 0.0, 0.15);
+  requireRange(pnh, "telemetry_timeout_s", c.telemetry_timeout_s, 0.05, 10.0);
+  requireRange(pnh, "reconnect_period_s", c.reconnect_period_s, 0.0, 60.0);
+  requireRange(pnh, "handshake_timeout_s", c.handshake_timeout_s, 0.0, 10.0);
+  requireRange(pnh, "command_timeout_s", c.command_timeout_s, 0.0, 2.0);
+  requireRange(pnh, "tilt_tolerance_rad", c.tilt_tolerance_rad, 0.0, 0.2);
+  requireRange(pnh, "tilt_timeout_s", c.tilt_timeout_s, 0.0, 60.0);
+  if (c.odom_frame.empty() || c.base_frame.empty() || c.odom_frame == c.base_frame)
+    throw ConfigError("parameters 'odom_frame' and 'base_frame' must be distinct and non-empty");
+  return c;
+}
+
+C167BridgeNode::C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh),
+    pnh_(pnh),
+    geometry_(geometryFromParam(nh)),
+    config_(loadC167BridgeConfig(pnh, geometry_)),
+    updater_(nh, pnh),
+    odometry_(geometry_.track_m, geometry_.wheelbase_m, 2000.0)
+{
+  limits_.wheelbase_m = geometry_.wheelbase_m;
+  limits_.max_steering_rad = config_.max_steering_rad;
+
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
+  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 50);
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
+  battery_pub_ = nh_.advertise<sensor_msgs::BatteryState>("battery", 5);
+
+  updater_.setHardwareID("C167 on " + config_.port);
+  updater_.add("C167 link", this, &C167BridgeNode::diagnoseLink);
+  telemetry_freq_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+      diagnostic_updater::FrequencyStatusParam(&telemetry_rate_min_hz_, &telemetry_rate_max_hz_, 0.05, 5),
+      "C167 telemetry rate");
+  updater_.add(*telemetry_freq_);
+  diag_timer_ = nh_.createTimer(ros::Duration(0.5), [this](const ros::TimerEvent&) { updater_.update(); });
+
+  drive_sub_ = nh_.subscribe("cmd_drive", 10, &C167BridgeNode::onDrive, this);
+  tilt_srv_ = nh_.advertiseService("set_tilt_angle", &C167BridgeNode::onSetTilt, this);
+  estop_srv_ = nh_.advertiseService("emergency_stop", &C167BridgeNode::onEmergencyStop, this);
+  clear_estop_srv_ = nh_.advertiseService("clear_emergency_stop", &C167BridgeNode::onClearEmergencyStop, this);
+  action_server_ = std::make_unique<ActionServer>(
+      nh_, "execute_maneuver", [this](const rover_turn_assist::ExecuteManeuverGoalConstPtr& g) { onGoal(g); }, false);
+  action_server_->registerPreemptCallback([this] { onPreempt(); });
+  action_server_->start();
+  io_thread_ = std::thread([this] { ioLoop(); });
+}
+
+C167BridgeNode::~C167BridgeNode()
+{
+  running_ = false;
+  if (io_thread_.joinable())
+    io_thread_.join();
+  action_server_->shutdown();
+}
+
+void C167BridgeNode::spin()
+{
+  ros::AsyncSpinner spinner(4);
+  spinner.start();
+  ros::waitForShutdown();
+}
+
+// ---------------------------------------------------------------------------------------------
+// I/O thread
+
+void C167BridgeNode::ioLoop()
+{
+  while (running_ && ros::ok())
+  {
+    const double now = steadyNowS();
+    if (!device_)
+    {
+      runCommands();  // with the link down, every command reports failure at once
+      if (now >= next_connect_s_)
+        tryConnect();
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
+    try
+    {
+      runCommands();
+      if (now - last_heartbeat_s_ >= config_.heartbeat_period_s)
+      {
+        device_->send(bp::Heartbeat{});
+        last_heartbeat_s_ = now;
+      }
+      const bp::PollResult r = device_->poll(0.005);
+      for (const bp::Telemetry& t : r.telemetry)
+        onTelemetry(t);
+      for (const bp::Nack& n : r.nacks)
+        ROS_WARN_THROTTLE(1.0, "c167_bridge: C167 refused %s (seq %u): %s", bp::messageName(n.rejected_id).c_str(),
+                          n.rejected_seq, bp::nackReasonName(n.reason).c_str());
+      serviceDrive();
+      serviceManeuver();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stats_ = device_->stats();
+      }
+      if (steadyNowS() - last_telemetry_s_ > config_.telemetry_timeout_s)
+        throw TimeoutError("no telemetry for " + std::to_string(config_.telemetry_timeout_s) + " s");
+    }
+    catch (const DeviceError& e)
+    {
+      linkLost(e.what());
+    }
+    catch (const DataError& e)
+    {
+      // Only a command value that does not fit the wire gets here; validation should prevent it.
+      ROS_ERROR_THROTTLE(1.0, "c167_bridge: command not sent: %s", e.what());
+    }
+  }
+  if (device_)
+  {
+    // Shutting down: stop the rover now rather than waiting for the watchdog.
+    try
+    {
+      device_->send(bp::Abort{});
+    }
+    catch (const DeviceError&)
+    {
+    }
+  }
+}
+
+void C167BridgeNode::tryConnect()
+{
+  next_connect_s_ = steadyNowS() + config_.reconnect_period_s;
+  try
+  {
+    auto port = std::make_unique<common::SerialPort>(config_.port, config_.baud);
+    device_ = std::make_unique<bp::C167Device>(std::move(port), config_.handshake_timeout_s);
+  }
+  catch (const DeviceError& e)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_error_ = e.what();
+    ROS_WARN_THROTTLE(5.0, "c167_bridge: cannot connect: %s", e.what());
+    return;
+  }
+  const bp::HelloAck& info = device_->info();
+  if (config_.heartbeat_period_s > 0.5 * info.watchdog_s)
+    ROS_WARN("c167_bridge: heartbeat_period_s %.3f is more than half the C167 watchdog (%.3f s)",
+             config_.heartbeat_period_s, info.watchdog_s);
+  std::lock_guard<std::mutex> lock(mutex_);
+  try
+  {
+    odometry_.setTicksPerM(info.encoder_ticks_per_m);
+  }
+  catch (const ConfigError& e)
+  {
+    last_error_ = std::string("C167 reports a bad encoder resolution: ") + e.what();
+    ROS_ERROR_THROTTLE(5.0, "c167_bridge: %s", last_error_.c_str());
+    device_.reset();
+    return;
+  }
+  odometry_.restartSession();
+  first_telemetry_ = true;
+  drive_moving_ = false;
+  drive_pending_ = false;
+  last_telemetry_s_ = last_heartbeat_s_ = steadyNowS();
+  telemetry_rate_min_hz_ = 0.9 * info.telemetry_rate_hz;
+  telemetry_rate_max_hz_ = 1.1 * info.telemetry_rate_hz;
+  connected_ = true;
+  ++connects_;
+  ROS_INFO("c167_bridge: connected to C167 on %s (protocol %u.%u, firmware build %u, watchdog %.2f s)",
+           config_.port.c_str(), info.major, info.minor, info.firmware_build, info.watchdog_s);
+}
+
+void C167BridgeNode::linkLost(const std::string& why)
+{
+  // Ask the C167 to stop before letting go, in case the port still works (telemetry loss only).
+  try
+  {
+    device_->send(bp::Abort{});
+  }
+  catch (const DeviceError&)
+  {
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  accumulate(stats_total_, device_->stats());
+  stats_ = bp::LinkStats{};
+  device_.reset();
+  connected_ = false;
+  ++link_losses_;
+  last_error_ = why;
+  failManeuverLocked("C167 link lost: " + why);
+  ROS_ERROR_THROTTLE(1.0, "c167_bridge: C167 link lost (%s); reconnecting", why.c_str());
+  next_connect_s_ = steadyNowS() + config_.reconnect_period_s;
+}
+
+void C167BridgeNode::post(Command command, bool urgent)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (urgent)
+    commands_.push_front(std::move(command));
+  else
+    commands_.push_back(std::move(command));
+}
+
+void C167BridgeNode::runCommands()
+{
+  while (true)
+  {
+    Command c;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (commands_.empty())
+        return;
+      c = std::move(commands_.front());
+      commands_.pop_front();
+    }
+    c(device_.get());
+  }
+}
+
+void C167BridgeNode::onTelemetry(const bp::Telemetry& t)
+{
+  last_telemetry_s_ = steadyNowS();
+  telemetry_freq_->tick();
+  if (first_telemetry_)
+  {
+    first_telemetry_ = false;
+    // A watchdog latch alone is this node's own absence (restart, unplug): clear it. A collision
+    // stays latched until an operator calls clear_emergency_stop.
+    if ((t.faults & bp::fault::WATCHDOG) && !(t.faults & bp::fault::COLLISION))
+    {
+      const auto nack = device_->request(bp::ClearFaults{}, config_.command_timeout_s);
+      if (nack)
+        ROS_WARN("c167_bridge: CLEAR_FAULTS refused: %s", bp::nackReasonName(nack->reason).c_str());
+      else
+        ROS_INFO("c167_bridge: cleared the C167 watchdog latch of the previous session");
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if ((t.faults & bp::fault::COLLISION) && !(latest_.faults & bp::fault::COLLISION))
+      ROS_ERROR("c167_bridge: the C167 reports a COLLISION; motion is blocked until clear_emergency_stop");
+    latest_ = t;
+    have_telemetry_ = true;
+    ++telemetry_count_;
+    odometry_.update(t);
+
+    if (run_ && (run_->state == ManeuverRun::State::RUNNING || run_->state == ManeuverRun::State::STOPPING))
+    {
+      ManeuverRun& m = *run_;
+      const std::uint16_t first = m.ids.front();
+      const std::uint16_t last = m.ids.back();
+      if (t.last_completed_segment_id >= first && t.last_completed_segment_id <= last)
+      {
+        m.completed = std::max<std::size_t>(m.completed, t.last_completed_segment_id - first + 1u);
+        m.seen_running = true;
+      }
+      double done = 0.0;
+      for (std::size_t i = 0; i < m.completed && i < m.plan.size(); ++i)
+        done += std::abs(m.plan[i].distance_m);
+      if (m.completed < m.ids.size() && t.active_segment_id == m.ids[m.completed])
+      {
+        m.seen_running = true;
+        done += std::min(t.active_progress_m, std::abs(m.plan[m.completed].distance_m));
+      }
+      m.progress_m = done;
+      const bool moving = t.status & bp::status::MOVING;
+      if (m.state == ManeuverRun::State::STOPPING)
+      {
+        m.stopped = m.abort_sent && !moving;
+      }
+      else if (t.faults & bp::fault::COLLISION)
+      {
+        failManeuverLocked("the C167 reports a collision");
+      }
+      else if (m.seen_running && (t.faults & bp::fault::SEGMENT_ABORTED))
+      {
+        failManeuverLocked("the C167 dropped the segment queue");
+      }
+      else if (m.completed == m.ids.size() && !moving)
+      {
+        m.state = ManeuverRun::State::SUCCEEDED;
+      }
+    }
+  }
+  publishState(t);
+}
+
+void C167BridgeNode::serviceDrive()
+{
+  bp::Drive cmd;
+  bool send = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = steadyNowS();
+    if (drive_pending_)
+    {
+      cmd = drive_cmd_;
+      drive_pending_ = false;
+      send = true;
+    }
+    else if (drive_moving_ && now - drive_stamp_s_ > config_.cmd_timeout_s)
+    {
+      // The operator went quiet: stop instead of driving on the last command.
+      cmd.speed_mps = 0.0;
+      cmd.steering_rad = drive_cmd_.steering_rad;
+      send = true;
+      ROS_WARN_THROTTLE(5.0, "c167_bridge: cmd_drive older than %.2f s, stopping", config_.cmd_timeout_s);
+    }
+  }
+  if (!send)
+    return;
+  const auto nack = device_->request(cmd, config_.command_timeout_s);
+  drive_moving_ = cmd.speed_mps != 0.0 && !nack;
+  if (nack)
+    ROS_WARN_THROTTLE(1.0, "c167_bridge: C167 refused DRIVE: %s", bp::nackReasonName(nack->reason).c_str());
+}
+
+void C167BridgeNode::serviceManeuver()
+{
+  std::shared_ptr<ManeuverRun> run;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    run = run_;
+  }
+  if (!run)
+    return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  if ((run->abort_requested || run->state == ManeuverRun::State::FAILED) && !run->abort_sent)
+  {
+    run->abort_sent = true;
+    lock.unlock();
+    device_->request(bp::Abort{}, config_.command_timeout_s);
+    return;
+  }
+  if (run->state != ManeuverRun::State::RUNNING)
+    return;
+  if (run->sent == 0 && drive_moving_)
+  {
+    // A teleop DRIVE would make the C167 refuse the segments (BUSY): stop it first.
+    lock.unlock();
+    device_->request(bp::Drive{0.0, 0.0}, config_.command_timeout_s);
+    drive_moving_ = false;
+    lock.lock();
+  }
+  const std::size_t window = static_cast<std::size_t>(device_->info().queue_capacity) + 1;
+  while (run->state == ManeuverRun::State::RUNNING && !run->abort_requested && run->sent < run->plan.size() &&
+         run->sent - run->completed < window)
+  {
+    const std::size_t i = run->sent;
+    bp::Segment seg;
+    seg.segment_id = run->ids[i];
+    seg.distance_m = run->plan[i].distance_m;
+    seg.steering_rad = run->plan[i].steering_rad;
+    seg.speed_mps = seg.distance_m < 0.0 ? std::min(config_.maneuver_speed_mps, config_.max_reverse_speed_mps)
+                                         : config_.maneuver_speed_mps;
+    lock.unlock();
+    const auto nack = device_->request(seg, config_.command_timeout_s);
+    lock.lock();
+    if (nack)
+    {
+      failManeuverLocked("the C167 refused segment " + std::to_string(i) + ": " + bp::nackReasonName(nack->reason));
+      return;
+    }
+    ++run->sent;
+  }
+}
+
+void C167BridgeNode::failManeuverLocked(const std::string& why)
+{
+  if (!run_ || run_->state == ManeuverRun::State::SUCCEEDED || run_->state == ManeuverRun::State::FAILED)
+    return;
+  run_->state = ManeuverRun::State::FAILED;
+  run_->message = why;
+}
+
+std::uint16_t C167BridgeNode::nextSegmentIdLocked(std::size_t count)
+{
+  // Ids of one maneuver are consecutive and never wrap inside it, so "last completed" maps to an
+  // index by subtraction; restarting at 1 cannot collide with the previous maneuver's last id.
+  if (next_segment_id_ + count > 65535u)
+    next_segment_id_ = 1;
+  const std::uint16_t first = next_segment_id_;
+  next_segment_id_ = static_cast<std::uint16_t>(next_segment_id_ + count);
+  return first;
+}
+
+void C167BridgeNode::publishState(const bp::Telemetry& t)
+{
+  bp::OdometryState odo;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    odo = odometry_.state();
+  }
+  const ros::Time stamp = ros::Time::now();
+
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = config_.odom_frame;
+  o.child_frame_id = config_.base_frame;
+  o.pose.pose.position.x = odo.pose.x_m;
+  o.pose.pose.position.y = odo.pose.y_m;
+  o.pose.pose.orientation = toQuaternion(0.0, 0.0, odo.pose.yaw_rad);
+  // Dead reckoning: the position error grows with the distance driven (2 % of it, 1 sigma).
+  const double sigma_xy = 0.01 + 0.02 * odo.distance_m;
+  const double sigma_yaw = 0.01 + 0.05 * odo.distance_m;
+  o.pose.covariance[0] = o.pose.covariance[7] = sigma_xy * sigma_xy;
+  o.pose.covariance[14] = o.pose.covariance[21] = o.pose.covariance[28] = UNOBSERVED_VAR;
+  o.pose.covariance[35] = sigma_yaw * sigma_yaw;
+  o.twist.twist.linear.x = odo.speed_mps;
+  o.twist.twist.angular.z = odo.yaw_rate_rad_s;
+  o.twist.covariance[0] = 1e-4;
+  o.twist.covariance[7] = 1e-4;  // Ackermann: no sideways motion
+  o.twist.covariance[14] = o.twist.covariance[21] = o.twist.covariance[28] = UNOBSERVED_VAR;
+  o.twist.covariance[35] = 1e-4;
+  odom_pub_.publish(o);
+
+  if (config_.publish_tf)
+  {
+    geometry_msgs::TransformStamped tf;
+    tf.header = o.header;
+    tf.child_frame_id = config_.base_frame;
+    tf.transform.translation.x = odo.pose.x_m;
+    tf.transform.translation.y = odo.pose.y_m;
+    tf.transform.rotation = o.pose.pose.orientation;
+    tf_broadcaster_.sendTransform(tf);
+  }
+
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  double fl = 0.0, fr = 0.0;
+  bp::frontWheelAngles(t.steering_rad, geometry_.wheelbase_m, geometry_.track_m, fl, fr);
+  const double r = geometry_.wheel_radius_m;
+  js.name = {"tilt_joint",           "front_left_steering_joint", "front_right_steering_joint", "rear_left_wheel_joint",
+             "rear_right_wheel_joint", "front_left_wheel_joint",  "front_right_wheel_joint"};
+  js.position = {t.servo_rad, fl, fr, odo.rear_left_m / r, odo.rear_right_m / r, odo.front_left_m / r,
+                 odo.front_right_m / r};
+  joint_pub_.publish(js);
+
+  sensor_msgs::Imu imu;
+  imu.header.stamp = stamp;
+  imu.header.frame_id = config_.base_frame;
+  imu.orientation = toQuaternion(t.roll_rad, t.pitch_rad, odo.pose.yaw_rad);
+  imu.orientation_covariance[0] = imu.orientation_covariance[4] = 1e-4;  // inclinometer
+  imu.orientation_covariance[8] = sigma_yaw * sigma_yaw;                // yaw from odometry
+  imu.angular_velocity.z = t.gyro_z_rad_s;
+  imu.angular_velocity_covariance[0] = imu.angular_velocity_covariance[4] = UNOBSERVED_VAR;
+  imu.angular_velocity_covariance[8] = 1e-4;
+  imu.linear_acceleration_covariance[0] = -1.0;  // no accelerometer (sensor_msgs/Imu convention)
+  imu_pub_.publish(imu);
+
+  sensor_msgs::BatteryState b;
+  b.header.stamp = stamp;
+  b.voltage = static_cast<float>(t.battery_v);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  b.temperature = b.current = b.charge = b.capacity = b.design_capacity = b.percentage = nan;
+  b.power_supply_status = sensor_msgs::BatteryState::POWER_SUPPLY_STATUS_UNKNOWN;
+  b.power_supply_health = sensor_msgs::BatteryState::POWER_SUPPLY_HEALTH_UNKNOWN;
+  b.power_supply_technology = sensor_msgs::BatteryState::POWER_SUPPLY_TECHNOLOGY_UNKNOWN;
+  b.present = true;
+  battery_pub_.publish(b);
+}
+
+// ---------------------------------------------------------------------------------------------
+// ROS callbacks
+
+void C167BridgeNode::onDrive(const rover_turn_assist::DriveCommand::ConstPtr& msg)
+{
+  if (!std::isfinite(msg->speed_mps) || !std::isfinite(msg->steering_rad))
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++refused_commands_;
+    ROS_WARN_THROTTLE(1.0, "c167_bridge: cmd_drive refused: speed %f / steering %f is not finite", msg->speed_mps,
+                      msg->steering_rad);
+    return;
+  }
+  const double speed = std::clamp(msg->speed_mps, -config_.max_reverse_speed_mps, config_.max_speed_mps);
+  const double steering = std::clamp(msg->steering_rad, -config_.max_steering_rad, config_.max_steering_rad);
+  if (speed != msg->speed_mps || steering != msg->steering_rad)
+    ROS_WARN_THROTTLE(5.0, "c167_bridge: cmd_drive clamped to the limits (%.3f m/s, %.3f rad)", speed, steering);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (estop_ || (run_ && speed != 0.0))
+  {
+    ++refused_commands_;
+    ROS_WARN_THROTTLE(1.0, "c167_bridge: cmd_drive refused: %s",
+                      estop_ ? "emergency stop is active" : "a maneuver is running");
+    return;
+  }
+  if (run_)
+    return;  // a zero command must not interfere with a running maneuver either
+  drive_cmd_.speed_mps = speed;
+  drive_cmd_.steering_rad = steering;
+  drive_stamp_s_ = steadyNowS();
+  drive_pending_ = true;
+}
+
+bool C167BridgeNode::onSetTilt(rover_turn_assist::SetTilt::Request& req, rover_turn_assist::SetTilt::Response& res)
+{
+  res.success = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    res.reached_angle_rad = latest_.servo_rad;
+  }
+  if (!std::isfinite(req.angle_rad) || req.angle_rad < geometry_.tilt_min_rad || req.angle_rad > geometry_.tilt_max_rad)
+  {
+    res.message = "angle_rad " + std::to_string(req.angle_rad) + " outside the tilt_joint limits [" +
+                  std::to_string(geometry_.tilt_min_rad) + ", " + std::to_string(geometry_.tilt_max_rad) + "]";
+    return true;
+  }
+  auto reply = std::make_shared<std::promise<std::string>>();
+  std::future<std::string> outcome = reply->get_future();
+  const double angle = req.angle_rad;
+  const double timeout = config_.command_timeout_s;
+  post([reply, angle, timeout](bp::C167Device* dev) {
+    if (!dev)
+    {
+      reply->set_value("C167 link is down");
+      return;
+    }
+    try
+    {
+      const auto nack = dev->request(bp::Servo{angle}, timeout);
+      reply->set_value(nack ? "C167 refused SERVO: " + bp::nackReasonName(nack->reason) : "");
+    }
+    catch (const std::exception& e)
+    {
+      reply->set_value(e.what());
+      throw;  // the I/O loop handles the link error
+    }
+  });
+  if (outcome.wait_for(std::chrono::duration<double>(timeout + 1.0)) != std::future_status::ready)
+  {
+    res.message = "the I/O thread did not send the command";
+    return true;
+  }
+  res.message = outcome.get();
+  if (!res.message.empty())
+    return true;
+  if (!req.wait)
+  {
+    res.success = true;
+    res.message = "commanded";
+    return true;
+  }
+  // Wait for two fresh telemetry samples that report the servo settled at the target.
+  std::uint64_t seen;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    seen = telemetry_count_;
+  }
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.tilt_timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline)
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      res.reached_angle_rad = latest_.servo_rad;
+      if (telemetry_count_ >= seen + 2 && !(latest_.status & bp::status::SERVO_MOVING) &&
+          std::abs(latest_.servo_rad - angle) <= config_.tilt_tolerance_rad)
+      {
+        res.success = true;
+        res.message = "reached";
+        return true;
+      }
+    }
+    ros::WallDuration(0.005).sleep();
+  }
+  res.message = "servo did not reach the angle within " + std::to_string(config_.tilt_timeout_s) + " s";
+  return true;
+}
+
+bool C167BridgeNode::onEmergencyStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  bool connected;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    estop_ = true;
+    drive_pending_ = false;
+    failManeuverLocked("emergency stop");
+    connected = connected_;
+  }
+  post(
+      [this](bp::C167Device* dev) {
+        if (dev)
+          dev->request(bp::Abort{}, config_.command_timeout_s);
+        drive_moving_ = false;
+      },
+      true);
+  ROS_WARN("c167_bridge: EMERGENCY STOP; motion refused until clear_emergency_stop");
+  res.success = true;
+  res.message = connected ? "emergency stop engaged: ABORT sent, motion refused until clear_emergency_stop"
+                          : "emergency stop engaged; the C167 link is down, its watchdog stops the rover";
+  return true;
+}
+
+bool C167BridgeNode::onClearEmergencyStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  auto reply = std::make_shared<std::promise<std::string>>();
+  std::future<std::string> outcome = reply->get_future();
+  const double timeout = config_.command_timeout_s;
+  post([reply, timeout](bp::C167Device* dev) {
+    if (!dev)
+    {
+      reply->set_value("C167 link is down; the C167 faults cannot be cleared");
+      return;
+    }
+    try
+    {
+      const auto nack = dev->request(bp::ClearFaults{}, timeout);
+      reply->set_value(nack ? "C167 refused CLEAR_FAULTS: " + bp::nackReasonName(nack->reason) : "");
+    }
+    catch (const std::exception& e)
+    {
+      reply->set_value(e.what());
+      throw;
+    }
+  });
+  if (outcome.wait_for(std::chrono::duration<double>(timeout + 1.0)) != std::future_status::ready)
+  {
+    res.success = false;
+    res.message = "the I/O thread did not send the command";
+    return true;
+  }
+  const std::string error = outcome.get();
+  res.success = error.empty();
+  if (!res.success)
+  {
+    res.message = error + "; emergency stop stays engaged";
+    return true;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  estop_ = false;
+  res.message = "emergency stop cleared, C167 faults cleared";
+  ROS_INFO("c167_bridge: emergency stop cleared");
+  return true;
+}
+
+void C167BridgeNode::onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr& goal)
+{
+  rover_turn_assist::ExecuteManeuverResult result;
+  result.success = false;
+  std::vector<bp::ManeuverSegmentSpec> specs;
+  for (const auto& s : goal->maneuver.segments)
+  {
+    bp::ManeuverSegmentSpec spec;
+    spec.type = s.type;
+    spec.direction = s.direction;
+    spec.steering_rad = s.steering_rad;
+    spec.curvature_1pm = s.curvature_1pm;
+    spec.length_m = s.length_m;
+    specs.push_back(spec);
+  }
+  std::shared_ptr<ManeuverRun> run = std::make_shared<ManeuverRun>();
+  try
+  {
+    run->plan = bp::planManeuver(specs, limits_);
+  }
+  catch (const DataError& e)
+  {
+    result.message = std::string("maneuver rejected: ") + e.what();
+    ROS_WARN("c167_bridge: %s", result.message.c_str());
+    action_server_->setAborted(result, result.message);
+    return;
+  }
+  run->total_m = bp::planLength(run->plan);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (estop_)
+      result.message = "maneuver rejected: emergency stop is active (call clear_emergency_stop)";
+    else if (!connected_ || !have_telemetry_)
+      result.message = "maneuver rejected: the C167 link is down";
+    else if (latest_.faults & (bp::fault::COLLISION | bp::fault::WATCHDOG))
+      result.message = "maneuver rejected: C167 faults latched (" + bp::faultNames(latest_.faults) +
+                       "); call clear_emergency_stop";
+    else if (run_)
+      result.message = "maneuver rejected: another maneuver is running";
+    if (result.message.empty())
+    {
+      const std::uint16_t first = nextSegmentIdLocked(run->plan.size());
+      for (std::size_t i = 0; i < run->plan.size(); ++i)
+        run->ids.push_back(static_cast<std::uint16_t>(first + i));
+      run->start_odom = odometry_.state().pose;
+      drive_pending_ = false;
+      run_ = run;
+    }
+  }
+  if (!result.message.empty())
+  {
+    ROS_WARN("c167_bridge: %s", result.message.c_str());
+    action_server_->setAborted(result, result.message);
+    return;
+  }
+  ROS_INFO("c167_bridge: executing maneuver %u (%s, %zu segments, %.2f m)", goal->maneuver.id,
+           goal->maneuver.method.c_str(), run->plan.size(), run->total_m);
+
+  const auto errors = [&](double progress_m, double& position_m, double& heading_rad) {
+    const bp::PlanarPose planned = bp::plannedPoseAt(run->plan, progress_m);
+    const bp::PlanarPose actual = bp::relativePose(run->start_odom, odometry_.state().pose);
+    position_m = std::hypot(actual.x_m - planned.x_m, actual.y_m - planned.y_m);
+    heading_rad = std::remainder(actual.yaw_rad - planned.yaw_rad, 2.0 * M_PI);
+  };
+
+  ros::WallRate rate(20.0);
+  while (true)
+  {
+    if (!ros::ok() || !running_)
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      run->abort_requested = true;
+      failManeuverLocked("node shutting down");
+    }
+    // onPreempt() normally got there first; this covers a cancel that arrived before run_ was set.
+    if (action_server_->isPreemptRequested())
+      onPreempt();
+    rover_turn_assist::ExecuteManeuverFeedback feedback;
+    ManeuverRun::State state;
+    bool canceled;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      state = run->state;
+      canceled = run->canceled;
+      if (state == ManeuverRun::State::STOPPING && (run->stopped || !connected_))
+        state = ManeuverRun::State::FAILED;
+      feedback.segment_index = static_cast<std::uint32_t>(std::min(run->completed, run->plan.size() - 1));
+      feedback.progress = run->total_m > 0.0 ? run->progress_m / run->total_m : 0.0;
+      errors(run->progress_m, feedback.position_error_m, feedback.heading_error_rad);
+      if (state != ManeuverRun::State::RUNNING && state != ManeuverRun::State::STOPPING)
+      {
+        errors(run->total_m, result.final_position_error_m, result.final_heading_error_rad);
+        result.message = run->message;
+        run_.reset();
+      }
+    }
+    if (state == ManeuverRun::State::SUCCEEDED)
+    {
+      result.success = true;
+      result.message = "maneuver completed";
+      ROS_INFO("c167_bridge: maneuver %u completed (odometry error %.3f m, %.3f rad)", goal->maneuver.id,
+               result.final_position_error_m, result.final_heading_error_rad);
+      action_server_->setSucceeded(result, result.message);
+      return;
+    }
+    if (state == ManeuverRun::State::FAILED)
+    {
+      if (canceled)
+      {
+        action_server_->setPreempted(result, result.message);
+      }
+      else
+      {
+        ROS_ERROR("c167_bridge: maneuver %u failed: %s", goal->maneuver.id, result.message.c_str());
+        action_server_->setAborted(result, result.message);
+      }
+      return;
+    }
+    action_server_->publishFeedback(feedback);
+    rate.sleep();
+  }
+}
+
+void C167BridgeNode::onPreempt()
+{
+  // Called on a spinner thread as soon as the cancel arrives, so the ABORT does not wait for the
+  // 20 Hz loop of onGoal().
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (run_ && run_->state == ManeuverRun::State::RUNNING)
+  {
+    run_->abort_requested = true;
+    run_->canceled = true;
+    run_->state = ManeuverRun::State::STOPPING;
+    run_->message = "canceled";
+  }
+}
+
+void C167BridgeNode::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  bp::LinkStats total = stats_total_;
+  accumulate(total, stats_);
+  const std::uint16_t faults = have_telemetry_ && connected_ ? latest_.faults : 0;
+  if (!connected_)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "C167 link down: " + last_error_);
+  else if (estop_)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "emergency stop engaged");
+  else if (faults & (bp::fault::COLLISION | bp::fault::WATCHDOG))
+    stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "C167 faults latched: " + bp::faultNames(faults));
+  else if (faults & bp::fault::LOW_BATTERY)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "low battery");
+  else
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "connected");
+  stat.add("port", config_.port);
+  stat.add("connected", connected_);
+  stat.add("connects", connects_);
+  stat.add("link losses", link_losses_);
+  stat.add("last error", last_error_);
+  stat.add("emergency stop", estop_);
+  stat.add("fault flags", bp::faultNames(faults));
+  stat.add("battery voltage [V]", latest_.battery_v);
+  stat.add("frames ok", total.frames_ok);
+  stat.add("telemetry frames", total.telemetry_frames);
+  stat.add("CRC errors", total.crc_errors);
+  stat.add("length errors", total.length_errors);
+  stat.add("unknown ids", total.unknown_ids);
+  stat.add("sequence gaps", total.sequence_gaps);
+  stat.add("garbage bytes", total.garbage_bytes);
+  stat.add("NACKs", total.nacks);
+  stat.add("refused commands", refused_commands_);
+  stat.add("odometry glitches", odometry_.glitches());
+  stat.add("maneuver running", static_cast<bool>(run_));
+}
+}  // namespace rover_turn_assist::nodes

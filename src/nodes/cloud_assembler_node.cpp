@@ -1,0 +1,229 @@
+#include "rover_turn_assist/nodes/cloud_assembler_node.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "rover_turn_assist/common/errors.h"
+
+namespace rover_turn_assist::nodes
+{
+static_assert(sizeof(cloud::SweepPoint) == 5 * sizeof(float), "SweepPoint must be five packed floats");
+
+TiltReference TiltReference::fromGeometry(const common::VehicleGeometry& geometry)
+{
+  TiltReference t;
+  t.R_origin = geometry.T_tilt_base_laser0.linear();
+  t.axis = geometry.tilt_axis.normalized();
+  return t;
+}
+
+double TiltReference::tiltOf(const Eigen::Matrix3d& R_tilt_base_laser) const
+{
+  // R_joint = AngleAxis(tilt, axis): its skew part is sin(tilt) [axis]x, its trace 1 + 2 cos(tilt).
+  const Eigen::Matrix3d R = R_origin.transpose() * R_tilt_base_laser;
+  const Eigen::Vector3d s(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  return std::atan2(0.5 * s.dot(axis), 0.5 * (R.trace() - 1.0));
+}
+
+cloud::ScanRays toScanRays(const sensor_msgs::LaserScan& scan)
+{
+  cloud::ScanRays r;
+  r.angle_min_rad = scan.angle_min;
+  r.angle_increment_rad = scan.angle_increment;
+  r.time_increment_s = scan.time_increment;
+  r.range_min_m = scan.range_min;
+  r.range_max_m = scan.range_max;
+  r.ranges_m = scan.ranges;
+  return r;
+}
+
+std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
+                             const std::string& fixed_frame, const TiltReference& tilt,
+                             std::vector<cloud::SweepPoint>& out)
+{
+  if (scan.ranges.empty())
+    return 0;
+  const ros::Time t0 = scan.header.stamp;
+  const ros::Time t1 = t0 + ros::Duration(static_cast<double>(scan.ranges.size() - 1) * scan.time_increment);
+  const std::string& laser = scan.header.frame_id;
+  cloud::ScanPoses poses;
+  poses.T_fixed_laser_first = tf2::transformToEigen(tf.lookupTransform(fixed_frame, laser, t0));
+  poses.T_fixed_laser_last = tf2::transformToEigen(tf.lookupTransform(fixed_frame, laser, t1));
+  poses.tilt_first_rad = tilt.tiltOf(tf2::transformToEigen(tf.lookupTransform(tilt.tilt_base_frame, laser, t0)).linear());
+  poses.tilt_last_rad = tilt.tiltOf(tf2::transformToEigen(tf.lookupTransform(tilt.tilt_base_frame, laser, t1)).linear());
+  return cloud::projectScan(toScanRays(scan), poses, out);
+}
+
+sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const std::string& frame_id)
+{
+  sensor_msgs::PointCloud2 msg;
+  msg.header.frame_id = frame_id;
+  msg.header.stamp.fromNSec(sweep.spec.start_ns);
+  sensor_msgs::PointCloud2Modifier modifier(msg);
+  modifier.setPointCloud2Fields(5, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
+                                "z", 1, sensor_msgs::PointField::FLOAT32, "tilt", 1, sensor_msgs::PointField::FLOAT32,
+                                "time_offset", 1, sensor_msgs::PointField::FLOAT32);
+  modifier.resize(sweep.points.size());
+  msg.height = 1;
+  msg.width = static_cast<std::uint32_t>(sweep.points.size());
+  msg.is_dense = true;
+  // The field layout above is exactly SweepPoint's (five packed floats, host byte order).
+  if (!sweep.points.empty())
+    std::memcpy(msg.data.data(), sweep.points.data(), sweep.points.size() * sizeof(cloud::SweepPoint));
+  return msg;
+}
+
+namespace
+{
+template <typename T>
+T param(const ros::NodeHandle& pnh, const std::string& name, const T& fallback)
+{
+  T value;
+  pnh.param(name, value, fallback);
+  return value;
+}
+}  // namespace
+
+CloudAssemblerNode::CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
+{
+  fixed_frame_ = param<std::string>(pnh_, "fixed_frame", "odom");
+  if (fixed_frame_.empty())
+    throw ConfigError("~fixed_frame must not be empty");
+  const double tf_tolerance_s = param(pnh_, "tf_tolerance_s", 0.1);
+  if (!(tf_tolerance_s >= 0.0) || tf_tolerance_s > 10.0)
+    throw ConfigError("~tf_tolerance_s must be in [0, 10] s");
+  cloud::SweepAssembler::Config config;
+  config.sweep_wait_s = param(pnh_, "sweep_wait_s", config.sweep_wait_s);
+  const int max_buffered = param(pnh_, "max_buffered_scans", static_cast<int>(config.max_buffered_scans));
+  if (max_buffered <= 0)
+    throw ConfigError("~max_buffered_scans must be > 0");
+  config.max_buffered_scans = static_cast<std::size_t>(max_buffered);
+  const int queue_size = param(pnh_, "queue_size", 200);
+  if (queue_size <= 0)
+    throw ConfigError("~queue_size must be > 0");
+  assembler_ = std::make_unique<cloud::SweepAssembler>(config);  // validates sweep_wait_s
+
+  std::string urdf;
+  if (!nh_.getParam("robot_description", urdf))
+    throw ConfigError("parameter robot_description is not set");
+  tilt_ = TiltReference::fromGeometry(common::vehicleGeometryFromUrdf(urdf));
+
+  cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("sweep_cloud", 2, true);
+  scan_sub_.subscribe(nh_, "scan", queue_size);
+  tf_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(
+      scan_sub_, tf_buffer_, fixed_frame_, static_cast<std::uint32_t>(queue_size), nh_);
+  tf_filter_->setTargetFrames({fixed_frame_, tilt_.tilt_base_frame});
+  // The filter also waits for the transform at stamp + tolerance, i.e. up to the scan's last ray.
+  tf_filter_->setTolerance(ros::Duration(tf_tolerance_s));
+  tf_filter_->registerCallback(&CloudAssemblerNode::scanCallback, this);
+  tf_filter_->registerFailureCallback(
+      [this](const sensor_msgs::LaserScanConstPtr& scan, tf2_ros::filter_failure_reasons::FilterFailureReason reason) {
+        scanDropped(scan, reason);
+      });
+  sweep_sub_ = nh_.subscribe("sweep", 20, &CloudAssemblerNode::sweepCallback, this);
+  timer_ = nh_.createTimer(ros::Duration(0.05), &CloudAssemblerNode::poll, this);
+
+  diagnostics_.setHardwareID("cloud_assembler");
+  diagnostics_.add("sweep assembly", this, &CloudAssemblerNode::diagnose);
+}
+
+void CloudAssemblerNode::scanCallback(const sensor_msgs::LaserScanConstPtr& scan)
+{
+  ++scans_received_;
+  try
+  {
+    std::vector<cloud::SweepPoint> points;
+    projectLaserScan(*scan, tf_buffer_, fixed_frame_, tilt_, points);
+    assembler_->addScan(scan->header.stamp.toNSec(), std::move(points));
+    publishReady();
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ++scans_tf_dropped_;
+    ROS_WARN_THROTTLE(5.0, "cloud_assembler: scan dropped, transform unavailable: %s", e.what());
+  }
+}
+
+void CloudAssemblerNode::scanDropped(const sensor_msgs::LaserScanConstPtr& scan,
+                                     tf2_ros::filter_failure_reasons::FilterFailureReason reason)
+{
+  ++scans_received_;
+  ++scans_tf_dropped_;
+  ROS_WARN_THROTTLE(5.0, "cloud_assembler: scan from '%s' at %.3f dropped: no transform to %s (%s)",
+                    scan->header.frame_id.c_str(), scan->header.stamp.toSec(), fixed_frame_.c_str(),
+                    reason == tf2_ros::filter_failure_reasons::OutTheBack ? "older than the tf buffer" :
+                    reason == tf2_ros::filter_failure_reasons::EmptyFrameID ? "empty frame_id" :
+                                                                              "timed out or queue full");
+}
+
+void CloudAssemblerNode::sweepCallback(const rover_turn_assist::SweepInfoConstPtr& sweep)
+{
+  cloud::SweepSpec spec;
+  spec.sweep_id = sweep->sweep_id;
+  spec.start_ns = sweep->start_stamp.toNSec();
+  spec.end_ns = sweep->end_stamp.toNSec();
+  spec.scan_count = sweep->scan_count;
+  try
+  {
+    assembler_->addSweep(spec, ros::Time::now().toNSec());
+    publishReady();
+  }
+  catch (const DataError& e)
+  {
+    ++bad_sweeps_;
+    ROS_WARN_THROTTLE(5.0, "cloud_assembler: %s", e.what());
+  }
+}
+
+void CloudAssemblerNode::poll(const ros::TimerEvent&)
+{
+  publishReady();
+  diagnostics_.update();
+}
+
+void CloudAssemblerNode::publishReady()
+{
+  for (const auto& sweep : assembler_->poll(ros::Time::now().toNSec()))
+  {
+    if (sweep.scans_used == 0)
+    {
+      // e.g. the driver's latched sweep message from before this node started
+      ++empty_sweeps_;
+      ROS_WARN_THROTTLE(5.0, "cloud_assembler: sweep %u has none of its scans, not published", sweep.spec.sweep_id);
+      continue;
+    }
+    if (sweep.scans_used < sweep.spec.scan_count)
+      ROS_WARN_THROTTLE(5.0, "cloud_assembler: sweep %u published with %u of %u scans", sweep.spec.sweep_id,
+                        sweep.scans_used, sweep.spec.scan_count);
+    cloud_pub_.publish(toPointCloud2(sweep, fixed_frame_));
+    ++sweeps_published_;
+    last_cloud_points_ = sweep.points.size();
+  }
+}
+
+void CloudAssemblerNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  const auto& c = assembler_->counters();
+  if (scans_tf_dropped_ > scans_tf_dropped_reported_)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "scans dropped for missing transforms");
+  else if (c.sweeps_incomplete > 0 && c.sweeps_complete == 0)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "only incomplete sweeps so far");
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "assembling");
+  scans_tf_dropped_reported_ = scans_tf_dropped_;
+  status.add("fixed frame", fixed_frame_);
+  status.add("scans received", scans_received_);
+  status.add("scans dropped (tf)", scans_tf_dropped_);
+  status.add("scans late", c.scans_late);
+  status.add("scans discarded", c.scans_discarded);
+  status.add("sweeps published", sweeps_published_);
+  status.add("sweeps incomplete", c.sweeps_incomplete);
+  status.add("bad sweep messages", bad_sweeps_);
+  status.add("sweeps without scans", empty_sweeps_);
+  status.add("points in last cloud", last_cloud_points_);
+}
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,17 @@
+#include "rover_turn_assist/nodes/cloud_assembler_node.h"
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "cloud_assembler_node");
+  try
+  {
+    rover_turn_assist::nodes::CloudAssemblerNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("cloud_assembler_node: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

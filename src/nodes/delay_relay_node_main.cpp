@@ -1,0 +1,17 @@
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/nodes/delay_relay_node.h"
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "delay_relay");
+  try
+  {
+    rover_turn_assist::nodes::DelayRelayNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  }
+  catch (const rover_turn_assist::ConfigError& e)
+  {
+    ROS_FATAL("delay_relay: %s", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,471 @@
+#include "rover_turn_assist/nodes/elevation_mapper_node.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/elevation/config.h"
+#include "rover_turn_assist/elevation/map_io.h"
+
+namespace rover_turn_assist::nodes
+{
+namespace
+{
+using elevation::ElevationMap;
+using elevation::ParamMap;
+
+const std::vector<std::string> NODE_KEYS{"fixed_frame", "robot_frame",  "follow_robot",
+                                         "mesh_cell_stride", "map_layers", "elevation_filters"};
+const std::vector<std::string> DEFAULT_LAYERS{"mean", "variance", "count", "min", "max", "filtered", "class"};
+
+/// Jet-like colour for t in [0, 1].
+std_msgs::ColorRGBA heightColour(float t)
+{
+  t = std::clamp(t, 0.0f, 1.0f);
+  std_msgs::ColorRGBA c;
+  c.r = std::clamp(1.5f - std::fabs(4.0f * t - 3.0f), 0.0f, 1.0f);
+  c.g = std::clamp(1.5f - std::fabs(4.0f * t - 2.0f), 0.0f, 1.0f);
+  c.b = std::clamp(1.5f - std::fabs(4.0f * t - 1.0f), 0.0f, 1.0f);
+  c.a = 1.0f;
+  return c;
+}
+
+void finiteRange(const std::vector<float>& v, float& lo, float& hi)
+{
+  lo = INFINITY;
+  hi = -INFINITY;
+  for (float x : v)
+    if (std::isfinite(x))
+    {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  if (!(hi > lo))
+    hi = lo + 1.0f;
+}
+}  // namespace
+
+ParamMap toParamMap(const XmlRpc::XmlRpcValue& value_in, const std::string& context)
+{
+  XmlRpc::XmlRpcValue value = value_in;  // XmlRpc's accessors are not const
+  ParamMap p(context);
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    throw ConfigError(context + ": expected a map of parameters");
+  for (auto it = value.begin(); it != value.end(); ++it)
+  {
+    XmlRpc::XmlRpcValue& v = it->second;
+    switch (v.getType())
+    {
+      case XmlRpc::XmlRpcValue::TypeBoolean:
+        p.set(it->first, static_cast<bool>(v));
+        break;
+      case XmlRpc::XmlRpcValue::TypeInt:
+        p.set(it->first, static_cast<long>(static_cast<int>(v)));
+        break;
+      case XmlRpc::XmlRpcValue::TypeDouble:
+        p.set(it->first, static_cast<double>(v));
+        break;
+      case XmlRpc::XmlRpcValue::TypeString:
+        p.set(it->first, static_cast<std::string>(v));
+        break;
+      default:
+        throw ConfigError(context + ": parameter '" + it->first + "' must be a scalar");
+    }
+  }
+  return p;
+}
+
+std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list_in)
+{
+  XmlRpc::XmlRpcValue list = list_in;
+  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    throw ConfigError("elevation_filters must be a list of {name, type, params}");
+  std::vector<elevation::FilterSpec> specs;
+  for (int i = 0; i < list.size(); ++i)
+  {
+    XmlRpc::XmlRpcValue& e = list[i];
+    const std::string where = "elevation_filters[" + std::to_string(i) + "]";
+    if (e.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+      throw ConfigError(where + " must be a map");
+    for (auto it = e.begin(); it != e.end(); ++it)
+      if (it->first != "name" && it->first != "type" && it->first != "params")
+        throw ConfigError(where + ": unknown key '" + it->first + "'");
+    if (!e.hasMember("name") || e["name"].getType() != XmlRpc::XmlRpcValue::TypeString || !e.hasMember("type") ||
+        e["type"].getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw ConfigError(where + " needs string name and type");
+    elevation::FilterSpec s;
+    s.name = static_cast<std::string>(e["name"]);
+    s.type = static_cast<std::string>(e["type"]);
+    if (e.hasMember("params"))
+      s.params = toParamMap(e["params"], "filter '" + s.name + "'");
+    specs.push_back(std::move(s));
+  }
+  return specs;
+}
+
+rover_turn_assist::ElevationMap toMessage(const ElevationMap& map, const std::vector<std::string>& layers,
+                                          const ros::Time& stamp)
+{
+  rover_turn_assist::ElevationMap msg;
+  const auto& g = map.geometry();
+  msg.header.stamp = stamp;
+  msg.header.frame_id = map.frame_id;
+  msg.resolution_m = g.resolution_m;
+  msg.width = static_cast<std::uint32_t>(g.width);
+  msg.height = static_cast<std::uint32_t>(g.height);
+  msg.origin.position.x = g.origin_x_m;
+  msg.origin.position.y = g.origin_y_m;
+  msg.origin.orientation.w = 1.0;
+  for (const auto& name : layers.empty() ? map.names() : layers)
+  {
+    if (!map.has(name))
+      continue;  // e.g. filtered before the first chain run
+    rover_turn_assist::ElevationLayer l;
+    l.name = name;
+    l.data = map.layer(name);
+    msg.layers.push_back(std::move(l));
+  }
+  return msg;
+}
+
+nav_msgs::OccupancyGrid toMessage(const common::OccupancyGrid& grid, const ros::Time& stamp)
+{
+  nav_msgs::OccupancyGrid msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = grid.frame_id;
+  msg.info.map_load_time = stamp;
+  msg.info.resolution = static_cast<float>(grid.resolution_m);
+  msg.info.width = static_cast<std::uint32_t>(grid.width);
+  msg.info.height = static_cast<std::uint32_t>(grid.height);
+  msg.info.origin.position.x = grid.origin_x_m;
+  msg.info.origin.position.y = grid.origin_y_m;
+  msg.info.origin.orientation.w = 1.0;
+  msg.data = grid.data;
+  return msg;
+}
+
+sensor_msgs::PointCloud2 toCloud(const ElevationMap& map, const std::string& layer, const ros::Time& stamp)
+{
+  const auto& g = map.geometry();
+  const auto& h = map.layer(layer);
+  float lo, hi;
+  finiteRange(h, lo, hi);
+  std::size_t n = 0;
+  for (float v : h)
+    n += std::isfinite(v);
+  sensor_msgs::PointCloud2 cloud;
+  cloud.header.stamp = stamp;
+  cloud.header.frame_id = map.frame_id;
+  sensor_msgs::PointCloud2Modifier mod(cloud);
+  mod.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32, "z",
+                           1, sensor_msgs::PointField::FLOAT32, "rgb", 1, sensor_msgs::PointField::FLOAT32);
+  mod.resize(n);
+  sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
+  sensor_msgs::PointCloud2Iterator<std::uint8_t> rgb(cloud, "rgb");
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const float v = h[static_cast<std::size_t>(cy) * g.width + cx];
+      if (!std::isfinite(v))
+        continue;
+      *x = static_cast<float>(g.cellCenterX(cx));
+      *y = static_cast<float>(g.cellCenterY(cy));
+      *z = v;
+      const auto c = heightColour((v - lo) / (hi - lo));
+      rgb[0] = static_cast<std::uint8_t>(255 * c.b);  // PCL's packed rgb: b, g, r in memory
+      rgb[1] = static_cast<std::uint8_t>(255 * c.g);
+      rgb[2] = static_cast<std::uint8_t>(255 * c.r);
+      rgb[3] = 0;
+      ++x;
+      ++y;
+      ++z;
+      ++rgb;
+    }
+  cloud.is_dense = true;
+  return cloud;
+}
+
+visualization_msgs::Marker toMesh(const ElevationMap& map, const std::string& layer, int stride, const ros::Time& stamp)
+{
+  const auto& g = map.geometry();
+  const auto& h = map.layer(layer);
+  float lo, hi;
+  finiteRange(h, lo, hi);
+  visualization_msgs::Marker m;
+  m.header.stamp = stamp;
+  m.header.frame_id = map.frame_id;
+  m.ns = "elevation_mesh";
+  m.id = 0;
+  m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 1.0;
+  m.color.a = 1.0;
+  auto vertex = [&](int cx, int cy) {
+    geometry_msgs::Point p;
+    p.x = g.cellCenterX(cx);
+    p.y = g.cellCenterY(cy);
+    p.z = h[static_cast<std::size_t>(cy) * g.width + cx];
+    m.points.push_back(p);
+    m.colors.push_back(heightColour((static_cast<float>(p.z) - lo) / (hi - lo)));
+  };
+  for (int cy = 0; cy + stride < g.height; cy += stride)
+    for (int cx = 0; cx + stride < g.width; cx += stride)
+    {
+      auto ok = [&](int x, int y) { return std::isfinite(h[static_cast<std::size_t>(y) * g.width + x]); };
+      if (!ok(cx, cy) || !ok(cx + stride, cy) || !ok(cx, cy + stride) || !ok(cx + stride, cy + stride))
+        continue;
+      vertex(cx, cy);
+      vertex(cx + stride, cy);
+      vertex(cx + stride, cy + stride);
+      vertex(cx, cy);
+      vertex(cx + stride, cy + stride);
+      vertex(cx, cy + stride);
+    }
+  return m;
+}
+
+ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
+{
+  std::string urdf;
+  if (!nh_.getParam("robot_description", urdf))
+    throw ConfigError("parameter robot_description (the URDF) is not set");
+  vehicle_ = common::vehicleGeometryFromUrdf(urdf);
+
+  XmlRpc::XmlRpcValue all;
+  if (pnh_.getParam(pnh_.getNamespace(), all) && all.getType() == XmlRpc::XmlRpcValue::TypeStruct)
+  {
+    const auto& core = elevation::mapperConfigKeys();
+    for (auto it = all.begin(); it != all.end(); ++it)
+      if (std::find(core.begin(), core.end(), it->first) == core.end() &&
+          std::find(NODE_KEYS.begin(), NODE_KEYS.end(), it->first) == NODE_KEYS.end())
+        throw ConfigError("unknown parameter ~" + it->first);
+  }
+  pnh_.param<std::string>("fixed_frame", fixed_frame_, fixed_frame_);
+  pnh_.param<std::string>("robot_frame", robot_frame_, robot_frame_);
+  pnh_.param("follow_robot", follow_robot_, follow_robot_);
+  pnh_.param("mesh_cell_stride", mesh_cell_stride_, mesh_cell_stride_);
+  if (fixed_frame_.empty() || robot_frame_.empty())
+    throw ConfigError("~fixed_frame and ~robot_frame must not be empty");
+  if (mesh_cell_stride_ < 1 || mesh_cell_stride_ > 100)
+    throw ConfigError("~mesh_cell_stride = " + std::to_string(mesh_cell_stride_) + " must be in 1..100");
+  if (!pnh_.getParam("map_layers", map_layers_))
+    map_layers_ = DEFAULT_LAYERS;
+
+  Settings s = readSettings();
+  mapper_ = std::make_unique<elevation::Mapper>(s.mapper, elevation::FilterChain(s.filters), 0.0, 0.0);
+
+  map_pub_ = nh_.advertise<rover_turn_assist::ElevationMap>("elevation_map", 1);
+  trav_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
+  cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("elevation_cloud", 1);
+  mesh_pub_ = nh_.advertise<visualization_msgs::Marker>("elevation_mesh", 1);
+  save_srv_ = nh_.advertiseService("save_map", &ElevationMapperNode::saveMap, this);
+  reload_srv_ = pnh_.advertiseService("reload_config", &ElevationMapperNode::reloadConfig, this);
+  diagnostics_.setHardwareID("elevation_mapper");
+  diagnostics_.add("elevation map", this, &ElevationMapperNode::diagnose);
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  cloud_sub_ = nh_.subscribe("sweep_cloud", 2, &ElevationMapperNode::cloudCallback, this);
+  ROS_INFO("elevation_mapper: %d x %d cells at %.3f m in %s, %zu filters", mapper_->grid().geometry().width,
+           mapper_->grid().geometry().height, s.mapper.grid.resolution_m, fixed_frame_.c_str(), s.filters.size());
+}
+
+ElevationMapperNode::Settings ElevationMapperNode::readSettings() const
+{
+  Settings s;
+  ParamMap p("elevation_mapper");
+  for (const auto& key : elevation::mapperConfigKeys())
+  {
+    XmlRpc::XmlRpcValue v;
+    if (!pnh_.getParam(key, v))
+      continue;
+    XmlRpc::XmlRpcValue one;
+    one[key] = v;
+    const ParamMap single = toParamMap(one, "elevation_mapper");
+    p.set(key, single.values().at(key));
+  }
+  s.mapper = elevation::mapperConfigFromParams(p, vehicle_);
+  XmlRpc::XmlRpcValue filters;
+  if (pnh_.getParam("elevation_filters", filters))
+    s.filters = toFilterSpecs(filters);
+  else
+    s.filters = elevation::loadFilterChainFile(std::string(RTA_SOURCE_DIR) + "/config/elevation_filters.yaml");
+  // Build once so that a bad chain is reported here, naming the filter.
+  elevation::FilterChain check(s.filters);
+  return s;
+}
+
+void ElevationMapperNode::fault(const std::string& what)
+{
+  ++faults_;
+  last_error_ = what;
+  ROS_ERROR_THROTTLE(5.0, "elevation_mapper: %s", what.c_str());
+}
+
+void ElevationMapperNode::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg)
+{
+  ++clouds_;
+  try
+  {
+    processCloud(*msg);
+  }
+  catch (const std::exception& e)
+  {
+    fault(std::string("cloud dropped, last map kept: ") + e.what());
+  }
+  diagnostics_.update();
+}
+
+void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  bool has_x = false, has_y = false, has_z = false;
+  for (const auto& f : msg.fields)
+  {
+    const bool f32 = f.datatype == sensor_msgs::PointField::FLOAT32 && f.count == 1;
+    has_x |= f.name == "x" && f32;
+    has_y |= f.name == "y" && f32;
+    has_z |= f.name == "z" && f32;
+  }
+  if (!has_x || !has_y || !has_z)
+    throw DataError("sweep_cloud needs float32 fields x, y and z");
+  const std::size_t n = static_cast<std::size_t>(msg.width) * msg.height;
+  if (n == 0)
+    throw DataError("empty sweep_cloud");
+  if (msg.data.size() < n * msg.point_step)
+    throw DataError("sweep_cloud data is shorter than width x height x point_step");
+
+  Eigen::Isometry3f T_fixed_cloud = Eigen::Isometry3f::Identity();
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != fixed_frame_)
+  {
+    // lookupTransform throws tf2::TransformException (a std::exception): caught by the callback.
+    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, msg.header.frame_id, msg.header.stamp, ros::Duration(0.2));
+    const auto& r = tf.transform.rotation;
+    const auto& t = tf.transform.translation;
+    T_fixed_cloud = Eigen::Translation3f(t.x, t.y, t.z) * Eigen::Quaternionf(r.w, r.x, r.y, r.z);
+  }
+  std::vector<elevation::Point3f> pts;
+  pts.reserve(n);
+  sensor_msgs::PointCloud2ConstIterator<float> x(msg, "x"), y(msg, "y"), z(msg, "z");
+  for (std::size_t i = 0; i < n; ++i, ++x, ++y, ++z)
+  {
+    const Eigen::Vector3f p = T_fixed_cloud * Eigen::Vector3f(*x, *y, *z);
+    pts.push_back({p.x(), p.y(), p.z()});
+  }
+
+  if (follow_robot_)
+  {
+    try
+    {
+      const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
+      mapper_->moveTo(tf.transform.translation.x, tf.transform.translation.y);
+    }
+    catch (const tf2::TransformException& e)
+    {
+      ROS_WARN_THROTTLE(10.0, "elevation_mapper: map not moved, no %s -> %s: %s", fixed_frame_.c_str(),
+                        robot_frame_.c_str(), e.what());
+    }
+  }
+  // A cloud without a single point in the map would wipe it (replace mode): refuse it first.
+  const auto g = mapper_->grid().geometry();
+  std::size_t inside = 0, finite = 0;
+  for (const auto& p : pts)
+  {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      continue;
+    ++finite;
+    int cx, cy;
+    g.worldToCell(p.x, p.y, cx, cy);
+    inside += g.inside(cx, cy);
+  }
+  if (inside == 0)
+    throw DataError("none of the " + std::to_string(n) + " points (" + std::to_string(finite) +
+                    " finite) lies inside the map");
+  last_stats_ = mapper_->integrate(pts);
+  elevation::Mapper::Output out = mapper_->compute(fixed_frame_);
+  last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const ros::Time stamp = msg.header.stamp;
+  map_pub_.publish(toMessage(out.map, map_layers_, stamp));
+  trav_pub_.publish(toMessage(out.traversability, stamp));
+  const std::string height = out.map.has(elevation::layer::FILTERED) ? elevation::layer::FILTERED
+                                                                     : elevation::layer::ELEVATION;
+  if (cloud_pub_.getNumSubscribers() > 0)
+    cloud_pub_.publish(toCloud(out.map, height, stamp));
+  if (mesh_pub_.getNumSubscribers() > 0)
+    mesh_pub_.publish(toMesh(out.map, height, mesh_cell_stride_, stamp));
+  last_ = std::move(out);
+}
+
+bool ElevationMapperNode::saveMap(rover_turn_assist::SaveMap::Request& req, rover_turn_assist::SaveMap::Response& res)
+{
+  if (!last_)
+  {
+    res.success = false;
+    res.message = "no map yet (no sweep_cloud received)";
+    return true;
+  }
+  if (req.directory.empty())
+  {
+    res.success = false;
+    res.message = "directory is empty";
+    return true;
+  }
+  try
+  {
+    elevation::writeMapDirectory(req.directory, last_->map, last_->traversability);
+    res.success = true;
+    res.message = "wrote " + req.directory;
+  }
+  catch (const std::exception& e)
+  {
+    res.success = false;
+    res.message = e.what();
+    fault(std::string("save_map: ") + e.what());
+  }
+  return true;
+}
+
+bool ElevationMapperNode::reloadConfig(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  try
+  {
+    Settings s = readSettings();
+    mapper_->reconfigure(s.mapper, elevation::FilterChain(s.filters));
+    ++reloads_;
+    res.success = true;
+    res.message = "reloaded: " + std::to_string(s.filters.size()) + " filters";
+    ROS_INFO("elevation_mapper: %s", res.message.c_str());
+  }
+  catch (const std::exception& e)
+  {
+    res.success = false;
+    res.message = std::string("kept the previous configuration: ") + e.what();
+    fault(res.message);
+  }
+  return true;
+}
+
+void ElevationMapperNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  if (!last_)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no map yet");
+  else if (faults_ > 0)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "running; last fault: " + last_error_);
+  else
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "mapping");
+  stat.add("clouds", clouds_);
+  stat.add("faults", faults_);
+  stat.add("reloads", reloads_);
+  stat.add("points accepted", last_stats_.accepted);
+  stat.add("points non-finite", last_stats_.non_finite);
+  stat.add("points outside", last_stats_.outside);
+  stat.add("cells rejected by the gate", last_stats_.cells_rejected);
+  stat.add("update time [s]", last_update_s_);
+}
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,17 @@
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/nodes/elevation_mapper_node.h"
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "elevation_mapper");
+  try
+  {
+    rover_turn_assist::nodes::ElevationMapperNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  }
+  catch (const rover_turn_assist::ConfigError& e)
+  {
+    ROS_FATAL("elevation_mapper: %s", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,198 @@
+#include "rover_turn_assist/nodes/mount_calibration_node.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <chrono>
+#include <thread>
+#include <fstream>
+
+#include "rover_turn_assist/cloud/calibration_file.h"
+#include "rover_turn_assist/cloud/tilt_geometry.h"
+#include "rover_turn_assist/common/errors.h"
+
+namespace rover_turn_assist::nodes
+{
+std::vector<Eigen::Vector3d> cloudPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& T)
+{
+  for (const char* name : {"x", "y", "z"})
+  {
+    bool found = false;
+    for (const auto& f : cloud.fields)
+      found = found || (f.name == name && f.datatype == sensor_msgs::PointField::FLOAT32 && f.count == 1);
+    if (!found)
+      throw DataError(std::string("cloud has no float32 field '") + name + "'");
+  }
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(static_cast<std::size_t>(cloud.width) * cloud.height);
+  sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
+  for (; x != x.end(); ++x, ++y, ++z)
+    out.push_back(T * Eigen::Vector3d(*x, *y, *z));
+  return out;
+}
+
+namespace
+{
+double doubleParam(const ros::NodeHandle& pnh, const std::string& name, double fallback)
+{
+  double v;
+  pnh.param(name, v, fallback);
+  return v;
+}
+
+std::size_t countParam(const ros::NodeHandle& pnh, const std::string& name, std::size_t fallback)
+{
+  int v;
+  pnh.param(name, v, static_cast<int>(fallback));
+  if (v < 0)
+    throw ConfigError("~" + name + " must be >= 0");
+  return static_cast<std::size_t>(v);
+}
+}  // namespace
+
+MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), pnh_(pnh), tf_buffer_(ros::Duration(300.0)), tf_listener_(tf_buffer_)
+{
+  pnh_.param<std::string>("calibration_file", calibration_file_, "");
+  pnh_.param<std::string>("base_frame", base_frame_, "base_link");
+  bool calibrate_on_start = false, write_file = true;
+  pnh_.param("calibrate_on_start", calibrate_on_start, calibrate_on_start);
+  pnh_.param("write_file", write_file, write_file);
+  if (base_frame_.empty())
+    throw ConfigError("~base_frame must not be empty");
+  sweep_timeout_s_ = doubleParam(pnh_, "sweep_timeout_s", sweep_timeout_s_);
+  if (!(sweep_timeout_s_ > 0.0))
+    throw ConfigError("~sweep_timeout_s must be > 0");
+  cloud::MountCalibrationConfig& c = config_;
+  c.max_range_m = doubleParam(pnh_, "max_range_m", c.max_range_m);
+  c.floor_search_height_m = doubleParam(pnh_, "floor_search_height_m", c.floor_search_height_m);
+  c.floor_threshold_m = doubleParam(pnh_, "floor_threshold_m", c.floor_threshold_m);
+  c.max_floor_tilt_rad = doubleParam(pnh_, "max_floor_tilt_rad", c.max_floor_tilt_rad);
+  c.min_floor_points = countParam(pnh_, "min_floor_points", c.min_floor_points);
+  c.min_floor_fraction = doubleParam(pnh_, "min_floor_fraction", c.min_floor_fraction);
+  c.max_residual_rms_m = doubleParam(pnh_, "max_residual_rms_m", c.max_residual_rms_m);
+  pnh_.param("estimate_yaw", c.estimate_yaw, c.estimate_yaw);
+  c.edge_min_height_m = doubleParam(pnh_, "edge_min_height_m", c.edge_min_height_m);
+  c.edge_max_height_m = doubleParam(pnh_, "edge_max_height_m", c.edge_max_height_m);
+  c.max_edge_distance_m = doubleParam(pnh_, "max_edge_distance_m", c.max_edge_distance_m);
+  c.edge_threshold_m = doubleParam(pnh_, "edge_threshold_m", c.edge_threshold_m);
+  c.max_yaw_rad = doubleParam(pnh_, "max_yaw_rad", c.max_yaw_rad);
+  c.min_edge_points = countParam(pnh_, "min_edge_points", c.min_edge_points);
+  c.max_iterations = static_cast<int>(countParam(pnh_, "max_iterations", static_cast<std::size_t>(c.max_iterations)));
+  cloud::validate(config_);
+  // A malformed file is a configuration error now, not after a calibration; a missing one is a
+  // first calibration (zero correction).
+  if (!calibration_file_.empty() && std::ifstream(calibration_file_).good())
+    cloud::readMountCorrection(calibration_file_);
+
+  std::string urdf;
+  if (!nh_.getParam("robot_description", urdf))
+    throw ConfigError("parameter robot_description is not set");
+  geometry_ = common::vehicleGeometryFromUrdf(urdf);
+
+  ros::SubscribeOptions options = ros::SubscribeOptions::create<sensor_msgs::PointCloud2>(
+      "sweep_cloud", 2, [this](const sensor_msgs::PointCloud2ConstPtr& c) { cloudCallback(c); }, ros::VoidPtr(), &cloud_queue_);
+  cloud_sub_ = nh_.subscribe(options);
+  cloud_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &cloud_queue_);
+  cloud_spinner_->start();
+  service_ = nh_.advertiseService("calibrate_mount", &MountCalibrationNode::calibrate, this);
+  if (calibrate_on_start)
+    start_thread_ = std::thread([this, write_file] {
+      rover_turn_assist::CalibrateMount::Request request;
+      rover_turn_assist::CalibrateMount::Response response;
+      request.write_file = write_file;
+      calibrate(request, response);
+    });
+}
+
+MountCalibrationNode::~MountCalibrationNode()
+{
+  if (start_thread_.joinable())
+    start_thread_.join();
+  cloud_spinner_->stop();
+}
+
+void MountCalibrationNode::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud)
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest_ = cloud;
+    ++clouds_received_;
+  }
+  cloud_arrived_.notify_all();
+}
+
+bool MountCalibrationNode::calibrate(rover_turn_assist::CalibrateMount::Request& request,
+                                     rover_turn_assist::CalibrateMount::Response& response)
+{
+  try
+  {
+    // One calibration at a time: the on-start run and service calls share the calibration file.
+    std::lock_guard<std::mutex> lock(run_mutex_);
+    run(request.write_file, response);
+  }
+  catch (const std::exception& e)
+  {
+    response.success = false;
+    response.message = e.what();
+  }
+  if (response.success)
+    ROS_INFO("calibrate_mount: %s", response.message.c_str());
+  else
+    ROS_WARN("calibrate_mount failed: %s", response.message.c_str());
+  return true;
+}
+
+void MountCalibrationNode::run(bool write_file, rover_turn_assist::CalibrateMount::Response& response)
+{
+  response.success = false;
+  if (write_file && calibration_file_.empty())
+  {
+    response.message = "write_file requested but ~calibration_file is not set";
+    return;
+  }
+  // A sweep taken after the request: the one latched before may predate the rover standing still.
+  sensor_msgs::PointCloud2ConstPtr cloud;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const std::uint64_t seen = clouds_received_;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(sweep_timeout_s_);
+    // Short waits, so that a shutdown is noticed while waiting for a sweep.
+    while (clouds_received_ == seen && ros::ok() && std::chrono::steady_clock::now() < deadline)
+      cloud_arrived_.wait_for(lock, std::chrono::milliseconds(200));
+    if (clouds_received_ == seen)
+    {
+      response.message = "no sweep_cloud within " + std::to_string(sweep_timeout_s_) + " s";
+      return;
+    }
+    cloud = latest_;
+  }
+  std::string error;
+  if (!tf_buffer_.canTransform(base_frame_, cloud->header.frame_id, cloud->header.stamp, ros::Duration(1.0), &error))
+  {
+    response.message = "no transform " + base_frame_ + " <- " + cloud->header.frame_id + ": " + error;
+    return;
+  }
+  const Eigen::Isometry3d T =
+      tf2::transformToEigen(tf_buffer_.lookupTransform(base_frame_, cloud->header.frame_id, cloud->header.stamp));
+  const auto result = cloud::calibrateMount(cloudPoints(*cloud, T), geometry_, config_);
+  response.roll_rad = result.roll_rad;
+  response.yaw_rad = result.yaw_rad;
+  response.height_error_m = result.height_error_m;
+  response.residual_rms_m = result.residual_rms_m;
+  response.inlier_count = static_cast<std::uint32_t>(result.inlier_count);
+  response.message = result.message;
+  if (!result.success)
+    return;
+  if (write_file)
+  {
+    // The running robot_description already contains the file's correction: compose, not replace.
+    const auto previous = std::ifstream(calibration_file_).good() ? cloud::readMountCorrection(calibration_file_)
+                                                                   : cloud::MountCorrection{};
+    const auto next = cloud::composeCorrection(previous, result.roll_rad, result.yaw_rad, result.height_error_m);
+    cloud::writeMountCorrection(calibration_file_, next, "mount_calibration_node: " + result.message);
+    response.message += "; wrote " + calibration_file_ + " (restart robot_state_publisher's launch to apply)";
+  }
+  response.success = true;
+}
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,502 @@
+#include "rover_turn_assist/nodes/operator_console_node.h"
+
+#include <nlohmann/json.hpp>
+#include <visualization_msgs/Marker.h>
+
+#include <ros/callback_queue.h>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "rover_turn_assist/PlanManeuver.h"
+#include "rover_turn_assist/common/errors.h"
+
+namespace rover_turn_assist::nodes
+{
+namespace
+{
+constexpr const char* CONSOLE_MARKER = "console";
+constexpr const char* PREVIEW_PREFIX = "maneuver_";
+
+// A function run by the callback queue's spinner threads.
+class DeferredCall : public ros::CallbackInterface
+{
+public:
+  explicit DeferredCall(std::function<void()> f) : f_(std::move(f)) {}
+  CallResult call() override
+  {
+    f_();
+    return Success;
+  }
+
+private:
+  std::function<void()> f_;
+};
+
+geometry_msgs::Pose poseFrom2D(const geometry_msgs::Pose2D& p, double z_m)
+{
+  geometry_msgs::Pose pose;
+  pose.position.x = p.x;
+  pose.position.y = p.y;
+  pose.position.z = z_m;
+  pose.orientation.z = std::sin(p.theta / 2.0);
+  pose.orientation.w = std::cos(p.theta / 2.0);
+  return pose;
+}
+
+std::string summary(const rover_turn_assist::Maneuver& m)
+{
+  std::ostringstream out;
+  out.precision(2);
+  out << std::fixed << "maneuver " << m.id << ": " << m.method << ", " << m.metrics.length_m << " m, "
+      << m.metrics.cusps << " cusps";
+  return out.str();
+}
+
+std::vector<std::string> methodsParam(const ros::NodeHandle& pnh)
+{
+  std::vector<std::string> methods{"auto", "seven_atomic", "six_atomic", "smooth", "turn", "shift", "reeds_shepp"};
+  if (pnh.hasParam("methods") && !pnh.getParam("methods", methods))
+    throw ConfigError("~methods must be a list of method names");
+  if (methods.empty())
+    throw ConfigError("~methods must name at least one method");
+  for (const auto& m : methods)
+    if (m.empty() || m.find(' ') != std::string::npos)
+      throw ConfigError("~methods: '" + m + "' is not a method name");
+  return methods;
+}
+}  // namespace
+
+OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh)
+  , console_frame_(pnh.param<std::string>("console_frame", "base_link"))
+  , server_wait_s_(pnh.param("server_wait_s", 5.0))
+  , logic_(pnh.param("auto_execute", false), methodsParam(pnh))
+{
+  if (!std::isfinite(server_wait_s_) || server_wait_s_ < 0.0)
+    throw ConfigError("~server_wait_s must be finite and >= 0, got " + std::to_string(server_wait_s_));
+  if (console_frame_.empty())
+    throw ConfigError("~console_frame must not be empty");
+
+  status_pub_ = nh_.advertise<std_msgs::String>("operator_status", 10, true);
+  progress_pub_ = nh_.advertise<visualization_msgs::Marker>("operator_console/progress", 10, true);
+  plan_client_ = nh_.serviceClient<rover_turn_assist::PlanManeuver>("plan_maneuver");
+  sweep_client_ = nh_.serviceClient<std_srvs::Trigger>("start_sweep");
+  action_client_ = std::make_unique<ActionClient>(nh_, "execute_maneuver", false);
+  markers_ = std::make_unique<interactive_markers::InteractiveMarkerServer>(nh_.resolveName("operator_console"));
+
+  // The marker server calls these with its own lock held, while our other callbacks take our lock
+  // and then the server's: handling the click later, from the callback queue, keeps one lock order.
+  const auto feedback = [this](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& f) {
+    ros::getGlobalCallbackQueue()->addCallback(boost::make_shared<DeferredCall>([this, f] { onMenu(f); }));
+  };
+  preview_commands_[preview_menu_.insert("Execute", feedback)] = "execute";
+  preview_commands_[preview_menu_.insert("Cancel", feedback)] = "cancel";
+  const auto replan = preview_menu_.insert("Replan with method");
+  for (const auto& method : logic_.methods())
+    preview_commands_[preview_menu_.insert(replan, method, feedback)] = "replan " + method;
+  preview_commands_[preview_menu_.insert("Request new sweep", feedback)] = "sweep";
+  console_commands_[console_menu_.insert("Request new sweep", feedback)] = "sweep";
+  console_commands_[console_menu_.insert("Cancel", feedback)] = "cancel";
+
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    showConsoleMarker();
+    publishStatus(logic_.autoExecute() ? "ready (auto_execute: previews run without confirmation)" : "ready");
+  }
+  execute_srv_ = pnh.advertiseService("execute", &OperatorConsoleNode::onExecuteService, this);
+  cancel_srv_ = pnh.advertiseService("cancel", &OperatorConsoleNode::onCancelService, this);
+  sweep_srv_ = pnh.advertiseService("request_sweep", &OperatorConsoleNode::onSweepService, this);
+  command_sub_ = nh_.subscribe("operator_command", 10, &OperatorConsoleNode::onCommand, this);
+  preview_sub_ = nh_.subscribe("maneuver_preview", 10, &OperatorConsoleNode::onPreview, this);
+}
+
+void OperatorConsoleNode::onPreview(const rover_turn_assist::ManeuverConstPtr& maneuver)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  takePreview(*maneuver);
+}
+
+void OperatorConsoleNode::takePreview(const rover_turn_assist::Maneuver& maneuver)
+{
+  const std::uint32_t previous = logic_.previewId();
+  const bool run = logic_.onPreview(maneuver.id);
+  if (logic_.previewId() == previous && !run)
+    return;  // a maneuver already known
+  if (run)
+  {
+    executing_ = maneuver;
+    startExecution();
+    return;
+  }
+  preview_ = maneuver;
+  if (logic_.state() == teleop::ConsoleState::Previewing)
+    showPreviewMarker();
+  publishStatus("preview " + summary(maneuver) +
+                (logic_.state() == teleop::ConsoleState::Executing ? " (kept until the running maneuver ends)" : ""));
+}
+
+void OperatorConsoleNode::onCommand(const std_msgs::StringConstPtr& command)
+{
+  const teleop::Decision decision = dispatch(command->data);
+  if (!decision.accepted)
+    ROS_WARN_THROTTLE(1.0, "operator_console: '%s' refused: %s", command->data.c_str(), decision.message.c_str());
+}
+
+void OperatorConsoleNode::onMenu(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback)
+{
+  if (feedback->event_type != visualization_msgs::InteractiveMarkerFeedback::MENU_SELECT)
+    return;
+  // Entry handles are numbered per menu, so the marker says which menu was used.
+  const auto& commands = feedback->marker_name == CONSOLE_MARKER ? console_commands_ : preview_commands_;
+  const auto it = commands.find(feedback->menu_entry_id);
+  if (it == commands.end())
+    return;
+  std::string line = it->second;
+  // The marker's name carries the maneuver id it was shown for: a confirmation that crossed a
+  // newer preview on a delayed link is then refused instead of executing the unseen maneuver.
+  const std::string prefix = PREVIEW_PREFIX;
+  if (feedback->marker_name.rfind(prefix, 0) == 0)
+  {
+    const std::string id = feedback->marker_name.substr(prefix.size());
+    if (line == "execute")
+    {
+      line += " " + id;
+    }
+    else if (line != "sweep")
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (id != std::to_string(logic_.previewId()))
+      {
+        publishStatus("menu '" + line + "' refused: it was chosen on maneuver " + id + ", which is no longer the preview");
+        return;
+      }
+    }
+  }
+  const teleop::Decision decision = dispatch(line);
+  if (!decision.accepted)
+    ROS_WARN_THROTTLE(1.0, "operator_console: menu '%s' refused: %s", line.c_str(), decision.message.c_str());
+}
+
+teleop::Decision OperatorConsoleNode::dispatch(const std::string& line)
+{
+  std::istringstream in(line);
+  std::string verb;
+  std::string argument;
+  std::string extra;
+  in >> verb >> argument >> extra;
+  if (!extra.empty())
+    return {false, "too many words in '" + line + "'"};
+  if (verb == "execute")
+  {
+    std::uint32_t id = 0;
+    if (!argument.empty())
+    {
+      try
+      {
+        std::size_t used = 0;
+        const unsigned long value = std::stoul(argument, &used);
+        if (used != argument.size() || value > UINT32_MAX)
+          throw std::invalid_argument(argument);
+        id = static_cast<std::uint32_t>(value);
+      }
+      catch (const std::exception&)
+      {
+        return {false, "'" + argument + "' is not a maneuver id"};
+      }
+    }
+    return execute(id);
+  }
+  if (verb == "cancel" && argument.empty())
+    return cancel();
+  if (verb == "replan" && !argument.empty())
+    return replan(argument);
+  if (verb == "sweep" && argument.empty())
+    return requestSweep();
+  return {false, "unknown command '" + line + "' (execute [ID] | cancel | replan METHOD | sweep)"};
+}
+
+teleop::Decision OperatorConsoleNode::execute(std::uint32_t id)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const rover_turn_assist::Maneuver candidate = preview_;
+  const teleop::Decision decision = logic_.requestExecute(id);
+  if (!decision.accepted)
+  {
+    publishStatus("execute refused: " + decision.message);
+    return decision;
+  }
+  executing_ = candidate;
+  startExecution();
+  return decision;
+}
+
+void OperatorConsoleNode::startExecution()
+{
+  segment_index_ = 0;
+  progress_ = 0.0;
+  if (!shown_marker_.empty())
+  {
+    markers_->erase(shown_marker_);
+    shown_marker_.clear();
+    markers_->applyChanges();
+  }
+  if (!action_client_->isServerConnected())
+  {
+    // Waiting here would block every other request; the server is either up or the launch is wrong.
+    logic_.onExecutionDone(teleop::Outcome::Failed, "execute_maneuver action server is not available");
+    finished_id_ = executing_.id;
+    publishStatus("maneuver " + std::to_string(executing_.id) + " not started: execute_maneuver is not available");
+    return;
+  }
+  rover_turn_assist::ExecuteManeuverGoal goal;
+  goal.maneuver = executing_;
+  const std::uint32_t id = executing_.id;
+  action_client_->sendGoal(
+      goal,
+      [this, id](const actionlib::SimpleClientGoalState& state,
+                 const rover_turn_assist::ExecuteManeuverResultConstPtr& result) { onActionDone(id, state, result); },
+      ActionClient::SimpleActiveCallback(),
+      [this, id](const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f) { onActionFeedback(id, f); });
+  publishStatus("executing " + summary(executing_));
+  publishProgressText("executing " + summary(executing_));
+}
+
+void OperatorConsoleNode::onActionFeedback(std::uint32_t id, const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (logic_.state() != teleop::ConsoleState::Executing || logic_.executingId() != id)
+    return;
+  segment_index_ = f->segment_index;
+  progress_ = f->progress;
+  const std::string text = teleop::progressText(f->segment_index, executing_.segments.size(), f->progress);
+  publishProgressText("maneuver " + std::to_string(id) + ": " + text);
+  publishStatus(text);
+}
+
+void OperatorConsoleNode::onActionDone(std::uint32_t id, const actionlib::SimpleClientGoalState& state,
+                                       const rover_turn_assist::ExecuteManeuverResultConstPtr& result)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (logic_.state() != teleop::ConsoleState::Executing || logic_.executingId() != id)
+    return;
+  teleop::Outcome outcome = teleop::Outcome::Failed;
+  if (state == actionlib::SimpleClientGoalState::SUCCEEDED && result && result->success)
+    outcome = teleop::Outcome::Succeeded;
+  else if (state == actionlib::SimpleClientGoalState::PREEMPTED || state == actionlib::SimpleClientGoalState::RECALLED)
+    outcome = teleop::Outcome::Cancelled;
+  std::string message = state.toString();
+  if (result)
+  {
+    final_position_error_m_ = result->final_position_error_m;
+    final_heading_error_rad_ = result->final_heading_error_rad;
+    if (!result->message.empty())
+      message += ": " + result->message;
+  }
+  if (outcome == teleop::Outcome::Succeeded)
+    progress_ = 1.0;
+  logic_.onExecutionDone(outcome, message);
+  finished_id_ = id;
+  publishProgressText("maneuver " + std::to_string(id) + " " + teleop::toString(outcome));
+  if (logic_.state() == teleop::ConsoleState::Previewing)
+    showPreviewMarker();
+  publishStatus("maneuver " + std::to_string(id) + " " + teleop::toString(outcome) + " (" + message + ")");
+}
+
+teleop::Decision OperatorConsoleNode::cancel()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool executing = logic_.state() == teleop::ConsoleState::Executing;
+  const teleop::Decision decision = logic_.requestCancel();
+  if (decision.accepted)
+  {
+    if (executing)
+    {
+      action_client_->cancelGoal();
+    }
+    else if (!shown_marker_.empty())
+    {
+      markers_->erase(shown_marker_);
+      shown_marker_.clear();
+      markers_->applyChanges();
+    }
+  }
+  publishStatus(decision.accepted ? decision.message : "cancel refused: " + decision.message);
+  return decision;
+}
+
+teleop::Decision OperatorConsoleNode::replan(const std::string& method)
+{
+  rover_turn_assist::PlanManeuver srv;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const teleop::Decision decision = logic_.requestReplan(method);
+    publishStatus(decision.accepted ? decision.message : "replan refused: " + decision.message);
+    if (!decision.accepted)
+      return decision;
+    srv.request.use_start = false;
+    srv.request.goal.header.frame_id = preview_.header.frame_id;
+    srv.request.goal.header.stamp = ros::Time::now();
+    srv.request.goal.pose = poseFrom2D(preview_.goal, 0.0);
+    srv.request.method = method;
+  }
+  if (!plan_client_.call(srv))
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publishStatus("replan failed: plan_maneuver is not available");
+    return {false, "plan_maneuver is not available"};
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (srv.response.error_code != rover_turn_assist::PlanManeuver::Response::OK)
+  {
+    publishStatus("replan with " + method + " failed: " + srv.response.message);
+    return {false, srv.response.message};
+  }
+  takePreview(srv.response.maneuver);
+  return {true, "replanned: " + summary(srv.response.maneuver)};
+}
+
+teleop::Decision OperatorConsoleNode::requestSweep()
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publishStatus("requesting a new sweep");
+  }
+  std_srvs::Trigger srv;
+  const bool called = sweep_client_.call(srv);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!called)
+  {
+    publishStatus("sweep request failed: start_sweep is not available");
+    return {false, "start_sweep is not available"};
+  }
+  publishStatus(std::string(srv.response.success ? "sweep started" : "sweep refused") +
+                (srv.response.message.empty() ? "" : ": " + srv.response.message));
+  return {srv.response.success != 0, srv.response.message};
+}
+
+bool OperatorConsoleNode::onExecuteService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  const teleop::Decision d = execute(0);
+  res.success = d.accepted;
+  res.message = d.message;
+  return true;
+}
+
+bool OperatorConsoleNode::onCancelService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  const teleop::Decision d = cancel();
+  res.success = d.accepted;
+  res.message = d.message;
+  return true;
+}
+
+bool OperatorConsoleNode::onSweepService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  const teleop::Decision d = requestSweep();
+  res.success = d.accepted;
+  res.message = d.message;
+  return true;
+}
+
+void OperatorConsoleNode::showPreviewMarker()
+{
+  if (!shown_marker_.empty())
+    markers_->erase(shown_marker_);
+  visualization_msgs::InteractiveMarker marker;
+  marker.header.frame_id = preview_.header.frame_id;
+  marker.name = PREVIEW_PREFIX + std::to_string(preview_.id);
+  marker.description = summary(preview_) + " - right-click: Execute / Cancel / Replan";
+  marker.pose = poseFrom2D(preview_.goal, 0.05);
+  marker.scale = 0.6;
+
+  visualization_msgs::Marker arrow;
+  arrow.type = visualization_msgs::Marker::ARROW;
+  arrow.scale.x = 0.5;
+  arrow.scale.y = 0.08;
+  arrow.scale.z = 0.08;
+  arrow.color.r = 1.0f;
+  arrow.color.g = 0.8f;
+  arrow.color.b = 0.1f;
+  arrow.color.a = 1.0f;
+  visualization_msgs::InteractiveMarkerControl control;
+  control.name = "menu";
+  control.interaction_mode = visualization_msgs::InteractiveMarkerControl::MENU;
+  control.always_visible = true;
+  control.markers.push_back(arrow);
+  marker.controls.push_back(control);
+
+  markers_->insert(marker);
+  preview_menu_.apply(*markers_, marker.name);
+  markers_->applyChanges();
+  shown_marker_ = marker.name;
+}
+
+void OperatorConsoleNode::showConsoleMarker()
+{
+  visualization_msgs::InteractiveMarker marker;
+  marker.header.frame_id = console_frame_;
+  marker.name = CONSOLE_MARKER;
+  marker.description = "rover - right-click: Request new sweep / Cancel";
+  marker.pose.position.z = 0.7;
+  marker.pose.orientation.w = 1.0;
+  marker.scale = 0.3;
+  visualization_msgs::Marker sphere;
+  sphere.type = visualization_msgs::Marker::SPHERE;
+  sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.12;
+  sphere.color.r = 0.2f;
+  sphere.color.g = 0.6f;
+  sphere.color.b = 1.0f;
+  sphere.color.a = 1.0f;
+  visualization_msgs::InteractiveMarkerControl control;
+  control.name = "menu";
+  control.interaction_mode = visualization_msgs::InteractiveMarkerControl::MENU;
+  control.always_visible = true;
+  control.markers.push_back(sphere);
+  marker.controls.push_back(control);
+  markers_->insert(marker);
+  console_menu_.apply(*markers_, marker.name);
+  markers_->applyChanges();
+}
+
+void OperatorConsoleNode::publishStatus(const std::string& message)
+{
+  nlohmann::json status;
+  status["state"] = teleop::toString(logic_.state());
+  status["auto_execute"] = logic_.autoExecute();
+  status["preview_id"] = logic_.previewId();
+  status["executing_id"] = logic_.executingId();
+  status["finished_id"] = finished_id_;
+  status["method"] = logic_.state() == teleop::ConsoleState::Executing ? executing_.method : preview_.method;
+  status["segment_index"] = segment_index_;
+  status["progress"] = progress_;
+  status["outcome"] = teleop::toString(logic_.lastOutcome());
+  status["outcome_message"] = logic_.lastMessage();
+  status["final_position_error_m"] = final_position_error_m_;
+  status["final_heading_error_rad"] = final_heading_error_rad_;
+  status["message"] = message;
+  std_msgs::String msg;
+  msg.data = status.dump();
+  status_pub_.publish(msg);
+  ROS_INFO("operator_console: %s", message.c_str());
+}
+
+void OperatorConsoleNode::publishProgressText(const std::string& text)
+{
+  visualization_msgs::Marker marker;
+  marker.header.frame_id = console_frame_;
+  marker.header.stamp = ros::Time();
+  marker.ns = "operator_console";
+  marker.id = 0;
+  marker.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  marker.action = visualization_msgs::Marker::ADD;
+  marker.pose.position.z = 0.9;
+  marker.pose.orientation.w = 1.0;
+  marker.scale.z = 0.12;
+  marker.color.r = marker.color.g = marker.color.b = 1.0f;
+  marker.color.a = 1.0f;
+  marker.text = text;
+  progress_pub_.publish(marker);
+}
+}  // namespace rover_turn_assist::nodes

@@ -1,0 +1,619 @@
+#include "rover_turn_assist/nodes/urg_tilt_scan_node.h"
+
+#include <rover_turn_assist/SetTilt.h>
+#include <rover_turn_assist/SweepInfo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+
+namespace rover_turn_assist::nodes
+{
+namespace
+{
+// A present parameter of the wrong type must fail, not silently fall back to the default.
+template <typename T>
+void readParam(const ros::NodeHandle& pnh, const std::string& name, T& value)
+{
+  if (pnh.hasParam(name) && !pnh.getParam(name, value))
+    throw ConfigError("parameter ~" + name + " has the wrong type");
+}
+
+void requireFinite(const std::string& name, double v)
+{
+  if (!std::isfinite(v))
+    throw ConfigError("parameter ~" + name + " must be finite");
+}
+
+double hostNow() { return ros::Time::now().toSec(); }
+}  // namespace
+
+UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+{
+  UrgTiltScanConfig c;
+  readParam(pnh, "port", c.port);
+  readParam(pnh, "baud", c.baud);
+  readParam(pnh, "frame_id", c.frame_id);
+  readParam(pnh, "angle_min", c.angle_min);
+  readParam(pnh, "angle_max", c.angle_max);
+  readParam(pnh, "cluster", c.cluster);
+  readParam(pnh, "range_gain", c.range.gain);
+  readParam(pnh, "range_offset", c.range.offset_m);
+  readParam(pnh, "error6_as_inf", c.range.error6_as_inf);
+  readParam(pnh, "time_offset_s", c.time_offset_s);
+  readParam(pnh, "timestamp_at_rear", c.timestamp_at_rear);
+  readParam(pnh, "interval", c.interval);
+  readParam(pnh, "reply_timeout_s", c.reply_timeout_s);
+  readParam(pnh, "clock_sync_rounds", c.clock_sync_rounds);
+  readParam(pnh, "error_limit", c.error_limit);
+  readParam(pnh, "reconnect_interval_s", c.reconnect_interval_s);
+  readParam(pnh, "tilt/enabled", c.tilt_enabled);
+  readParam(pnh, "tilt/joint", c.tilt_joint);
+  readParam(pnh, "tilt/step", c.tilt_step);
+  readParam(pnh, "tilt/settle_time", c.tilt_settle_time);
+  readParam(pnh, "tilt/tolerance_rad", c.tilt_tolerance_rad);
+  readParam(pnh, "tilt/timeout_s", c.tilt_timeout_s);
+  readParam(pnh, "sweep_on_start", c.sweep_on_start);
+  readParam(pnh, "continuous_sweeps", c.continuous_sweeps);
+
+  if (c.port.empty())
+    throw ConfigError("parameter ~port must not be empty");
+  // The URG-04LX's RS-232 rates that termios can set [SPEC p4] (250k/750k have no termios speed).
+  if (c.baud != 19200 && c.baud != 57600 && c.baud != 115200 && c.baud != 500000)
+    throw ConfigError("parameter ~baud must be 19200, 57600, 115200 or 500000, not " + std::to_string(c.baud));
+  if (c.frame_id.empty())
+    throw ConfigError("parameter ~frame_id must not be empty");
+  requireFinite("angle_min", c.angle_min);
+  requireFinite("angle_max", c.angle_max);
+  if (c.angle_min < -M_PI - 1e-9 || c.angle_max > M_PI + 1e-9 || c.angle_min >= c.angle_max)
+    throw ConfigError("parameters ~angle_min/~angle_max must satisfy -pi <= angle_min < angle_max <= pi");
+  if (c.cluster < 1 || c.cluster > 99)
+    throw ConfigError("parameter ~cluster must be 1..99, not " + std::to_string(c.cluster));
+  requireFinite("range_gain", c.range.gain);
+  requireFinite("range_offset", c.range.offset_m);
+  if (c.range.gain <= 0.5 || c.range.gain >= 2.0)
+    throw ConfigError("parameter ~range_gain must lie in (0.5, 2)");
+  if (std::fabs(c.range.offset_m) >= 1.0)
+    throw ConfigError("parameter ~range_offset must lie in (-1, 1) m");
+  requireFinite("time_offset_s", c.time_offset_s);
+  if (std::fabs(c.time_offset_s) >= 1.0)
+    throw ConfigError("parameter ~time_offset_s must lie in (-1, 1) s");
+  if (c.interval < 0 || c.interval > 9)
+    throw ConfigError("parameter ~interval must be 0..9");
+  if (!(c.reply_timeout_s > 0.0) || c.reply_timeout_s > 10.0)
+    throw ConfigError("parameter ~reply_timeout_s must lie in (0, 10] s");
+  if (c.clock_sync_rounds < 1 || c.clock_sync_rounds > 100)
+    throw ConfigError("parameter ~clock_sync_rounds must be 1..100");
+  if (c.error_limit < 0)
+    throw ConfigError("parameter ~error_limit must be >= 0");
+  if (!(c.reconnect_interval_s > 0.0) || c.reconnect_interval_s > 10.0)
+    throw ConfigError("parameter ~reconnect_interval_s must lie in (0, 10] s");
+
+  // Tilt range: the URDF's tilt_joint limits are the default and the bound (never repeated here).
+  std::string urdf;
+  const bool have_urdf = nh.getParam("robot_description", urdf) && !urdf.empty();
+  double lim_min = -std::numeric_limits<double>::infinity(), lim_max = std::numeric_limits<double>::infinity();
+  if (have_urdf)
+  {
+    const common::VehicleGeometry g = common::vehicleGeometryFromUrdf(urdf);
+    lim_min = g.tilt_min_rad;
+    lim_max = g.tilt_max_rad;
+    c.tilt_min_angle = lim_min;
+    c.tilt_max_angle = lim_max;
+  }
+  const bool have_min = pnh.hasParam("tilt/min_angle"), have_max = pnh.hasParam("tilt/max_angle");
+  readParam(pnh, "tilt/min_angle", c.tilt_min_angle);
+  readParam(pnh, "tilt/max_angle", c.tilt_max_angle);
+  if (c.tilt_enabled)
+  {
+    if (!have_urdf && (!have_min || !have_max))
+      throw ConfigError("parameters ~tilt/min_angle and ~tilt/max_angle are required without robot_description");
+    if (c.tilt_joint.empty())
+      throw ConfigError("parameter ~tilt/joint must not be empty");
+    requireFinite("tilt/min_angle", c.tilt_min_angle);
+    requireFinite("tilt/max_angle", c.tilt_max_angle);
+    if (c.tilt_min_angle > c.tilt_max_angle)
+      throw ConfigError("parameter ~tilt/min_angle must not exceed ~tilt/max_angle");
+    if (c.tilt_min_angle < lim_min - 1e-9 || c.tilt_max_angle > lim_max + 1e-9)
+      throw ConfigError("parameters ~tilt/min_angle..~tilt/max_angle exceed the URDF's tilt_joint limits");
+    if (!(c.tilt_step > 1e-4) || !std::isfinite(c.tilt_step))
+      throw ConfigError("parameter ~tilt/step must be > 1e-4 rad");
+    if (!(c.tilt_settle_time >= 0.0) || c.tilt_settle_time > 10.0)
+      throw ConfigError("parameter ~tilt/settle_time must lie in [0, 10] s");
+    if (!(c.tilt_tolerance_rad > 0.0) || c.tilt_tolerance_rad > 0.2)
+      throw ConfigError("parameter ~tilt/tolerance_rad must lie in (0, 0.2] rad");
+    if (!(c.tilt_timeout_s > 0.0) || c.tilt_timeout_s > 60.0)
+      throw ConfigError("parameter ~tilt/timeout_s must lie in (0, 60] s");
+  }
+  return c;
+}
+
+std::vector<double> sweepAngles(double min_rad, double max_rad, double step_rad, bool descending)
+{
+  std::vector<double> angles;
+  const auto n = static_cast<long>(std::floor((max_rad - min_rad) / step_rad + 1e-9));
+  for (long i = 0; i <= n; ++i)
+    angles.push_back(min_rad + static_cast<double>(i) * step_rad);
+  if (max_rad - angles.back() > 1e-9)
+    angles.push_back(max_rad);
+  if (descending)
+    std::reverse(angles.begin(), angles.end());
+  return angles;
+}
+
+UrgTiltScanNode::UrgTiltScanNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), pnh_(pnh), config_(loadUrgTiltScanConfig(nh, pnh)), updater_(nh, pnh)
+{
+  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
+  updater_.setHardwareID("unknown");
+  updater_.add("URG-04LX", this, &UrgTiltScanNode::diagnose);
+  if (config_.tilt_enabled)
+  {
+    min_freq_ = 0.0;  // stop-and-scan publishes at the servo's pace
+    sweep_pub_ = nh_.advertise<SweepInfo>("sweep", 2, true);
+    set_tilt_client_ = nh_.serviceClient<SetTilt>("set_tilt_angle");
+    joint_sub_ = nh_.subscribe("joint_states", 20, &UrgTiltScanNode::jointStates, this);
+  }
+  else
+    min_freq_ = max_freq_ = 10.0 / (config_.interval + 1);
+  freq_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+      diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.05, 50));
+  updater_.add(*freq_);
+  start_sweep_srv_ = nh_.advertiseService("start_sweep", &UrgTiltScanNode::startSweep, this);
+  sweep_requested_ = config_.tilt_enabled && (config_.sweep_on_start || config_.continuous_sweeps);
+}
+
+UrgTiltScanNode::~UrgTiltScanNode()
+{
+  running_ = false;
+  cv_.notify_all();
+  if (sweep_thread_.joinable())
+    sweep_thread_.join();
+  if (device_thread_.joinable())
+    device_thread_.join();
+}
+
+void UrgTiltScanNode::run()
+{
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  device_thread_ = std::thread([this] { deviceLoop(); });
+  if (config_.tilt_enabled)
+    sweep_thread_ = std::thread([this] { sweepLoop(); });
+  ros::waitForShutdown();
+  running_ = false;
+  cv_.notify_all();
+  if (sweep_thread_.joinable())
+    sweep_thread_.join();
+  device_thread_.join();
+  std::lock_guard<std::mutex> lock(info_mutex_);
+  if (!fatal_error_.empty())
+    throw ConfigError(fatal_error_);
+}
+
+bool UrgTiltScanNode::sleepFor(double seconds)
+{
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (running_ && ros::ok() && ros::WallTime::now() < end)
+    ros::WallDuration(0.01).sleep();
+  return running_ && ros::ok();
+}
+
+void UrgTiltScanNode::connect()
+{
+  port_ = std::make_unique<common::SerialPort>(config_.port, config_.baud);
+  scip::DeviceConfig dc;
+  dc.reply_timeout_s = config_.reply_timeout_s;
+  dc.clock_sync_rounds = config_.clock_sync_rounds;
+  device_ = std::make_unique<scip::Device>(*port_, dc, hostNow);
+  const scip::SensorParameters& pp = device_->parameters();
+  const double inc = pp.angleIncrementRad();
+  request_ = scip::ScanRequest();
+  request_.start_step = std::max(pp.amin, static_cast<int>(std::ceil(config_.angle_min / inc + pp.afrt - 1e-6)));
+  request_.end_step = std::min(pp.amax, static_cast<int>(std::floor(config_.angle_max / inc + pp.afrt + 1e-6)));
+  request_.cluster = config_.cluster;
+  request_.interval = config_.interval;
+  if (request_.start_step > request_.end_step)
+    throw ConfigError("~angle_min..~angle_max do not overlap the sensor's field of view");
+  device_->synchronizeClock(clock_);
+  device_->startStreaming(request_);
+
+  sensor_msgs::LaserScan& t = scan_template_;
+  t.header.frame_id = config_.frame_id;
+  t.angle_min = static_cast<float>(pp.stepAngleRad(request_.start_step));
+  t.angle_increment = static_cast<float>(inc * request_.cluster);
+  t.angle_max = static_cast<float>(t.angle_min + (request_.valueCount() - 1) * inc * request_.cluster);
+  t.time_increment = static_cast<float>(pp.stepTimeS() * request_.cluster);
+  t.scan_time = static_cast<float>(pp.scanPeriodS() * (request_.interval + 1));
+  t.range_min = static_cast<float>(config_.range.gain * pp.dmin_mm * 0.001 + config_.range.offset_m);
+  t.range_max = static_cast<float>(config_.range.gain * pp.dmax_mm * 0.001 + config_.range.offset_m);
+  t.ranges.assign(static_cast<std::size_t>(request_.valueCount()), 0.0f);
+  if (!config_.tilt_enabled)
+    min_freq_ = max_freq_ = 1.0 / (pp.scanPeriodS() * (request_.interval + 1));
+
+  const scip::VersionInfo& vv = device_->version();
+  {
+    std::lock_guard<std::mutex> lock(info_mutex_);
+    vendor_ = vv.vendor;
+    product_ = vv.product;
+    firmware_ = vv.firmware;
+    serial_ = vv.serial;
+    const auto stat = device_->status().fields.find("STAT");
+    sensor_state_ = stat == device_->status().fields.end() ? "" : stat->second;
+    clock_bound_s_ = clock_.syncErrorBoundS();
+  }
+  updater_.setHardwareID(vv.serial.empty() ? "unknown" : vv.serial);
+  if (!device_->status().sensorWorksWell())
+    ROS_WARN("URG-04LX on %s reports '%s'", config_.port.c_str(), sensor_state_.c_str());
+  if (ever_connected_)
+    ++reconnects_;
+  ever_connected_ = true;
+  consecutive_errors_ = 0;
+  connected_ = true;
+  ROS_INFO("URG-04LX %s (firmware %s, serial %s%s) on %s: steps %d..%d, cluster %d, clock offset bound %.1f ms%s",
+           vv.product.c_str(), vv.firmware.c_str(), vv.serial.c_str(), vv.serial_checksum_ok ? "" : ", bad VV sum",
+           config_.port.c_str(), request_.start_step, request_.end_step, request_.cluster,
+           clock_.syncErrorBoundS() * 1e3, device_->bootedInScip11() ? ", switched from SCIP 1.1" : "");
+}
+
+void UrgTiltScanNode::disconnect(const std::string& why)
+{
+  if (device_)
+  {
+    try
+    {
+      device_->stopStreaming();
+    }
+    catch (const DeviceError&)
+    {
+      // The port may already be gone; closing it is all that is left to do.
+    }
+  }
+  device_.reset();
+  port_.reset();
+  connected_ = false;
+  {
+    std::lock_guard<std::mutex> lock(info_mutex_);
+    last_error_ = why;
+  }
+  ROS_WARN_THROTTLE(5.0, "URG-04LX on %s disconnected: %s", config_.port.c_str(), why.c_str());
+}
+
+void UrgTiltScanNode::deviceLoop()
+{
+  while (running_ && ros::ok())
+  {
+    updater_.update();
+    if (!device_)
+    {
+      try
+      {
+        connect();
+      }
+      catch (const ConfigError& e)
+      {
+        // Only PP shows that the angles miss the field of view: as fatal as a bad parameter.
+        device_.reset();
+        port_.reset();
+        {
+          std::lock_guard<std::mutex> lock(info_mutex_);
+          fatal_error_ = e.what();
+        }
+        ros::requestShutdown();
+        return;
+      }
+      catch (const std::exception& e)
+      {
+        device_.reset();
+        port_.reset();
+        {
+          std::lock_guard<std::mutex> lock(info_mutex_);
+          last_error_ = e.what();
+        }
+        ROS_WARN_THROTTLE(5.0, "cannot open URG-04LX on %s: %s (retrying every %.1f s)", config_.port.c_str(),
+                          e.what(), config_.reconnect_interval_s);
+        sleepFor(config_.reconnect_interval_s);
+      }
+      continue;
+    }
+    try
+    {
+      // Three missed scan periods mean the stream stalled.
+      const double period = device_->parameters().scanPeriodS() * (request_.interval + 1);
+      const scip::RawScan raw = device_->readScan(3.0 * period + 0.5);
+      handleScan(raw);
+      consecutive_errors_ = 0;
+      continue;
+    }
+    catch (const ChecksumError& e)
+    {
+      ++checksum_errors_;  // the stream itself is in step; no reason to restart it
+      ROS_WARN_THROTTLE(5.0, "%s", e.what());
+      continue;
+    }
+    catch (const IoError& e)
+    {
+      ++io_errors_;
+      disconnect(e.what());
+      continue;
+    }
+    catch (const TimeoutError& e)
+    {
+      ++timeouts_;
+      ++consecutive_errors_;
+      ROS_WARN_THROTTLE(5.0, "%s; restarting the stream", e.what());
+      try
+      {
+        // §11.2: QT and restart; a reconnect follows if that keeps failing.
+        device_->stopStreaming();
+        device_->startStreaming(request_);
+      }
+      catch (const IoError& io)
+      {
+        ++io_errors_;
+        disconnect(io.what());
+        continue;
+      }
+      catch (const DeviceError& d)
+      {
+        ++consecutive_errors_;
+        ROS_WARN_THROTTLE(5.0, "stream restart failed: %s", d.what());
+      }
+    }
+    catch (const std::exception& e)
+    {
+      ++protocol_errors_;
+      ++consecutive_errors_;
+      ROS_WARN_THROTTLE(5.0, "%s", e.what());
+    }
+    if (consecutive_errors_ > config_.error_limit)
+      disconnect("too many consecutive errors");
+  }
+  if (device_)
+    disconnect("shutting down");
+}
+
+void UrgTiltScanNode::handleScan(const scip::RawScan& raw)
+{
+  bool reset = false;
+  const double step0 = clock_.observeScan(raw.timestamp_ms, raw.host_receipt_s, reset);
+  if (reset)
+  {
+    // The sensor's clock restarted behind our back (RS, power cycle): resynchronise.
+    ++clock_resets_;
+    disconnect("sensor clock reset");
+    return;
+  }
+  const scip::SensorParameters& pp = device_->parameters();
+  // Steps between the clock's reference instant and the first published ray (§12).
+  const double reference_step = config_.timestamp_at_rear ? pp.afrt - pp.ares / 2.0 : 0.0;
+  const double first_ray = step0 + (raw.start_step - reference_step) * pp.stepTimeS() + config_.time_offset_s;
+  sensor_msgs::LaserScan scan = scan_template_;
+  scan.header.stamp.fromSec(first_ray);
+  std::uint64_t errors = 0;
+  const auto dmin = static_cast<std::uint32_t>(pp.dmin_mm);
+  for (std::size_t i = 0; i < raw.values.size() && i < scan.ranges.size(); ++i)
+  {
+    scan.ranges[i] = scip::toRep117Range(raw.values[i], pp, config_.range);
+    errors += raw.values[i] < dmin ? 1 : 0;
+  }
+  error_rays_ += errors;
+  if (!config_.tilt_enabled)
+  {
+    scan_pub_.publish(scan);
+    ++scans_published_;
+    freq_->tick();
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (slot_.pending && !slot_.done && scan.header.stamp >= slot_.not_before)
+  {
+    slot_.scan = scan;
+    slot_.done = true;
+    scan_pub_.publish(scan);
+    ++scans_published_;
+    freq_->tick();
+    cv_.notify_all();
+  }
+}
+
+void UrgTiltScanNode::jointStates(const sensor_msgs::JointState::ConstPtr& msg)
+{
+  for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
+  {
+    if (msg->name[i] != config_.tilt_joint)
+      continue;
+    std::lock_guard<std::mutex> lock(mutex_);
+    have_joint_ = true;
+    joint_position_ = msg->position[i];
+    joint_received_ = ros::Time::now();
+    cv_.notify_all();
+    return;
+  }
+}
+
+bool UrgTiltScanNode::startSweep(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  if (!config_.tilt_enabled)
+  {
+    res.success = false;
+    res.message = "tilt/enabled is false: the laser does not tilt";
+    return true;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    sweep_requested_ = true;
+  }
+  cv_.notify_all();
+  res.success = true;
+  res.message = "sweep requested";
+  return true;
+}
+
+bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
+{
+  SetTilt srv;
+  srv.request.angle_rad = angle_rad;
+  srv.request.wait = false;  // settling is judged here, from joint_states
+  const ros::Time commanded = ros::Time::now();
+  if (!set_tilt_client_.call(srv) || !srv.response.success)
+  {
+    ++tilt_failures_;
+    ROS_WARN_THROTTLE(5.0, "set_tilt_angle(%.4f rad) failed: %s", angle_rad,
+                      srv.response.message.empty() ? "service unavailable" : srv.response.message.c_str());
+    return false;
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  // Only joint states received after the command count: an old one may sit at the same angle.
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(config_.tilt_timeout_s);
+  while (!(have_joint_ && joint_received_ > commanded && std::fabs(joint_position_ - angle_rad) <= config_.tilt_tolerance_rad))
+  {
+    if (!running_ || ros::WallTime::now() > give_up)
+    {
+      if (running_)
+      {
+        ++tilt_failures_;
+        ROS_WARN_THROTTLE(5.0, "tilt joint did not reach %.4f rad within %.1f s", angle_rad, config_.tilt_timeout_s);
+      }
+      return false;
+    }
+    cv_.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  const ros::Time settled = joint_received_ + ros::Duration(config_.tilt_settle_time);
+  // The scan's first ray must follow settling even allowing for the clock mapping's error.
+  slot_ = ScanSlot();
+  slot_.pending = true;
+  slot_.not_before = settled + ros::Duration(clock_bound_s_);
+  const ros::WallTime scan_deadline =
+      ros::WallTime::now() + ros::WallDuration(config_.tilt_settle_time + config_.tilt_timeout_s);
+  while (!slot_.done)
+  {
+    if (!running_ || ros::WallTime::now() > scan_deadline)
+    {
+      slot_.pending = false;
+      return false;
+    }
+    cv_.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  slot_.pending = false;
+  scan = slot_.scan;
+  return true;
+}
+
+bool UrgTiltScanNode::runSweep(bool descending)
+{
+  const std::vector<double> angles =
+      sweepAngles(config_.tilt_min_angle, config_.tilt_max_angle, config_.tilt_step, descending);
+  SweepInfo info;
+  info.sweep_id = sweep_id_;
+  info.tilt_min_rad = config_.tilt_min_angle;
+  info.tilt_max_rad = config_.tilt_max_angle;
+  for (const double angle : angles)
+  {
+    sensor_msgs::LaserScan scan;
+    if (!takeScanAt(angle, scan))
+      return false;
+    if (info.scan_count == 0)
+      info.start_stamp = scan.header.stamp;
+    info.end_stamp = scan.header.stamp + ros::Duration(scan.scan_time);
+    ++info.scan_count;
+  }
+  info.header.stamp = info.end_stamp;
+  info.header.frame_id = config_.frame_id;
+  sweep_pub_.publish(info);
+  ++sweep_id_;
+  return true;
+}
+
+void UrgTiltScanNode::sweepLoop()
+{
+  bool descending = false;
+  while (running_ && ros::ok())
+  {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!sweep_requested_)
+      {
+        cv_.wait_for(lock, std::chrono::milliseconds(100));
+        continue;
+      }
+      sweep_requested_ = config_.continuous_sweeps;
+    }
+    if (!connected_)
+    {
+      {
+        // Keep the request until the laser is streaming again.
+        std::lock_guard<std::mutex> lock(mutex_);
+        sweep_requested_ = true;
+      }
+      sleepFor(0.1);
+      continue;
+    }
+    try
+    {
+      if (runSweep(descending))
+      {
+        ++sweeps_done_;
+        descending = !descending;  // the next sweep starts where this one ended
+      }
+      else if (running_)
+      {
+        ++sweeps_aborted_;
+        ROS_WARN_THROTTLE(5.0, "tilt sweep %u aborted; retrying", sweep_id_);
+        {
+          // The operator asked for a map: try the sweep again (after a reconnect, if need be).
+          std::lock_guard<std::mutex> lock(mutex_);
+          sweep_requested_ = true;
+        }
+        sleepFor(0.5);
+      }
+    }
+    catch (const std::exception& e)
+    {
+      ++sweeps_aborted_;
+      ROS_WARN_THROTTLE(5.0, "tilt sweep failed: %s; retrying", e.what());
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        sweep_requested_ = true;
+      }
+      sleepFor(0.5);
+    }
+  }
+}
+
+void UrgTiltScanNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  std::lock_guard<std::mutex> lock(info_mutex_);
+  if (!connected_)
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "not connected: %s", last_error_.c_str());
+  else if (!sensor_state_.empty() && sensor_state_ != "Sensor works well.")
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "sensor reports '%s'", sensor_state_.c_str());
+  else
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "streaming");
+  stat.add("port", config_.port);
+  stat.add("vendor", vendor_);
+  stat.add("product", product_);
+  stat.add("firmware", firmware_);
+  stat.add("serial", serial_);
+  stat.add("sensor state", sensor_state_);
+  stat.add("last error", last_error_);
+  stat.add("clock offset bound [ms]", clock_bound_s_ * 1e3);
+  stat.add("scans published", scans_published_.load());
+  stat.add("checksum errors", checksum_errors_.load());
+  stat.add("timeouts", timeouts_.load());
+  stat.add("protocol errors", protocol_errors_.load());
+  stat.add("io errors", io_errors_.load());
+  stat.add("reconnects", reconnects_.load());
+  stat.add("clock resets", clock_resets_.load());
+  stat.add("error-coded rays", error_rays_.load());
+  if (config_.tilt_enabled)
+  {
+    stat.add("sweeps completed", sweeps_done_.load());
+    stat.add("sweeps aborted", sweeps_aborted_.load());
+    stat.add("tilt failures", tilt_failures_.load());
+  }
+}
+}  // namespace rover_turn_assist::nodes

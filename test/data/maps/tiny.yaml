@@ -1,0 +1,7 @@
+# 4 x 3 test map: image row 0 is the top (highest y) row.
+image: tiny.pgm
+resolution: 0.5
+origin: [-1.0, 2.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

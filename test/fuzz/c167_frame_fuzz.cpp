@@ -1,0 +1,98 @@
+// libFuzzer target: the C167 frame parser and payload decoders (host side), and the emulated C167
+// answering arbitrary bytes (firmware side). Invariants: a valid frame re-encodes to its own
+// bytes, decoders throw only DataError, the parser's buffer stays bounded, the emulator never
+// moves the rover beyond its limits.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "rover_turn_assist/base_protocol/frame.h"
+#include "rover_turn_assist/base_protocol/messages.h"
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/sim/c167_emulator.h"
+
+namespace bp = rover_turn_assist::base_protocol;
+
+namespace
+{
+const rover_turn_assist::common::VehicleGeometry& geometry()
+{
+  static const auto g =
+      rover_turn_assist::common::vehicleGeometryFromUrdfFile(RTA_SOURCE_DIR "/urdf/outdoor_merlin.urdf");
+  return g;
+}
+
+void check(bool ok)
+{
+  if (!ok)
+    std::abort();
+}
+
+void decode(const bp::Frame& f)
+{
+  try
+  {
+    switch (static_cast<bp::MessageId>(f.id))
+    {
+      case bp::MessageId::HELLO: bp::decodeHello(f.payload); break;
+      case bp::MessageId::DRIVE: bp::decodeDrive(f.payload); break;
+      case bp::MessageId::SEGMENT: bp::decodeSegment(f.payload); break;
+      case bp::MessageId::SERVO: bp::decodeServo(f.payload); break;
+      case bp::MessageId::ACK: bp::decodeAck(f.payload); break;
+      case bp::MessageId::HELLO_ACK: bp::decodeHelloAck(f.payload); break;
+      case bp::MessageId::NACK: bp::decodeNack(f.payload); break;
+      case bp::MessageId::TELEMETRY:
+      {
+        const bp::Telemetry t = bp::decodeTelemetry(f.payload);
+        check(bp::encodePayload(t) == f.payload);
+        break;
+      }
+      default: break;
+    }
+  }
+  catch (const rover_turn_assist::DataError&)
+  {
+    check(bp::payloadSize(f.id).value_or(f.payload.size() + 1) != f.payload.size());
+  }
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  if (size == 0)
+    return 0;
+  // The first byte chooses the chunk size, so frames split at every position get exercised.
+  const std::size_t chunk = 1 + data[0] % 32;
+  const std::string input(reinterpret_cast<const char*>(data) + 1, size - 1);
+
+  bp::FrameParser parser;
+  rover_turn_assist::sim::C167Emulator emu(geometry(), nullptr, rover_turn_assist::sim::C167Options(),
+                                           rover_turn_assist::sim::Pose2{}, 0.0);
+  double t = 0.0;
+  for (std::size_t at = 0; at < input.size(); at += chunk)
+  {
+    const std::string piece = input.substr(at, chunk);
+    parser.feed(piece);
+    while (auto r = parser.next())
+    {
+      if (!r->valid)
+        continue;
+      check(r->frame.payload.size() <= bp::MAX_PAYLOAD);
+      decode(r->frame);
+    }
+    check(parser.buffered() <= bp::FRAME_OVERHEAD + bp::MAX_PAYLOAD);
+    t += 0.01;
+    bp::FrameParser replies;
+    replies.feed(emu.receive(piece, t));
+    replies.feed(emu.advance(t));
+    while (auto r = replies.next())
+      check(r->valid);  // the emulator only ever sends well-formed frames
+    const auto truth = emu.truth();
+    check(std::abs(truth.speed_mps) <= 0.5 + 1e-9);
+    check(std::abs(truth.steering_rad) <= geometry().max_steering_rad + 1e-4);
+    check(truth.tilt_rad >= geometry().tilt_min_rad - 0.01 && truth.tilt_rad <= geometry().tilt_max_rad + 0.01);
+  }
+  return 0;
+}

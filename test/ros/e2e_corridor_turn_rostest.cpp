@@ -1,0 +1,88 @@
+// End to end in rover_sim's corridor_turn: the scripted operator sweeps, sends the goal "same
+// place, heading reversed", waits for the preview and has it executed (confirmed, or by
+// auto_execute behind the delay relay). Ground truth from rover_sim's truth file decides.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rover_turn_assist/nodes/operator_script.h"
+
+namespace
+{
+struct TruthRow
+{
+  double t_s = 0.0;
+  rover_turn_assist::teleop::Pose2D pose;
+  long collisions = 0;
+};
+
+// Truth file: '#' header, then "t x y yaw z pitch roll tilt speed steering collisions" per 20 ms.
+std::vector<TruthRow> readTruth(const std::string& path)
+{
+  std::vector<TruthRow> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream fields(line);
+    std::vector<double> v;
+    double x = 0.0;
+    while (fields >> x)
+      v.push_back(x);
+    if (v.size() < 11)
+      continue;  // the line being written when we read
+    rows.push_back({v[0], {v[1], v[2], v[3]}, static_cast<long>(v.back())});
+  }
+  return rows;
+}
+}  // namespace
+
+TEST(EndToEnd, CorridorTurnReachesTheReversedHeadingWithoutCollision)
+{
+  ros::NodeHandle pnh("~");
+  std::string truth_path;
+  ASSERT_TRUE(pnh.getParam("truth_file", truth_path));
+
+  rover_turn_assist::teleop::MissionOptions options;
+  options.sweep = true;
+  options.goal_relative = {0.0, 0.0, M_PI};
+  options.relative_goal_set = true;
+  options.execute = true;
+  options.stage_timeout_s = 120.0;
+  rover_turn_assist::nodes::OperatorScript script(ros::NodeHandle(), options);
+  const auto report = script.run();
+  for (const auto& stage : report.stages)
+    EXPECT_TRUE(stage.ok) << stage.name << ": " << stage.message;
+  ASSERT_TRUE(report.success);
+
+  const auto truth = readTruth(truth_path);
+  ASSERT_GE(truth.size(), 2u) << "no ground truth in " << truth_path;
+  // map = odom = the rover's start pose in the scene (identity map -> odom, odometry from zero).
+  const auto& start = truth.front().pose;
+  const auto goal_world = rover_turn_assist::teleop::compose(start, report.goal);
+  const auto& end = truth.back();
+  const double position_error_m = std::hypot(end.pose.x_m - goal_world.x_m, end.pose.y_m - goal_world.y_m);
+  const double heading_error_rad = std::abs(rover_turn_assist::teleop::angleDiff(end.pose.yaw_rad, goal_world.yaw_rad));
+  EXPECT_LE(position_error_m, 0.10);
+  EXPECT_LE(heading_error_rad, 5.0 * M_PI / 180.0);
+  EXPECT_EQ(end.collisions, 0);
+  // The maneuver must really have turned the rover around, not ended where it began.
+  EXPECT_GT(std::abs(rover_turn_assist::teleop::angleDiff(end.pose.yaw_rad, start.yaw_rad)), M_PI / 2.0);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "e2e_corridor_turn_rostest");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,93 @@
+#include "rover_turn_assist/cloud/scan_projection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "rover_turn_assist/cloud/tilt_geometry.h"
+#include "synthetic_sweep.h"
+
+namespace rc = rover_turn_assist::cloud;
+using rover_turn_assist::common::vehicleGeometryFromUrdfFile;
+
+namespace
+{
+const std::string URDF = std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf";
+}
+
+TEST(ScanProjection, StationaryScanMatchesTheClosedFormForEveryRay)
+{
+  const auto g = vehicleGeometryFromUrdfFile(URDF);
+  const auto model = rc::tiltUnitModel(g);
+  const auto sweep = rc::test::synthesiseSweep(g, 91, {{3.0, -2.0, 2.0, 1.0}});
+  std::size_t checked = 0;
+  for (const auto& sc : sweep)
+  {
+    rc::ScanPoses poses;
+    poses.T_fixed_laser_first = poses.T_fixed_laser_last = g.laserPose(sc.tilt_rad);
+    poses.tilt_first_rad = poses.tilt_last_rad = sc.tilt_rad;
+    std::vector<rc::SweepPoint> pts;
+    rc::projectScan(sc.rays, poses, pts);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < sc.rays.ranges_m.size(); ++i)
+    {
+      if (!std::isfinite(sc.rays.ranges_m[i]))
+        continue;
+      const Eigen::Vector3d expected = rc::closedFormPoint(
+          model, sc.rays.ranges_m[i], sc.rays.angle_min_rad + i * sc.rays.angle_increment_rad, sc.tilt_rad);
+      ASSERT_LT(k, pts.size());
+      EXPECT_LT((Eigen::Vector3d(pts[k].x, pts[k].y, pts[k].z) - expected).norm(), 1e-5);  // float storage
+      EXPECT_FLOAT_EQ(pts[k].tilt_rad, static_cast<float>(sc.tilt_rad));
+      EXPECT_NEAR(pts[k].time_offset_s, i * sc.rays.time_increment_s, 1e-7);
+      ++k;
+      ++checked;
+    }
+    EXPECT_EQ(k, pts.size());
+  }
+  EXPECT_GT(checked, 20000u);
+}
+
+TEST(ScanProjection, InvalidRangesNeverBecomePoints)
+{
+  rc::ScanRays s = rc::test::urgScanTemplate();
+  s.ranges_m.assign(6, 1.0f);
+  s.ranges_m[0] = std::numeric_limits<float>::quiet_NaN();
+  s.ranges_m[1] = std::numeric_limits<float>::infinity();
+  s.ranges_m[2] = -std::numeric_limits<float>::infinity();
+  s.ranges_m[3] = 0.01f;  // below range_min
+  s.ranges_m[4] = 6.0f;   // above range_max
+  std::vector<rc::SweepPoint> pts;
+  EXPECT_EQ(rc::projectScan(s, rc::ScanPoses{}, pts), 1u);
+  ASSERT_EQ(pts.size(), 1u);
+  const double a = s.angle_min_rad + 5 * s.angle_increment_rad;
+  EXPECT_NEAR(pts[0].x, std::cos(a), 1e-6);
+  EXPECT_NEAR(pts[0].y, std::sin(a), 1e-6);
+}
+
+TEST(ScanProjection, MovingLaserIsInterpolatedPerRay)
+{
+  rc::ScanRays s;
+  s.angle_min_rad = 0.0;
+  s.angle_increment_rad = 0.0;  // every ray along x, so only the pose changes
+  s.time_increment_s = 0.01;
+  s.range_min_m = 0.0;
+  s.range_max_m = 10.0;
+  s.ranges_m.assign(3, 1.0f);
+  rc::ScanPoses poses;
+  poses.T_fixed_laser_first = Eigen::Isometry3d::Identity();
+  poses.T_fixed_laser_last = Eigen::Translation3d(0.2, 0, 0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+  poses.tilt_first_rad = 0.0;
+  poses.tilt_last_rad = 0.1;
+  std::vector<rc::SweepPoint> pts;
+  ASSERT_EQ(rc::projectScan(s, poses, pts), 3u);
+  EXPECT_NEAR(pts[0].x, 1.0, 1e-6);
+  EXPECT_NEAR(pts[0].y, 0.0, 1e-6);
+  // Middle ray: half the translation, half the rotation (45 deg).
+  EXPECT_NEAR(pts[1].x, 0.1 + std::cos(M_PI / 4), 1e-6);
+  EXPECT_NEAR(pts[1].y, std::sin(M_PI / 4), 1e-6);
+  EXPECT_NEAR(pts[1].tilt_rad, 0.05, 1e-7);
+  EXPECT_NEAR(pts[2].x, 0.2, 1e-6);
+  EXPECT_NEAR(pts[2].y, 1.0, 1e-6);
+  EXPECT_NEAR(pts[2].time_offset_s, 0.02, 1e-7);
+}

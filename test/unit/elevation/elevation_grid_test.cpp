@@ -1,0 +1,190 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/elevation/elevation_grid.h"
+
+using namespace rover_turn_assist;
+using namespace rover_turn_assist::elevation;
+
+namespace
+{
+GridGeometry smallGeometry(int w = 10, int h = 8)
+{
+  GridGeometry g;
+  g.resolution_m = 0.1;
+  g.width = w;
+  g.height = h;
+  g.origin_x_m = -0.5;
+  g.origin_y_m = 1.0;
+  return g;
+}
+}  // namespace
+
+TEST(ElevationGrid, BinsThesisAverageWithWelfordVariance)
+{
+  ElevationGrid grid(GridConfig{}, smallGeometry());
+  // Cell (2, 3) spans x [-0.3, -0.2), y [1.3, 1.4).
+  const std::vector<float> z{0.10f, 0.12f, 0.17f, 0.09f};
+  std::vector<Point3f> pts;
+  for (float v : z)
+    pts.push_back({-0.25f, 1.35f, v});
+  const BinningStats s = grid.integrate(pts);
+  EXPECT_EQ(s.accepted, 4u);
+  EXPECT_EQ(s.cells_updated, 1u);
+  const ElevationMap m = grid.toMap();
+  double mean = 0.0;
+  for (float v : z)
+    mean += v;
+  mean /= 4.0;
+  double var = 0.0;
+  for (float v : z)
+    var += (v - mean) * (v - mean);
+  var /= 3.0;
+  EXPECT_NEAR(m.at(layer::MEAN, 2, 3), mean, 1e-6);
+  EXPECT_NEAR(m.at(layer::VARIANCE, 2, 3), var, 1e-8);
+  EXPECT_EQ(m.at(layer::COUNT, 2, 3), 4.0f);
+  EXPECT_FLOAT_EQ(m.at(layer::MIN, 2, 3), 0.09f);
+  EXPECT_FLOAT_EQ(m.at(layer::MAX, 2, 3), 0.17f);
+  EXPECT_EQ(m.at(layer::CLASS, 2, 3), static_cast<float>(CellClass::FROM_ABOVE));
+  EXPECT_NEAR(m.at(layer::ELEVATION, 2, 3), mean, 1e-6);
+  EXPECT_TRUE(std::isnan(m.at(layer::MEAN, 3, 3)));
+  EXPECT_EQ(m.at(layer::COUNT, 3, 3), 0.0f);
+}
+
+TEST(ElevationGrid, CountsNonFiniteAndOutsidePoints)
+{
+  ElevationGrid grid(GridConfig{}, smallGeometry());
+  const float nan = std::nanf("");
+  const BinningStats s = grid.integrate({{nan, 1.2f, 0.f},
+                                         {0.f, 1.2f, INFINITY},
+                                         {-0.51f, 1.2f, 0.f},
+                                         {0.5f, 1.2f, 0.f},  // x = origin + width*res: outside
+                                         {0.f, 1.79f, 0.f}});
+  EXPECT_EQ(s.non_finite, 2u);
+  EXPECT_EQ(s.outside, 2u);
+  EXPECT_EQ(s.accepted, 1u);
+}
+
+TEST(ElevationGrid, ReplaceModeForgetsThePreviousSweep)
+{
+  ElevationGrid grid(GridConfig{}, smallGeometry());
+  grid.integrate({{0.05f, 1.05f, 0.3f}});
+  grid.integrate({{0.25f, 1.05f, 0.1f}});
+  const ElevationMap m = grid.toMap();
+  EXPECT_TRUE(std::isnan(m.at(layer::MEAN, 5, 0)));
+  EXPECT_FLOAT_EQ(m.at(layer::MEAN, 7, 0), 0.1f);
+}
+
+TEST(ElevationGrid, FusesSweepsByInverseVarianceAndGatesOutliers)
+{
+  GridConfig c;
+  c.fuse_sweeps = true;
+  c.point_noise_m = 0.02;
+  c.min_variance_m2 = 1e-6;
+  c.max_variance_m2 = 1.0;
+  c.multi_height_noise_m2 = 1e-4;
+  ElevationGrid grid(c, smallGeometry());
+  grid.integrate({{0.05f, 1.05f, 0.10f}});                       // var 4e-4
+  grid.integrate({{0.05f, 1.05f, 0.12f}, {0.05f, 1.05f, 0.12f}});  // var 2e-4
+  ElevationMap m = grid.toMap();
+  const double expected = (4e-4 * 0.12 + 2e-4 * 0.10) / (4e-4 + 2e-4);
+  EXPECT_NEAR(m.at(layer::MEAN, 5, 0), expected, 1e-6);
+  EXPECT_NEAR(m.at(layer::ESTIMATE_VARIANCE, 5, 0), 4e-4 * 2e-4 / 6e-4, 1e-9);
+  EXPECT_EQ(m.at(layer::COUNT, 5, 0), 3.0f);
+  // 0.5 m away is far beyond 2.5 sigma: not fused, the estimate's variance grows instead.
+  const float var_before = m.at(layer::ESTIMATE_VARIANCE, 5, 0);
+  const BinningStats s = grid.integrate({{0.05f, 1.05f, 0.60f}});
+  EXPECT_EQ(s.cells_rejected, 1u);
+  m = grid.toMap();
+  EXPECT_NEAR(m.at(layer::MEAN, 5, 0), expected, 1e-6);
+  EXPECT_NEAR(m.at(layer::ESTIMATE_VARIANCE, 5, 0), var_before + 1e-4, 1e-9);
+  EXPECT_EQ(m.at(layer::COUNT, 5, 0), 3.0f);
+}
+
+TEST(ElevationGrid, MoveKeepsCellsAtTheirWorldPosition)
+{
+  GridConfig c;
+  c.resolution_m = 0.1;
+  c.length_x_m = 1.0;
+  c.length_y_m = 1.0;
+  ElevationGrid grid(c, 0.0, 0.0);
+  EXPECT_NEAR(grid.geometry().origin_x_m, -0.5, 1e-9);
+  grid.integrate({{0.25f, 0.15f, 0.7f}, {-0.45f, -0.45f, 0.2f}});
+  grid.moveTo(0.3, -0.2);  // 3 cells +x, 2 cells -y
+  const GridGeometry g = grid.geometry();
+  EXPECT_NEAR(g.origin_x_m, -0.2, 1e-9);
+  EXPECT_NEAR(g.origin_y_m, -0.7, 1e-9);
+  const ElevationMap m = grid.toMap();
+  int cx, cy;
+  g.worldToCell(0.25, 0.15, cx, cy);
+  EXPECT_FLOAT_EQ(m.at(layer::MEAN, cx, cy), 0.7f);
+  int finite = 0;
+  for (float v : m.layer(layer::MEAN))
+    finite += std::isfinite(v);
+  EXPECT_EQ(finite, 1);  // the point at (-0.45, -0.45) left the map
+  // New points land where the geometry says, also in wrapped storage.
+  grid.integrate({{0.75f, -0.65f, 0.4f}});
+  const ElevationMap m2 = grid.toMap();
+  g.worldToCell(0.75, -0.65, cx, cy);
+  EXPECT_EQ(cx, 9);
+  EXPECT_EQ(cy, 0);
+  EXPECT_FLOAT_EQ(m2.at(layer::MEAN, cx, cy), 0.4f);
+  grid.moveTo(100.0, 0.0);  // jumps past the map: everything is cleared
+  const ElevationMap m3 = grid.toMap();
+  for (float v : m3.layer(layer::MEAN))
+    EXPECT_TRUE(std::isnan(v));
+}
+
+TEST(ElevationGrid, ClassifiesOverhangsVerticalStructuresAndNoisyFloor)
+{
+  GridConfig c;
+  c.gap_clearance_m = 0.435;
+  ElevationGrid grid(c, smallGeometry());
+  std::vector<Point3f> pts;
+  // (0,0): floor under a bar whose underside is at 0.45 m.
+  for (float z : {0.0f, 0.005f, 0.45f, 0.47f, 0.50f})
+    pts.push_back({-0.45f, 1.05f, z});
+  // (1,0): a wall face from 0 to 0.3 m, densely sampled.
+  for (int k = 0; k <= 30; ++k)
+    pts.push_back({-0.35f, 1.05f, 0.01f * k});
+  // (2,0): a table 0.25 m above the floor: the gap is too low for the rover.
+  for (float z : {0.0f, 0.01f, 0.25f, 0.29f})
+    pts.push_back({-0.25f, 1.05f, z});
+  // (3,0): noisy floor, spread above tau but small standard deviation.
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.01f);
+  for (int k = 0; k < 200; ++k)
+    pts.push_back({-0.15f, 1.05f, noise(rng)});
+  pts.push_back({-0.15f, 1.05f, 0.11f});
+  grid.integrate(pts);
+  const ElevationMap m = grid.toMap();
+  EXPECT_EQ(m.at(layer::CLASS, 0, 0), static_cast<float>(CellClass::GAP));
+  EXPECT_FLOAT_EQ(m.at(layer::GAP_FLOOR, 0, 0), 0.005f);
+  EXPECT_FLOAT_EQ(m.at(layer::ELEVATION, 0, 0), 0.005f);
+  EXPECT_EQ(m.at(layer::CLASS, 1, 0), static_cast<float>(CellClass::VERTICAL));
+  EXPECT_FLOAT_EQ(m.at(layer::ELEVATION, 1, 0), 0.30f);
+  EXPECT_EQ(m.at(layer::CLASS, 2, 0), static_cast<float>(CellClass::VERTICAL));
+  EXPECT_EQ(m.at(layer::CLASS, 3, 0), static_cast<float>(CellClass::FROM_ABOVE));
+}
+
+TEST(ElevationGrid, RejectsBadConfiguration)
+{
+  GridConfig c;
+  c.resolution_m = 0.0;
+  EXPECT_THROW(ElevationGrid(c, 0.0, 0.0), ConfigError);
+  c = GridConfig{};
+  c.max_variance_m2 = c.min_variance_m2 / 2;
+  EXPECT_THROW(ElevationGrid(c, 0.0, 0.0), ConfigError);
+  c = GridConfig{};
+  c.length_x_m = 1000.0;
+  c.length_y_m = 1000.0;
+  EXPECT_THROW(ElevationGrid(c, 0.0, 0.0), ConfigError);  // 1e10 cells
+  c = GridConfig{};
+  ElevationGrid grid(c, 0.0, 0.0);
+  GridConfig other = c;
+  other.resolution_m = 0.02;
+  EXPECT_THROW(grid.updateThresholds(other), ConfigError);
+}

@@ -1,0 +1,219 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "path_invariants.h"
+#include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/maneuvers/maneuver_planner.h"
+
+using namespace rover_turn_assist::maneuvers;
+namespace t = rover_turn_assist::maneuvers::test;
+using rover_turn_assist::common::OccupancyGrid;
+
+namespace
+{
+const Method ALL_METHODS[] = {Method::Turn,   Method::Shift,      Method::SixAtomic, Method::SevenAtomic,
+                              Method::Smooth, Method::ReedsShepp, Method::Auto};
+
+ManeuverPlanner makePlanner(const OccupancyGrid& grid)
+{
+  ManeuverPlanner p(t::roverModel(), ManeuverPlannerConfig{});
+  p.setMap(grid);
+  return p;
+}
+
+// Plans and checks the invariants of every successful result.
+ManeuverResult planChecked(const ManeuverPlanner& planner, const OccupancyGrid& grid, Method m, const Pose2& start,
+                           const Pose2& goal, const std::vector<Waypoints>& paths)
+{
+  ManeuverResult r = planner.plan(m, start, goal, paths);
+  if (r.error == ManeuverError::Ok)
+  {
+    EXPECT_NE(r.method, Method::Auto);
+    EXPECT_EQ(t::pathViolation(r.path, start, goal, grid, planner.vehicle()), "") << toString(m) << ": " << r.message;
+    EXPECT_NEAR(r.metrics.length_m, r.path.lengthM(), 1e-12);
+    EXPECT_EQ(r.metrics.cusps, r.path.cusps());
+    EXPECT_GE(r.metrics.min_clearance_m, 0.0);
+  }
+  else
+  {
+    EXPECT_FALSE(r.message.empty());
+  }
+  return r;
+}
+
+void fillRect(OccupancyGrid& g, double x0, double y0, double x1, double y1)
+{
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const double x = g.cellCenterX(cx), y = g.cellCenterY(cy);
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
+        g.at(cx, cy) = OccupancyGrid::LETHAL;
+    }
+}
+}  // namespace
+
+TEST(ManeuverPlanner, MethodNamesRoundTrip)
+{
+  for (Method m : ALL_METHODS)
+  {
+    Method parsed;
+    ASSERT_TRUE(parseMethod(toString(m), parsed));
+    EXPECT_EQ(parsed, m);
+  }
+  Method m;
+  EXPECT_FALSE(parseMethod("dubins", m));
+}
+
+TEST(ManeuverPlanner, RejectsBadConfiguration)
+{
+  ManeuverPlannerConfig c;
+  c.max_turn_pieces = 0;
+  EXPECT_THROW(ManeuverPlanner(t::roverModel(), c), rover_turn_assist::ConfigError);
+  EXPECT_THROW(ManeuverPlanner(VehicleModel{}, ManeuverPlannerConfig{}), rover_turn_assist::ConfigError);
+}
+
+TEST(ManeuverPlanner, BadInputNamesTheReason)
+{
+  ManeuverPlanner none(t::roverModel(), ManeuverPlannerConfig{});
+  EXPECT_EQ(none.plan(Method::Auto, {1, 1, 0}, {2, 2, 0}, {}).error, ManeuverError::NoMap);
+
+  OccupancyGrid g = t::freeGrid(6.0, 6.0, 0.05);
+  fillRect(g, 4.0, 4.0, 4.5, 4.5);
+  const auto planner = makePlanner(g);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(planner.plan(Method::Auto, {nan, 1, 0}, {2, 2, 0}, {}).error, ManeuverError::StartInvalid);
+  EXPECT_EQ(planner.plan(Method::Auto, {2, 2, 0}, {2, 2, nan}, {}).error, ManeuverError::GoalInvalid);
+  const auto outside = planner.plan(Method::Auto, {2, 2, 0}, {9, 2, 0}, {});
+  EXPECT_EQ(outside.error, ManeuverError::GoalInvalid);
+  EXPECT_NE(outside.message.find("outside"), std::string::npos);
+  EXPECT_EQ(planner.plan(Method::Auto, {4.2, 4.2, 0}, {2, 2, 0}, {}).error, ManeuverError::StartInObstacle);
+  EXPECT_EQ(planner.plan(Method::Smooth, {2, 2, 0}, {4.0, 3.8, 0}, {}).error, ManeuverError::GoalInObstacle);
+  const auto no_wp = planner.plan(Method::SevenAtomic, {2, 2, 0}, {3, 2, 0}, {});
+  EXPECT_EQ(no_wp.error, ManeuverError::NoPath);
+  EXPECT_NE(no_wp.message.find("holonomic"), std::string::npos);
+  const auto turn_far = planner.plan(Method::Turn, {2, 2, 0}, {3, 2, 0}, {});
+  EXPECT_EQ(turn_far.error, ManeuverError::NoPath);
+  EXPECT_NE(turn_far.message.find("start position"), std::string::npos);
+}
+
+TEST(ManeuverPlanner, UnreachableGoalIsNoPath)
+{
+  OccupancyGrid g = t::freeGrid(8.0, 4.0, 0.05);
+  fillRect(g, 3.9, 0.0, 4.1, 4.0);  // a wall across the map
+  const auto planner = makePlanner(g);
+  for (Method m : ALL_METHODS)
+  {
+    const auto r = planChecked(planner, g, m, {2, 2, 0}, {6, 2, 0}, {{{2, 2}, {6, 2}}});
+    EXPECT_EQ(r.error, ManeuverError::NoPath) << toString(m);
+  }
+}
+
+TEST(ManeuverPlanner, TurnAndShiftOnOpenGround)
+{
+  const OccupancyGrid g = t::freeGrid(6.0, 6.0, 0.05);
+  const auto planner = makePlanner(g);
+  const Pose2 start{3, 3, 0.4};
+  const auto turn = planChecked(planner, g, Method::Turn, start, {3, 3, 0.4 + 2.0}, {});
+  ASSERT_EQ(turn.error, ManeuverError::Ok);
+  EXPECT_EQ(turn.path.cusps(), 2);  // room for the single 3-segment maneuver
+  const auto shift = planChecked(planner, g, Method::Shift, start, {3.0 - 0.4 * std::sin(0.4), 3.0 + 0.4 * std::cos(0.4), 0.4}, {});
+  ASSERT_EQ(shift.error, ManeuverError::Ok);
+  EXPECT_EQ(shift.path.cusps(), 2);
+  EXPECT_EQ(planner.plan(Method::Shift, start, {3.5, 3, 1.0}, {}).error, ManeuverError::NoPath);
+}
+
+TEST(ManeuverPlanner, SevenAtomicAndSmoothReverseTheHeadingInTheCorridor)
+{
+  const OccupancyGrid g = t::corridorGrid();
+  const auto planner = makePlanner(g);
+  const Pose2 start = t::corridorStart();
+  const Pose2 goal{start.x_m, start.y_m, start.yaw_rad + M_PI};
+  const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
+  // The direct three-point turn needs about 2 rho of width: it must not fit.
+  EXPECT_EQ(planner.plan(Method::ReedsShepp, start, goal, {}).error, ManeuverError::NoPath);
+  for (Method m : {Method::SevenAtomic, Method::Smooth, Method::Auto})
+  {
+    const auto r = planChecked(planner, g, m, start, goal, holonomic);
+    EXPECT_EQ(r.error, ManeuverError::Ok) << toString(m) << ": " << r.message;
+    EXPECT_GT(r.path.cusps(), 2) << toString(m);  // a multi-point turn
+  }
+}
+
+TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
+{
+  OccupancyGrid g = t::freeGrid(8.0, 8.0, 0.05);
+  fillRect(g, 0.0, 2.5, 5.5, 8.0);  // free: the bottom band and the right column
+  const auto planner = makePlanner(g);
+  const Pose2 start{1.0, 1.2, 0.0}, goal{6.8, 6.5, M_PI / 2};
+  const std::vector<Waypoints> holonomic{{{1.0, 1.2}, {6.7, 1.2}, {6.8, 6.5}}};
+  for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp, Method::Auto})
+  {
+    const auto r = planChecked(planner, g, m, start, goal, holonomic);
+    EXPECT_EQ(r.error, ManeuverError::Ok) << toString(m) << ": " << r.message;
+  }
+  // auto is never worse than a method it could have picked.
+  const double penalty = planner.vehicle().limits.cusp_penalty_m;
+  const auto best = planner.plan(Method::Auto, start, goal, holonomic);
+  for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp})
+  {
+    const auto r = planner.plan(m, start, goal, holonomic);
+    if (r.error == ManeuverError::Ok)
+    {
+      EXPECT_LE(best.path.lengthM() + penalty * best.path.cusps(), r.path.lengthM() + penalty * r.path.cusps() + 1e-9);
+    }
+  }
+}
+
+TEST(ManeuverPlanner, SmoothRetriesOnTheNextShortestPath)
+{
+  OccupancyGrid g = t::freeGrid(10.0, 6.0, 0.05);
+  fillRect(g, 4.0, 0.0, 6.0, 2.8);  // a block with a 0.3 m slit above it
+  fillRect(g, 4.0, 3.1, 6.0, 4.2);  // and a wide passage above that
+  const auto planner = makePlanner(g);
+  const Pose2 start{1.5, 3.0, 0.0}, goal{8.5, 3.0, 0.0};
+  const Waypoints through_slit{{1.5, 3.0}, {4.0, 2.95}, {6.0, 2.95}, {8.5, 3.0}};
+  const Waypoints around{{1.5, 3.0}, {3.8, 5.1}, {6.2, 5.1}, {8.5, 3.0}};
+  const auto r = planChecked(planner, g, Method::Smooth, start, goal, {through_slit, around});
+  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+  EXPECT_NE(r.message.find("holonomic path 2/2"), std::string::npos) << r.message;
+  ASSERT_EQ(r.holonomic.size(), around.size());
+  const auto only_slit = planner.plan(Method::Smooth, start, goal, {through_slit});
+  EXPECT_EQ(only_slit.error, ManeuverError::NoPath);
+  EXPECT_NE(only_slit.message.find("local free space"), std::string::npos) << only_slit.message;
+}
+
+TEST(ManeuverPlanner, PropertiesOnSeededRandomMaps)
+{
+  std::mt19937 rng(2026);
+  int solved = 0;
+  for (int map = 0; map < 12; ++map)
+  {
+    OccupancyGrid g = t::freeGrid(8.0, 8.0, 0.05);
+    std::uniform_real_distribution<double> pos(0.0, 8.0), size(0.2, 1.2);
+    for (int k = 0; k < 8; ++k)
+    {
+      const double x = pos(rng), y = pos(rng);
+      fillRect(g, x, y, x + size(rng), y + size(rng));
+    }
+    const auto planner = makePlanner(g);
+    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
+    for (int q = 0; q < 4; ++q)
+    {
+      Pose2 start, goal;
+      do
+        start = {pos(rng), pos(rng), yaw(rng)};
+      while (planner.checker().collides(start));
+      do
+        goal = {pos(rng), pos(rng), yaw(rng)};
+      while (planner.checker().collides(goal));
+      const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
+      for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp, Method::Auto})
+        solved += planChecked(planner, g, m, start, goal, holonomic).error == ManeuverError::Ok;
+    }
+  }
+  EXPECT_GT(solved, 40);  // most queries solve, so the invariants were exercised
+}
