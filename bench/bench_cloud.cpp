@@ -17,25 +17,13 @@
 #include "rover_turn_assist/nodes/cloud_assembler_node.h"
 #include "synthetic_sweep.h"
 
+#include "bench_machine.h"
+
 namespace rc = rover_turn_assist::cloud;
 namespace rn = rover_turn_assist::nodes;
 
 namespace
 {
-std::string machine()
-{
-  utsname u{};
-  uname(&u);
-  std::string cpu = "unknown cpu";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0)
-    {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return std::string(u.sysname) + " " + u.release + " " + u.version + " " + u.machine + "; " + cpu;
-}
 
 geometry_msgs::TransformStamped stamped(const tf2::Transform& T, const std::string& parent, const std::string& child,
                                         double t)
@@ -162,7 +150,7 @@ int main(int argc, char** argv)
       {"note", "ours: 4 tf lookups per scan (odom and tilt_base at first and last ray), per-ray slerp, tilt and time "
                "fields, sweep gathering and PointCloud2; " +
                    std::to_string(ours_points) + " points (laser_geometry " + std::to_string(anchor_points) + ")"}};
-  const nlohmann::json doc{{"area", "cloud"}, {"machine", machine()}, {"results", nlohmann::json::array({result})}};
+  const nlohmann::json doc{{"area", "cloud"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", nlohmann::json::array({result})}};
   std::cout << doc.dump(2) << std::endl;
   if (!output.empty())
   {

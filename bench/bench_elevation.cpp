@@ -19,6 +19,8 @@
 #include "rover_turn_assist/elevation/mapper.h"
 #include "rover_turn_assist/nodes/elevation_mapper_node.h"
 
+#include "bench_machine.h"
+
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::elevation;
 
@@ -66,23 +68,6 @@ nlohmann::json entry(const std::string& name, const std::vector<double>& v, cons
           {"target", target}, {"note", note}};
 }
 
-std::string machine()
-{
-  utsname u{};
-  uname(&u);
-  std::string cpu = "unknown cpu";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0)
-    {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  std::string load;
-  std::getline(std::ifstream("/proc/loadavg") >> std::ws, load);
-  return std::string(u.sysname) + " " + u.release + " " + u.machine + "; " + cpu + "; load average " +
-         load.substr(0, load.find(' '));
-}
 
 /// Rolling terrain with rocks: 62k points scattered over an 8 m x 8 m map.
 std::vector<Point3f> terrainPoints(std::size_t n, std::mt19937& rng)
@@ -201,7 +186,7 @@ int main(int argc, char** argv)
                           "bin only", median(bin_ms), "<= 25 ms",
                           "messages " + std::to_string(bytes / 1000000) + " MB (7 layers + grid)"));
 
-  const nlohmann::json doc = {{"area", "elevation"}, {"machine", machine()}, {"results", results}};
+  const nlohmann::json doc = {{"area", "elevation"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
   std::ofstream(output) << doc.dump(2) << "\n";
   std::cout << doc.dump(2) << "\n";
   return 0;

@@ -29,6 +29,8 @@
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 #include "rover_turn_assist/planning/map_io.h"
 
+#include "bench_machine.h"
+
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::maneuvers;
 using Clock = std::chrono::steady_clock;
@@ -64,20 +66,6 @@ double median(std::vector<double> v)
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-std::string machine()
-{
-  utsname u{};
-  uname(&u);
-  std::string cpu;
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0)
-    {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return std::string(u.sysname) + " " + u.release + " " + u.version + " " + u.machine + "; " + cpu;
-}
 
 // Path length with rejection-based informed sampling: OMPL's direct informed sampler treats SE2 as
 // Euclidean and, with the Reeds-Shepp metric, hands out headings outside SO2's bounds (assertion).
@@ -410,7 +398,7 @@ int main(int argc, char** argv)
     }
   }
 
-  const nlohmann::json doc{{"area", "maneuvers"}, {"machine", machine()}, {"results", results}};
+  const nlohmann::json doc{{"area", "maneuvers"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
   if (output.empty())
     std::cout << doc.dump(2) << "\n";
   else

@@ -20,6 +20,8 @@
 
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 
+#include "bench_machine.h"
+
 using namespace rover_turn_assist::planning;
 using rover_turn_assist::common::OccupancyGrid;
 using Clock = std::chrono::steady_clock;
@@ -164,24 +166,6 @@ nlohmann::json entry(const std::string& name, const std::string& unit, const std
           {"ratio", anchor_median != 0.0 ? s.median / anchor_median : 0.0}, {"target", target}, {"note", note}};
 }
 
-std::string machine()
-{
-  utsname u{};
-  uname(&u);
-  std::string cpu = "unknown cpu";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0)
-    {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  // The load average tells a reader whether other work shared the cores during the run.
-  std::string load;
-  std::getline(std::ifstream("/proc/loadavg") >> std::ws, load);
-  return std::string(u.sysname) + " " + u.release + " " + u.machine + "; " + cpu + "; load average " +
-         load.substr(0, load.find(' '));
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -310,7 +294,7 @@ int main(int argc, char** argv)
                      {"target", ""}, {"note", "RRT* is anytime: it always uses its whole budget"}});
   results.push_back(entry("decomposition + search vs OMPL RRT* budget", "ms", total_ms,
                           "OMPL RRT* time budget [ms]", OMPL_BUDGET_S * 1000.0, "", map_note));
-  const nlohmann::json doc = {{"area", "planning"}, {"machine", machine()}, {"results", results}};
+  const nlohmann::json doc = {{"area", "planning"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
   std::ofstream(output) << doc.dump(2) << "\n";
   std::cout << doc.dump(2) << "\n";
   return 0;

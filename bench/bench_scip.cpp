@@ -22,6 +22,8 @@
 #include "rover_turn_assist/scip/range_mapping.h"
 #include "rover_turn_assist/sim/urg_emulator.h"
 
+#include "bench_machine.h"
+
 namespace
 {
 using namespace rover_turn_assist;
@@ -135,21 +137,6 @@ Stats stats(std::vector<double> v)
   return {v.front(), v[v.size() / 2], v.back()};
 }
 
-std::string machine()
-{
-  utsname u{};
-  uname(&u);
-  std::string cpu = "unknown cpu";
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0)
-    {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return std::string(u.sysname) + " " + u.release + " " + u.machine + "; " + cpu;
-}
 
 std::string escape(const std::string& s)
 {
@@ -176,7 +163,7 @@ struct Result
 std::string json(const std::vector<Result>& results)
 {
   std::ostringstream o;
-  o << "{\"area\": \"scip\", \"machine\": \"" << escape(machine()) << "\", \"results\": [";
+  o << "{\"area\": \"scip\", \"machine\": \"" << escape(rover_turn_assist::bench::machineDescription()) << "\", \"results\": [";
   for (std::size_t i = 0; i < results.size(); ++i)
   {
     const Result& r = results[i];
