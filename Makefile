@@ -5,8 +5,8 @@ export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 SANITIZE ?=
 FUZZ_SECONDS ?= 60
 MINUTES ?= 10
-WS := $(if $(SANITIZE),.ws-$(subst $(comma),-,$(SANITIZE)),.ws)
 comma := ,
+WS := $(if $(SANITIZE),.ws-$(subst $(comma),-,$(SANITIZE)),.ws)
 
 .PHONY: setup build test demo bench fuzz soak clean
 
