@@ -5,6 +5,7 @@ rta_core_library(rover_turn_assist_elevation
   src/elevation/elevation_map.cpp
   src/elevation/elevation_grid.cpp
   src/elevation/filters.cpp
+  src/elevation/gap_fill.cpp
   src/elevation/traversability.cpp
   src/elevation/config.cpp
   src/elevation/pcd_reader.cpp
@@ -22,6 +23,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/elevation/elevation_grid_test.cpp
     test/unit/elevation/filters_test.cpp
     test/unit/elevation/traversability_test.cpp
+    test/unit/elevation/traversability_areas_test.cpp
+    test/unit/elevation/gap_fill_test.cpp
     test/unit/elevation/io_test.cpp)
   rta_add_gtest(elevation_unit_test SOURCES ${RTA_ELEVATION_TEST_SOURCES} LIBS rover_turn_assist_elevation)
   target_include_directories(elevation_unit_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

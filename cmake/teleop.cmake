@@ -42,12 +42,13 @@ foreach(exe rover_sim urg_tilt_scan_node c167_bridge_node cloud_assembler_node m
     set(RTA_TELEOP_PIPELINE OFF)
   endif()
 endforeach()
-# test/ros/e2e_corridor_turn*.test are not registered yet: in corridor_turn the first sweep leaves
-# the rover's own cells unknown, so the planner refuses the start (unknown_is_obstacle) or, with
-# unknown cells free, the maneuver swings into the unmapped corridor wall (see docs/teleop.md).
 if(CATKIN_ENABLE_TESTING)
   if(RTA_TELEOP_PIPELINE)
     roslaunch_add_file_check(launch)
+    # The whole pipeline in rover_sim's corridor_turn, confirmed by the console and behind a delay.
+    rta_add_rostest_gtest(e2e_corridor_turn_rostest TEST test/ros/e2e_corridor_turn.test
+      SOURCES test/ros/e2e_corridor_turn_rostest.cpp LIBS rover_turn_assist_teleop_ros)
+    add_rostest(test/ros/e2e_corridor_turn_delay.test DEPENDENCIES e2e_corridor_turn_rostest)
   else()
     roslaunch_add_file_check(launch/operator.launch)
   endif()

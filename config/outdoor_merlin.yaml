@@ -64,6 +64,12 @@ elevation_mapper:
   max_roughness_m: 0.03
   slope_window_m: 0.05
   unknown_value: -1             # traversability of cells without data (-1 unknown, or 0..100)
+  # The tilting laser never sees the ground under the rover nor the strip ahead of its nose up
+  # to where its lowest rays meet the ground; their unknown cells count as free (docs/elevation.md).
+  assume_footprint_free: true
+  assume_blind_zone_free: true
+  assumed_free_margin_m: 0.06   # both areas grown by this; >= planner radius_margin_m, so the
+                                # planner's disc at the footprint centre starts on known cells
 
 # cell_decomposition_planner_node
 planner:

@@ -12,7 +12,8 @@ const std::vector<std::string>& mapperConfigKeys()
       "resolution_m",      "length_x_m",       "length_y_m",        "fuse_sweeps",      "mahalanobis_threshold",
       "point_noise_m",     "min_variance_m2",  "max_variance_m2",   "multi_height_noise_m2",
       "vertical_spread_m", "vertical_std_m",   "interval_join_m",   "overhang_margin_m", "max_step_m",
-      "step_window_m",     "max_slope_rad",    "max_roughness_m",   "slope_window_m",   "unknown_value",   "ceiling_window_m", "overhang_search_m"};
+      "step_window_m",     "max_slope_rad",    "max_roughness_m",   "slope_window_m",   "unknown_value",   "ceiling_window_m", "overhang_search_m",
+      "assume_footprint_free", "assume_blind_zone_free", "assumed_free_margin_m"};
   return keys;
 }
 
@@ -45,8 +46,12 @@ MapperConfig mapperConfigFromParams(const ParamMap& p, const common::VehicleGeom
   t.max_roughness_m = p.getDouble("max_roughness_m", t.max_roughness_m, 1e-4, 10.0);
   t.slope_window_m = p.getDouble("slope_window_m", t.slope_window_m, 1e-3, 10.0);
   t.gap_clearance_m = g.gap_clearance_m;
+  t.interval_join_m = g.interval_join_m;
   t.ceiling_window_m = p.getDouble("ceiling_window_m", t.ceiling_window_m, 1e-3, 10.0);
   t.unknown_value = static_cast<int>(p.getInt("unknown_value", t.unknown_value, -1, 100));
+  c.assumed_free = assumedFreeBoxes(vehicle, p.getBool("assume_footprint_free", true),
+                                    p.getBool("assume_blind_zone_free", true),
+                                    p.getDouble("assumed_free_margin_m", 0.03, 0.0, 1.0));
   try
   {
     g.validate();

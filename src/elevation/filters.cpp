@@ -7,6 +7,7 @@
 #include <set>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/elevation/gap_fill.h"
 
 namespace rover_turn_assist::elevation
 {
@@ -608,6 +609,7 @@ const FilterRegistry& builtinFilters()
     r.add("spike_median_5x5", factory<SpikeMedian5x5Filter>());
     r.add("certainty", factory<CertaintyFilter>());
     r.add("fill_holes", factory<FillHolesFilter>());
+    r.add("fill_gaps", makeFillGapsFilter);
     return r;
   }();
   return registry;

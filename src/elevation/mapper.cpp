@@ -35,13 +35,14 @@ void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
   chain_ = std::move(chain);
 }
 
-Mapper::Output Mapper::compute(const std::string& frame_id) const
+Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<RobotPose>& robot) const
 {
   Output out;
   out.map = grid_.toMap();
   out.map.frame_id = frame_id;
   chain_.apply(out.map);
-  out.traversability = computeTraversability(out.map, config_.traversability);
+  out.traversability = robot ? computeTraversability(out.map, config_.traversability, config_.assumed_free, *robot)
+                             : computeTraversability(out.map, config_.traversability);
   return out;
 }
 }  // namespace rover_turn_assist::elevation

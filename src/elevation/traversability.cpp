@@ -54,7 +54,107 @@ int cellsFor(double length_m, double resolution_m)
 {
   return std::max(1, static_cast<int>(std::lround(length_m / resolution_m)));
 }
+
+/// The ceiling layer without the false ceilings of wall faces: a VERTICAL cell's gap is not
+/// real where an 8-neighbour that is VERTICAL without any gap (no ceiling) spans it, i.e. has
+/// points from at least interval_join below the ceiling up to the ceiling.
+std::vector<float> confirmedCeilings(const ElevationMap& map, const std::vector<float>& cls, double interval_join_m)
+{
+  std::vector<float> ceiling = map.layer(layer::CEILING);
+  if (!map.has(layer::MIN) || !map.has(layer::MAX))
+    return ceiling;
+  const auto& mn = map.layer(layer::MIN);
+  const auto& mx = map.layer(layer::MAX);
+  const std::vector<float>& original = map.layer(layer::CEILING);
+  const int w = map.geometry().width, h = map.geometry().height;
+  const float vertical = static_cast<float>(CellClass::VERTICAL);
+  const float join = static_cast<float>(interval_join_m);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+    {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const float c = original[i];
+      if (!std::isfinite(c) || cls[i] != vertical)
+        continue;
+      for (int dy = -1; dy <= 1 && std::isfinite(ceiling[i]); ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const int nx = x + dx, ny = y + dy;
+          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h)
+            continue;
+          const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
+          if (cls[n] == vertical && std::isnan(original[n]) && mn[n] <= c - join && mx[n] >= c)
+          {
+            ceiling[i] = std::numeric_limits<float>::quiet_NaN();
+            break;
+          }
+        }
+    }
+  return ceiling;
+}
+
+/// Unknown cells inside the boxes placed at pose become free.
+void clearAssumedFree(const GridGeometry& g, const std::vector<float>& hgt, const std::vector<RobotBox>& boxes,
+                      const RobotPose& pose, common::OccupancyGrid& grid)
+{
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  for (const RobotBox& b : boxes)
+  {
+    // Bounding box of the placed rectangle in cells.
+    double lo_x = INF, hi_x = -INF, lo_y = INF, hi_y = -INF;
+    for (double bx : {b.min_x_m, b.max_x_m})
+      for (double by : {b.min_y_m, b.max_y_m})
+      {
+        const double wx = pose.x_m + c * bx - s * by, wy = pose.y_m + s * bx + c * by;
+        lo_x = std::min(lo_x, wx);
+        hi_x = std::max(hi_x, wx);
+        lo_y = std::min(lo_y, wy);
+        hi_y = std::max(hi_y, wy);
+      }
+    const int x0 = std::max(0, static_cast<int>(std::floor((lo_x - g.origin_x_m) / g.resolution_m)));
+    const int x1 = std::min(g.width - 1, static_cast<int>(std::floor((hi_x - g.origin_x_m) / g.resolution_m)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((lo_y - g.origin_y_m) / g.resolution_m)));
+    const int y1 = std::min(g.height - 1, static_cast<int>(std::floor((hi_y - g.origin_y_m) / g.resolution_m)));
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+      {
+        const std::size_t i = static_cast<std::size_t>(cy) * g.width + cx;
+        if (std::isfinite(hgt[i]))
+          continue;
+        const double dx = g.cellCenterX(cx) - pose.x_m, dy = g.cellCenterY(cy) - pose.y_m;
+        const double rx = c * dx + s * dy, ry = -s * dx + c * dy;
+        if (rx >= b.min_x_m && rx <= b.max_x_m && ry >= b.min_y_m && ry <= b.max_y_m)
+          grid.data[i] = 0;
+      }
+  }
+}
 }  // namespace
+
+std::vector<RobotBox> assumedFreeBoxes(const common::VehicleGeometry& v, bool footprint, bool blind_zone,
+                                       double margin_m)
+{
+  if (!std::isfinite(margin_m) || margin_m < 0.0)
+    throw ConfigError("traversability: assumed_free_margin_m = " + std::to_string(margin_m) + " must be >= 0");
+  std::vector<RobotBox> boxes;
+  const double hw = v.footprint_half_width_m + margin_m;
+  if (footprint)
+    boxes.push_back({v.footprint_min_x_m - margin_m, v.footprint_max_x_m + margin_m, -hw, hw});
+  if (blind_zone)
+  {
+    // Nearest ground line of the laser's forward ray over the tilt range (ground: z = 0).
+    double ground_x = INF;
+    for (double tilt : {v.tilt_min_rad, v.tilt_max_rad})
+    {
+      const Eigen::Isometry3d T = v.laserPose(tilt);
+      const Eigen::Vector3d o = T.translation(), d = T.linear().col(0);
+      if (d.z() < -1e-9 && o.z() > 0.0)
+        ground_x = std::min(ground_x, o.x() - o.z() / d.z() * d.x());
+    }
+    if (std::isfinite(ground_x) && ground_x > v.footprint_max_x_m)
+      boxes.push_back({v.footprint_max_x_m - margin_m, ground_x + margin_m, -hw, hw});
+  }
+  return boxes;
+}
 
 void TraversabilityConfig::validate() const
 {
@@ -71,11 +171,13 @@ void TraversabilityConfig::validate() const
   positive(slope_window_m, "slope_window_m");
   positive(gap_clearance_m, "gap_clearance_m");
   positive(ceiling_window_m, "ceiling_window_m");
+  positive(interval_join_m, "interval_join_m");
   if (unknown_value != common::OccupancyGrid::UNKNOWN && (unknown_value < 0 || unknown_value > 100))
     throw ConfigError("traversability: unknown_value = " + std::to_string(unknown_value) + " must be -1 or 0..100");
 }
 
-common::OccupancyGrid computeTraversability(ElevationMap& map, const TraversabilityConfig& config)
+common::OccupancyGrid computeTraversability(ElevationMap& map, const TraversabilityConfig& config,
+                                            const std::vector<RobotBox>& assumed_free, const RobotPose& pose)
 {
   config.validate();
   const GridGeometry& g = map.geometry();
@@ -90,7 +192,9 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   const std::vector<float> low = detail::windowMin(hgt, w, h, cellsFor(config.step_window_m, g.resolution_m));
   // Lowest ceiling (a surface seen above a gap) near each cell: a floor under a table.
   const std::vector<float> ceiling =
-      map.has(layer::CEILING) ? detail::windowMin(map.layer(layer::CEILING), w, h, cellsFor(config.ceiling_window_m, g.resolution_m))
+      map.has(layer::CEILING)
+          ? detail::windowMin(confirmedCeilings(map, cls, config.interval_join_m), w, h,
+                              cellsFor(config.ceiling_window_m, g.resolution_m))
                               : std::vector<float>(n, INF);
 
   // Local mean and mean square for the roughness (box of the slope window).
@@ -212,6 +316,7 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
         cls[c] = static_cast<float>(CellClass::TRAVERSABLE);
     }
   }
+  clearAssumedFree(g, hgt, assumed_free, pose, grid);
   return grid;
 }
 }  // namespace rover_turn_assist::elevation

@@ -841,3 +841,21 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
   return r;
 }
 }  // namespace rover_turn_assist::maneuvers
+
+namespace rover_turn_assist::maneuvers
+{
+Point2d holonomicPoint(const VehicleModel& vehicle, const Pose2& pose)
+{
+  const double ahead_m = 0.5 * (vehicle.footprint_min_x_m + vehicle.footprint_max_x_m);
+  return {pose.x_m + ahead_m * std::cos(pose.yaw_rad), pose.y_m + ahead_m * std::sin(pose.yaw_rad)};
+}
+
+Waypoints toBaseLinkWaypoints(Waypoints centre_path, const Pose2& start, const Pose2& goal)
+{
+  if (centre_path.size() < 2)
+    throw DataError("a holonomic path needs a start and a goal, got " + std::to_string(centre_path.size()) + " points");
+  centre_path.front() = {start.x_m, start.y_m};
+  centre_path.back() = {goal.x_m, goal.y_m};
+  return centre_path;
+}
+}  // namespace rover_turn_assist::maneuvers

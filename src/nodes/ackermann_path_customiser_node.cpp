@@ -334,8 +334,11 @@ std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(co
 {
   std::vector<mv::Waypoints> out;
   PlanHolonomic srv;
-  srv.request.start = toPoseStamped(start, grid_frame_);
-  srv.request.goal = toPoseStamped(goal, grid_frame_);
+  // The planner's disc stands for the rover's body: plan between the footprint centres.
+  const auto& v = planner_->vehicle();
+  const mv::Point2d hs = mv::holonomicPoint(v, start), hg = mv::holonomicPoint(v, goal);
+  srv.request.start = toPoseStamped({hs.x_m, hs.y_m, start.yaw_rad}, grid_frame_);
+  srv.request.goal = toPoseStamped({hg.x_m, hg.y_m, goal.yaw_rad}, grid_frame_);
   srv.request.alternatives = static_cast<uint32_t>(alternatives_);
   // Without a holonomic planner the direct methods (reeds_shepp) still work.
   if (!holonomic_client_.waitForExistence(ros::Duration(holonomic_timeout_s_)) || !holonomic_client_.call(srv))
@@ -353,7 +356,8 @@ std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(co
     mv::Waypoints w;
     for (const auto& p : path.poses)
       w.push_back({p.pose.position.x, p.pose.position.y});
-    out.push_back(w);
+    if (w.size() >= 2)
+      out.push_back(mv::toBaseLinkWaypoints(w, start, goal));
   }
   return out;
 }

@@ -1,12 +1,14 @@
 #include "rover_turn_assist/nodes/elevation_mapper_node.h"
 
 #include <sensor_msgs/point_cloud2_iterator.h>
+#include <tf2/utils.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/elevation/config.h"
@@ -358,19 +360,20 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
     pts.push_back({p.x(), p.y(), p.z()});
   }
 
-  if (follow_robot_)
+  // Where the rover stands now: the map follows it and its footprint and blind zone are placed there.
+  std::optional<elevation::RobotPose> robot;
+  try
   {
-    try
-    {
-      const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
-      mapper_->moveTo(tf.transform.translation.x, tf.transform.translation.y);
-    }
-    catch (const tf2::TransformException& e)
-    {
-      ROS_WARN_THROTTLE(10.0, "elevation_mapper: map not moved, no %s -> %s: %s", fixed_frame_.c_str(),
-                        robot_frame_.c_str(), e.what());
-    }
+    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
+    robot = elevation::RobotPose{tf.transform.translation.x, tf.transform.translation.y, tf2::getYaw(tf.transform.rotation)};
   }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_WARN_THROTTLE(10.0, "elevation_mapper: map not moved, no assumed-free areas, no %s -> %s: %s",
+                      fixed_frame_.c_str(), robot_frame_.c_str(), e.what());
+  }
+  if (follow_robot_ && robot)
+    mapper_->moveTo(robot->x_m, robot->y_m);
   // A cloud without a single point in the map would wipe it (replace mode): refuse it first.
   const auto g = mapper_->grid().geometry();
   std::size_t inside = 0, finite = 0;
@@ -387,7 +390,7 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
     throw DataError("none of the " + std::to_string(n) + " points (" + std::to_string(finite) +
                     " finite) lies inside the map");
   last_stats_ = mapper_->integrate(pts);
-  elevation::Mapper::Output out = mapper_->compute(fixed_frame_);
+  elevation::Mapper::Output out = mapper_->compute(fixed_frame_, robot);
   last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const ros::Time stamp = msg.header.stamp;

@@ -131,22 +131,23 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
         makeVehicleModel(common::vehicleGeometryFromUrdfFile(opt["--urdf"]), loadVehicleLimits(opt["--vehicle"]));
     const common::OccupancyGrid grid = planning::loadMapServerMap(opt["--map"]);
 
-    // The holonomic path is for the rear-axle point with obstacles grown by the rover's half width;
-    // narrower passages are rejected by the customiser's footprint check anyway.
+    // The holonomic path is for the footprint's centre with obstacles grown by the rover's half
+    // width; narrower passages are rejected by the customiser's footprint check anyway.
     planning::PlannerConfig hconfig;
     hconfig.robot_radius_m = vehicle.footprint_half_width_m;
     planning::CellDecompositionPlanner holonomic(hconfig);
     const auto t0 = std::chrono::steady_clock::now();
     holonomic.setMap(grid);
+    const Point2d hs = holonomicPoint(vehicle, start), hg = holonomicPoint(vehicle, goal);
     const planning::PlanResult hplan =
-        holonomic.plan({start.x_m, start.y_m}, {goal.x_m, goal.y_m}, holonomic_only ? 0 : alternatives);
+        holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, holonomic_only ? 0 : alternatives);
     std::vector<Waypoints> paths;
     for (const auto& p : hplan.paths)
     {
       Waypoints w;
       for (const auto& q : p.waypoints)
         w.push_back({q.x_m, q.y_m});
-      paths.push_back(w);
+      paths.push_back(toBaseLinkWaypoints(w, start, goal));
     }
     const double holonomic_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

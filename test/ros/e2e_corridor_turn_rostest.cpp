@@ -1,5 +1,6 @@
-// End to end in rover_sim's corridor_turn: the scripted operator sweeps, sends the goal "same
-// place, heading reversed", waits for the preview and has it executed (confirmed, or by
+// End to end in rover_sim's corridor_turn: the scripted operator sweeps, sends the goal "1 m
+// ahead, heading reversed" (the reversed rover must stand on ground the sweep saw: behind the
+// rover nothing has been seen), waits for the preview and has it executed (confirmed, or by
 // auto_execute behind the delay relay). Ground truth from rover_sim's truth file decides.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -52,7 +53,7 @@ TEST(EndToEnd, CorridorTurnReachesTheReversedHeadingWithoutCollision)
 
   rover_turn_assist::teleop::MissionOptions options;
   options.sweep = true;
-  options.goal_relative = {0.0, 0.0, M_PI};
+  options.goal_relative = {1.0, 0.0, M_PI};
   options.relative_goal_set = true;
   options.execute = true;
   options.stage_timeout_s = 120.0;

@@ -23,6 +23,9 @@ struct MapperConfig
   GridConfig grid;
   TraversabilityConfig traversability;
   double overhang_margin_m = 0.03;  ///< gap_clearance = vehicle height + this
+  /// Robot-frame areas whose unknown cells count as free (assume_footprint_free,
+  /// assume_blind_zone_free, assumed_free_margin_m; see assumedFreeBoxes).
+  std::vector<RobotBox> assumed_free;
 };
 
 /// Keys of the elevation_mapper section (see docs/elevation.md).

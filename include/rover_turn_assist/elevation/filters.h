@@ -41,7 +41,7 @@ private:
   std::map<std::string, FilterFactory> factories_;
 };
 
-/// mean, median, convolution, weighted_convolution, spike_median_5x5, certainty, fill_holes.
+/// mean, median, convolution, weighted_convolution, spike_median_5x5, certainty, fill_holes, fill_gaps (gap_fill.h).
 const FilterRegistry& builtinFilters();
 
 /// One entry of the chain's YAML list.

@@ -1,6 +1,8 @@
 #pragma once
 /// @file The whole update used by the node, the CLI and the benchmark: bin -> classes ->
 /// filter chain -> traversability.
+#include <optional>
+
 #include "rover_turn_assist/common/occupancy_grid.h"
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/elevation_grid.h"
@@ -30,8 +32,9 @@ public:
     ElevationMap map;
     common::OccupancyGrid traversability;
   };
-  /// Snapshot, filter and classify. @throw DataError if a filter lacks a layer.
-  Output compute(const std::string& frame_id) const;
+  /// Snapshot, filter and classify; with the robot's pose (in frame_id) the configured
+  /// assumed-free areas are placed there. @throw DataError if a filter lacks a layer.
+  Output compute(const std::string& frame_id, const std::optional<RobotPose>& robot = std::nullopt) const;
 
   const ElevationGrid& grid() const { return grid_; }
   const MapperConfig& config() const { return config_; }

@@ -105,4 +105,13 @@ private:
   ManeuverPlannerConfig config_;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Where the equivalent holonomic robot of a pose stands: the footprint's centre, not base_link
+/// (the rear axle), so that its disc covers the rover's body and not the ground behind it.
+Point2d holonomicPoint(const VehicleModel& vehicle, const Pose2& pose);
+
+/// A holonomic path planned between the holonomicPoint()s of start and goal, as waypoints for
+/// the methods: its ends become the base_link positions of start and goal, the corners between
+/// are kept. @throw DataError if the path has fewer than two points.
+Waypoints toBaseLinkWaypoints(Waypoints centre_path, const Pose2& start, const Pose2& goal);
 }  // namespace rover_turn_assist::maneuvers
