@@ -217,3 +217,21 @@ TEST(ManeuverPlanner, PropertiesOnSeededRandomMaps)
   }
   EXPECT_GT(solved, 40);  // most queries solve, so the invariants were exercised
 }
+
+TEST(HolonomicPoint, IsTheFootprintCentreAndTheWaypointsEndAtBaseLink)
+{
+  const VehicleModel v = t::roverModel();
+  const double ahead = 0.5 * (v.footprint_min_x_m + v.footprint_max_x_m);
+  ASSERT_GT(ahead, 0.1);  // Outdoor Merlin's body lies ahead of its rear axle
+  const Point2d p = holonomicPoint(v, {1.0, 2.0, M_PI / 2});
+  EXPECT_NEAR(p.x_m, 1.0, 1e-12);
+  EXPECT_NEAR(p.y_m, 2.0 + ahead, 1e-12);
+
+  const Pose2 start{0.0, 0.0, 0.0}, goal{1.0, 0.0, M_PI};
+  const Waypoints w = toBaseLinkWaypoints({holonomicPoint(v, start), {0.6, 0.3}, holonomicPoint(v, goal)}, start, goal);
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_DOUBLE_EQ(w.front().x_m, 0.0);
+  EXPECT_DOUBLE_EQ(w[1].y_m, 0.3);
+  EXPECT_DOUBLE_EQ(w.back().x_m, 1.0);
+  EXPECT_THROW(toBaseLinkWaypoints({{0.0, 0.0}}, start, goal), rover_turn_assist::DataError);
+}
