@@ -17,7 +17,7 @@
 #include "rover_turn_assist/nodes/cloud_assembler_node.h"
 #include "synthetic_sweep.h"
 
-#include "bench_machine.h"
+#include "bench_stats.h"
 
 namespace rc = rover_turn_assist::cloud;
 namespace rn = rover_turn_assist::nodes;
@@ -43,15 +43,6 @@ geometry_msgs::TransformStamped stamped(const tf2::Transform& T, const std::stri
   return m;
 }
 
-struct Stats
-{
-  double min, median, max;
-};
-Stats stats(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return {v.front(), v[v.size() / 2], v.back()};
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -134,33 +125,16 @@ int main(int argc, char** argv)
     }
     anchor_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
   }
-  const Stats o = stats(ours_ms), l = stats(anchor_ms);
-  nlohmann::json result{
-      {"name", "assemble sweep 91 scans x 682 rays incl. tf"},
-      {"unit", "ms"},
-      {"repeats", repeats},
-      {"min", o.min},
-      {"median", o.median},
-      {"max", o.max},
-      {"anchor", "laser_geometry::LaserProjection::transformLaserScanToPointCloud (tf2::BufferCore, high fidelity) on "
-                 "the same 91 scans, one cloud per scan, no channels"},
-      {"anchor_median", l.median},
-      {"ratio", o.median / l.median},
-      {"target", "<= 5 ms"},
-      {"note", "ours: 4 tf lookups per scan (odom and tilt_base at first and last ray), per-ray slerp, tilt and time "
-               "fields, sweep gathering and PointCloud2; " +
-                   std::to_string(ours_points) + " points (laser_geometry " + std::to_string(anchor_points) + ")"}};
-  const nlohmann::json doc{{"area", "cloud"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", nlohmann::json::array({result})}};
-  std::cout << doc.dump(2) << std::endl;
-  if (!output.empty())
-  {
-    std::ofstream out(output);
-    out << doc.dump(2) << "\n";
-    if (!out)
-    {
-      std::cerr << "bench_cloud: cannot write " << output << "\n";
-      return 1;
-    }
-  }
+  namespace rb = rover_turn_assist::bench;
+  const nlohmann::json result = rb::entry(
+      "assemble sweep 91 scans x 682 rays incl. tf", "ms", ours_ms,
+      "laser_geometry::LaserProjection::transformLaserScanToPointCloud (tf2::BufferCore, high fidelity) on "
+      "the same 91 scans, one cloud per scan, no channels",
+      rb::stats(anchor_ms).median, "<= 5 ms",
+      "ours: 4 tf lookups per scan (odom and tilt_base at first and last ray), per-ray slerp, tilt and time "
+      "fields, sweep gathering and PointCloud2; " +
+          std::to_string(ours_points) + " points (laser_geometry " + std::to_string(anchor_points) + ")");
+  if (!rb::writeResults("cloud", nlohmann::json::array({result}), output))
+    return 1;
   return 0;
 }

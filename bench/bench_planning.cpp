@@ -20,11 +20,13 @@
 
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 
-#include "bench_machine.h"
+#include "bench_stats.h"
 
 using namespace rover_turn_assist::planning;
 using rover_turn_assist::common::OccupancyGrid;
 using Clock = std::chrono::steady_clock;
+using rover_turn_assist::bench::entry;
+using rover_turn_assist::bench::stats;
 
 namespace
 {
@@ -141,29 +143,6 @@ Rrt rrtStar(const OccupancyGrid& cs, const Point2& s, const Point2& g)
   if (out.solved)
     out.length_m = ss.getSolutionPath().length();
   return out;
-}
-
-struct Stats
-{
-  double min = 0, median = 0, max = 0;
-};
-
-Stats stats(std::vector<double> v)
-{
-  if (v.empty())
-    return {};
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return {v.front(), n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]), v.back()};
-}
-
-nlohmann::json entry(const std::string& name, const std::string& unit, const std::vector<double>& values,
-                     const std::string& anchor, double anchor_median, const std::string& target, const std::string& note)
-{
-  const Stats s = stats(values);
-  return {{"name", name}, {"unit", unit}, {"repeats", values.size()}, {"min", s.min}, {"median", s.median},
-          {"max", s.max}, {"anchor", anchor}, {"anchor_median", anchor_median},
-          {"ratio", anchor_median != 0.0 ? s.median / anchor_median : 0.0}, {"target", target}, {"note", note}};
 }
 
 }  // namespace
@@ -294,8 +273,7 @@ int main(int argc, char** argv)
                      {"target", ""}, {"note", "RRT* is anytime: it always uses its whole budget"}});
   results.push_back(entry("decomposition + search vs OMPL RRT* budget", "ms", total_ms,
                           "OMPL RRT* time budget [ms]", OMPL_BUDGET_S * 1000.0, "", map_note));
-  const nlohmann::json doc = {{"area", "planning"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
-  std::ofstream(output) << doc.dump(2) << "\n";
-  std::cout << doc.dump(2) << "\n";
+  if (!rover_turn_assist::bench::writeResults("planning", results, output))
+    return 1;
   return 0;
 }

@@ -22,7 +22,7 @@
 #include "rover_turn_assist/scip/range_mapping.h"
 #include "rover_turn_assist/sim/urg_emulator.h"
 
-#include "bench_machine.h"
+#include "bench_stats.h"
 
 namespace
 {
@@ -124,57 +124,6 @@ std::vector<std::uint32_t> naiveDecode(const std::string& reply)
     out.push_back(x);
   }
   return out;
-}
-
-struct Stats
-{
-  double min, median, max;
-};
-
-Stats stats(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return {v.front(), v[v.size() / 2], v.back()};
-}
-
-
-std::string escape(const std::string& s)
-{
-  std::string o;
-  for (const char c : s)
-  {
-    if (c == '"' || c == '\\')
-      o.push_back('\\');
-    o.push_back(c);
-  }
-  return o;
-}
-
-struct Result
-{
-  std::string name, unit;
-  int repeats;
-  Stats s;
-  std::string anchor;
-  double anchor_median;
-  std::string target, note;
-};
-
-std::string json(const std::vector<Result>& results)
-{
-  std::ostringstream o;
-  o << "{\"area\": \"scip\", \"machine\": \"" << escape(rover_turn_assist::bench::machineDescription()) << "\", \"results\": [";
-  for (std::size_t i = 0; i < results.size(); ++i)
-  {
-    const Result& r = results[i];
-    o << (i ? ", " : "") << "{\"name\": \"" << escape(r.name) << "\", \"unit\": \"" << r.unit
-      << "\", \"repeats\": " << r.repeats << ", \"min\": " << r.s.min << ", \"median\": " << r.s.median
-      << ", \"max\": " << r.s.max << ", \"anchor\": \"" << escape(r.anchor) << "\", \"anchor_median\": "
-      << r.anchor_median << ", \"ratio\": " << (r.anchor_median > 0 ? r.s.median / r.anchor_median : 0)
-      << ", \"target\": \"" << escape(r.target) << "\", \"note\": \"" << escape(r.note) << "\"}";
-  }
-  o << "]}\n";
-  return o.str();
 }
 
 double us(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
@@ -283,27 +232,21 @@ int main(int argc, char** argv)
     int scans = 0;
     cpuAt10Hz(5.0, driver_pct, emulator_pct, scans);
 
-    std::vector<Result> results;
-    results.push_back({"decode MD 682 steps", "us", repeats, stats(decode),
-                       "naive getline/substr decoder of the same reply", stats(naive).median, "<= 20 us",
-                       "Device::readScan on a 2137-byte MD message delivered in one read: framing, 34 sums, "
-                       "decode"});
-    results.push_back({"end of reply to ranges", "us", repeats, stats(publish),
-                       "naive decoder + the same range conversion", stats(naive_publish).median, "<= 2000 us",
-                       "readScan + clock mapping + REP-117 conversion of 682 rays; excludes roscpp serialisation "
-                       "and transport"});
-    results.push_back({"driver thread CPU at 10 Hz", "% of one core", 1, {driver_pct, driver_pct, driver_pct},
-                       "emulator thread serving the same pty stream", emulator_pct, "< 2 %",
-                       std::to_string(scans) + " scans in 5 s over a real pty (SerialPort + poll)"});
-    const std::string text = json(results);
-    std::cout << text;
-    if (!output.empty())
-    {
-      std::ofstream out(output);
-      out << text;
-      if (!out)
-        throw IoError("cannot write " + output);
-    }
+    namespace rb = rover_turn_assist::bench;
+    nlohmann::json results = nlohmann::json::array();
+    results.push_back(rb::entry("decode MD 682 steps", "us", decode, "naive getline/substr decoder of the same reply",
+                                rb::stats(naive).median, "<= 20 us",
+                                "Device::readScan on a 2137-byte MD message delivered in one read: framing, 34 "
+                                "sums, decode"));
+    results.push_back(rb::entry("end of reply to ranges", "us", publish, "naive decoder + the same range conversion",
+                                rb::stats(naive_publish).median, "<= 2000 us",
+                                "readScan + clock mapping + REP-117 conversion of 682 rays; excludes roscpp "
+                                "serialisation and transport"));
+    results.push_back(rb::entry("driver thread CPU at 10 Hz", "% of one core", {driver_pct, driver_pct, driver_pct}, 1,
+                                "emulator thread serving the same pty stream", emulator_pct, "< 2 %",
+                                std::to_string(scans) + " scans in 5 s over a real pty (SerialPort + poll)"));
+    if (!rb::writeResults("scip", results, output))
+      return 1;
   }
   catch (const std::exception& e)
   {

@@ -268,11 +268,13 @@ void OperatorConsoleNode::onActionFeedback(std::uint32_t id, const rover_turn_as
   std::lock_guard<std::mutex> lock(mutex_);
   if (logic_.state() != teleop::ConsoleState::Executing || logic_.executingId() != id)
     return;
+  // Feedback comes at the bridge's rate: only a new segment goes to the log at INFO.
+  const bool new_segment = f->segment_index != segment_index_;
   segment_index_ = f->segment_index;
   progress_ = f->progress;
   const std::string text = teleop::progressText(f->segment_index, executing_.segments.size(), f->progress);
   publishProgressText("maneuver " + std::to_string(id) + ": " + text);
-  publishStatus(text);
+  publishStatus(text, new_segment);
 }
 
 void OperatorConsoleNode::onActionDone(std::uint32_t id, const actionlib::SimpleClientGoalState& state,
@@ -460,7 +462,7 @@ void OperatorConsoleNode::showConsoleMarker()
   markers_->applyChanges();
 }
 
-void OperatorConsoleNode::publishStatus(const std::string& message)
+void OperatorConsoleNode::publishStatus(const std::string& message, bool log_info)
 {
   nlohmann::json status;
   status["state"] = teleop::toString(logic_.state());
@@ -479,7 +481,10 @@ void OperatorConsoleNode::publishStatus(const std::string& message)
   std_msgs::String msg;
   msg.data = status.dump();
   status_pub_.publish(msg);
-  ROS_INFO("operator_console: %s", message.c_str());
+  if (log_info)
+    ROS_INFO("operator_console: %s", message.c_str());
+  else
+    ROS_DEBUG("operator_console: %s", message.c_str());
 }
 
 void OperatorConsoleNode::publishProgressText(const std::string& text)

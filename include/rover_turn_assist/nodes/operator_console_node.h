@@ -56,7 +56,8 @@ private:
   void startExecution();
   void showPreviewMarker();
   void showConsoleMarker();
-  void publishStatus(const std::string& message);
+  /// Publishes operator_status with message; log_info false logs it at DEBUG (progress feedback).
+  void publishStatus(const std::string& message, bool log_info = true);
   void publishProgressText(const std::string& text);
 
   void onActionDone(std::uint32_t id, const actionlib::SimpleClientGoalState& state,
