@@ -17,7 +17,7 @@ endif()
 # ROS layer: c167_bridge_node.
 add_library(rover_turn_assist_base_protocol_ros src/nodes/c167_bridge_node.cpp)
 rta_ros_target(rover_turn_assist_base_protocol_ros)
-target_link_libraries(rover_turn_assist_base_protocol_ros rover_turn_assist_base_protocol)
+target_link_libraries(rover_turn_assist_base_protocol_ros rover_turn_assist_base_protocol rover_turn_assist_node_params)
 install(TARGETS rover_turn_assist_base_protocol_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 

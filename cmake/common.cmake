@@ -7,3 +7,14 @@ target_compile_definitions(rover_turn_assist_common PUBLIC RTA_SOURCE_DIR="${PRO
 if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(common_unit_test SOURCES test/unit/common/vehicle_geometry_test.cpp test/unit/common/serial_port_test.cpp LIBS rover_turn_assist_common)
 endif()
+
+# The parameter helpers of every node (ROS layer: typed reads, unknown keys, robot_description).
+add_library(rover_turn_assist_node_params src/nodes/params.cpp)
+rta_ros_target(rover_turn_assist_node_params)
+target_link_libraries(rover_turn_assist_node_params rover_turn_assist_common)
+install(TARGETS rover_turn_assist_node_params
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  rta_add_rostest_gtest(node_params_rostest TEST test/ros/node_params.test SOURCES test/ros/node_params_rostest.cpp
+    LIBS rover_turn_assist_node_params)
+endif()

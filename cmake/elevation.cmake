@@ -44,7 +44,7 @@ endif()
 # ROS layer.
 add_library(rover_turn_assist_elevation_node src/nodes/elevation_mapper_node.cpp)
 rta_ros_target(rover_turn_assist_elevation_node)
-target_link_libraries(rover_turn_assist_elevation_node rover_turn_assist_elevation)
+target_link_libraries(rover_turn_assist_elevation_node rover_turn_assist_elevation rover_turn_assist_node_params)
 install(TARGETS rover_turn_assist_elevation_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 add_executable(elevation_mapper_node src/nodes/elevation_mapper_node_main.cpp)

@@ -5,7 +5,7 @@ rta_core_library(rover_turn_assist_teleop src/teleop/relay_rules.cpp src/teleop/
 add_library(rover_turn_assist_teleop_ros src/nodes/delay_relay_node.cpp src/nodes/operator_console_node.cpp
   src/nodes/operator_script.cpp)
 rta_ros_target(rover_turn_assist_teleop_ros)
-target_link_libraries(rover_turn_assist_teleop_ros rover_turn_assist_teleop)
+target_link_libraries(rover_turn_assist_teleop_ros rover_turn_assist_teleop rover_turn_assist_node_params)
 
 add_executable(delay_relay_node src/nodes/delay_relay_node_main.cpp)
 target_link_libraries(delay_relay_node rover_turn_assist_teleop_ros)
@@ -16,6 +16,7 @@ target_link_libraries(operator_script rover_turn_assist_teleop_ros)
 # Debian packages no static_transform_publisher; the launch files use this for map -> odom.
 add_executable(static_frame_publisher src/nodes/static_frame_publisher_main.cpp)
 rta_ros_target(static_frame_publisher)
+target_link_libraries(static_frame_publisher rover_turn_assist_node_params)
 install(TARGETS delay_relay_node operator_console_node operator_script static_frame_publisher RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS rover_turn_assist_teleop_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -12,6 +12,7 @@
 #include "rover_turn_assist/PlanHolonomic.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -71,14 +72,6 @@ geometry_msgs::PoseStamped toPoseStamped(const mv::Pose2& p, const std::string& 
   return m;
 }
 
-template <typename T>
-T param(const ros::NodeHandle& pnh, const std::string& name, const T& fallback)
-{
-  T value;
-  pnh.param<T>(name, value, fallback);
-  return value;
-}
-
 geometry_msgs::Point point(double x, double y)
 {
   geometry_msgs::Point p;
@@ -91,14 +84,14 @@ geometry_msgs::Point point(double x, double y)
 AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_)
 {
-  std::string urdf;
-  if (!nh_.getParam("robot_description", urdf))
-    throw ConfigError("parameter robot_description is not set");
+  rejectUnknownParams(pnh_, {"maneuver_speed_mps", "cusp_penalty_m", "clearance_margin_m", "lethal_threshold",
+                             "unknown_is_obstacle", "max_turn_pieces", "max_subdivision_depth", "base_frame",
+                             "default_method", "alternatives", "tf_timeout_s", "holonomic_timeout_s", "marker_step_m"});
   mv::VehicleLimits limits;
   limits.maneuver_speed_mps = param(pnh_, "maneuver_speed_mps", limits.maneuver_speed_mps);
   limits.cusp_penalty_m = param(pnh_, "cusp_penalty_m", limits.cusp_penalty_m);
   limits.clearance_margin_m = param(pnh_, "clearance_margin_m", limits.clearance_margin_m);
-  const mv::VehicleModel vehicle = mv::makeVehicleModel(common::vehicleGeometryFromUrdf(urdf), limits);
+  const mv::VehicleModel vehicle = mv::makeVehicleModel(vehicleFromParamServer(nh_), limits);
 
   mv::ManeuverPlannerConfig config;
   config.checker.lethal_threshold = param(pnh_, "lethal_threshold", config.checker.lethal_threshold);

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/common/serial_port.h"
 
 namespace rover_turn_assist::nodes
@@ -24,23 +25,6 @@ namespace
 double steadyNowS()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-common::VehicleGeometry geometryFromParam(const ros::NodeHandle& nh)
-{
-  std::string urdf;
-  if (!nh.getParam("robot_description", urdf))
-    throw ConfigError("parameter 'robot_description' is not set (load urdf/outdoor_merlin.urdf)");
-  return common::vehicleGeometryFromUrdf(urdf);
-}
-
-template <class T>
-void param(const ros::NodeHandle& pnh, const std::string& name, T& value)
-{
-  if (!pnh.hasParam(name))
-    return;
-  if (!pnh.getParam(name, value))
-    throw ConfigError("parameter '" + pnh.resolveName(name) + "' has the wrong type");
 }
 
 void requireRange(const ros::NodeHandle& pnh, const std::string& name, double value, double lo, double hi)
@@ -81,23 +65,27 @@ void accumulate(bp::LinkStats& total, const bp::LinkStats& s)
 C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::VehicleGeometry& geometry)
 {
   C167BridgeConfig c;
-  param(pnh, "port", c.port);
-  param(pnh, "baud", c.baud);
-  param(pnh, "max_speed_mps", c.max_speed_mps);
-  param(pnh, "max_reverse_speed_mps", c.max_reverse_speed_mps);
-  param(pnh, "max_steering_rad", c.max_steering_rad);
-  param(pnh, "maneuver_speed_mps", c.maneuver_speed_mps);
-  param(pnh, "cmd_timeout_s", c.cmd_timeout_s);
-  param(pnh, "heartbeat_period_s", c.heartbeat_period_s);
-  param(pnh, "telemetry_timeout_s", c.telemetry_timeout_s);
-  param(pnh, "reconnect_period_s", c.reconnect_period_s);
-  param(pnh, "handshake_timeout_s", c.handshake_timeout_s);
-  param(pnh, "command_timeout_s", c.command_timeout_s);
-  param(pnh, "tilt_tolerance_rad", c.tilt_tolerance_rad);
-  param(pnh, "tilt_timeout_s", c.tilt_timeout_s);
-  param(pnh, "odom_frame", c.odom_frame);
-  param(pnh, "base_frame", c.base_frame);
-  param(pnh, "publish_tf", c.publish_tf);
+  rejectUnknownParams(pnh, {"port", "baud", "max_speed_mps", "max_reverse_speed_mps", "max_steering_rad",
+                            "maneuver_speed_mps", "cmd_timeout_s", "heartbeat_period_s", "telemetry_timeout_s",
+                            "reconnect_period_s", "handshake_timeout_s", "command_timeout_s", "tilt_tolerance_rad",
+                            "tilt_timeout_s", "odom_frame", "base_frame", "publish_tf"});
+  readParam(pnh, "port", c.port);
+  readParam(pnh, "baud", c.baud);
+  readParam(pnh, "max_speed_mps", c.max_speed_mps);
+  readParam(pnh, "max_reverse_speed_mps", c.max_reverse_speed_mps);
+  readParam(pnh, "max_steering_rad", c.max_steering_rad);
+  readParam(pnh, "maneuver_speed_mps", c.maneuver_speed_mps);
+  readParam(pnh, "cmd_timeout_s", c.cmd_timeout_s);
+  readParam(pnh, "heartbeat_period_s", c.heartbeat_period_s);
+  readParam(pnh, "telemetry_timeout_s", c.telemetry_timeout_s);
+  readParam(pnh, "reconnect_period_s", c.reconnect_period_s);
+  readParam(pnh, "handshake_timeout_s", c.handshake_timeout_s);
+  readParam(pnh, "command_timeout_s", c.command_timeout_s);
+  readParam(pnh, "tilt_tolerance_rad", c.tilt_tolerance_rad);
+  readParam(pnh, "tilt_timeout_s", c.tilt_timeout_s);
+  readParam(pnh, "odom_frame", c.odom_frame);
+  readParam(pnh, "base_frame", c.base_frame);
+  readParam(pnh, "publish_tf", c.publish_tf);
 
   if (c.port.empty())
     throw ConfigError("parameter '" + pnh.resolveName("port") + "' is empty");
@@ -128,7 +116,7 @@ C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::
 C167BridgeNode::C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),
     pnh_(pnh),
-    geometry_(geometryFromParam(nh)),
+    geometry_(vehicleFromParamServer(nh)),
     config_(loadC167BridgeConfig(pnh, geometry_)),
     updater_(nh, pnh),
     odometry_(geometry_.track_m, geometry_.wheelbase_m, 2000.0)

@@ -5,18 +5,15 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <cmath>
-#include <set>
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
 namespace
 {
-const std::set<std::string> KNOWN_KEYS{"radius_margin_m", "unknown_is_obstacle", "lethal_threshold",
-                                       "transform_timeout_s"};
-
 std::uint8_t toSrvCode(planning::PlanError e)
 {
   switch (e)
@@ -60,18 +57,12 @@ visualization_msgs::Marker lineMarker(const std::string& ns, int type, double wi
 
 PlannerNodeConfig loadPlannerNodeConfig(const ros::NodeHandle& pnh)
 {
-  std::vector<std::string> names;
-  ros::param::getParamNames(names);
-  const std::string prefix = pnh.getNamespace() + "/";
-  for (const auto& n : names)
-    if (n.rfind(prefix, 0) == 0 && KNOWN_KEYS.count(n.substr(prefix.size())) == 0)
-      throw ConfigError("unknown parameter " + n + " (known: radius_margin_m, unknown_is_obstacle, lethal_threshold, "
-                        "transform_timeout_s)");
+  rejectUnknownParams(pnh, {"radius_margin_m", "unknown_is_obstacle", "lethal_threshold", "transform_timeout_s"});
   PlannerNodeConfig c;
-  pnh.param("radius_margin_m", c.radius_margin_m, c.radius_margin_m);
-  pnh.param("unknown_is_obstacle", c.unknown_is_obstacle, c.unknown_is_obstacle);
-  pnh.param("lethal_threshold", c.lethal_threshold, c.lethal_threshold);
-  pnh.param("transform_timeout_s", c.transform_timeout_s, c.transform_timeout_s);
+  readParam(pnh, "radius_margin_m", c.radius_margin_m);
+  readParam(pnh, "unknown_is_obstacle", c.unknown_is_obstacle);
+  readParam(pnh, "lethal_threshold", c.lethal_threshold);
+  readParam(pnh, "transform_timeout_s", c.transform_timeout_s);
   if (!std::isfinite(c.radius_margin_m) || c.radius_margin_m < 0.0 || c.radius_margin_m > 10.0)
     throw ConfigError("~radius_margin_m: " + std::to_string(c.radius_margin_m) + " not in [0, 10] m");
   if (c.lethal_threshold < 1 || c.lethal_threshold > 100)
@@ -84,10 +75,7 @@ PlannerNodeConfig loadPlannerNodeConfig(const ros::NodeHandle& pnh)
 CellDecompositionPlannerNode::CellDecompositionPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), config_(loadPlannerNodeConfig(pnh)), tf_listener_(tf_buffer_)
 {
-  std::string urdf;
-  if (!nh_.getParam("robot_description", urdf))
-    throw ConfigError("robot_description is not set (the URDF of the rover)");
-  const common::VehicleGeometry geometry = common::vehicleGeometryFromUrdf(urdf);
+  const common::VehicleGeometry geometry = vehicleFromParamServer(nh_);
   planning::PlannerConfig pc;
   // The Ackermann customiser checks the full footprint itself; the holonomic plan only has to keep
   // the rover's half width (plus the margin) from obstacles so that narrow gaps are excluded.

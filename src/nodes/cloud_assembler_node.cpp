@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -76,20 +77,11 @@ sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const
   return msg;
 }
 
-namespace
-{
-template <typename T>
-T param(const ros::NodeHandle& pnh, const std::string& name, const T& fallback)
-{
-  T value;
-  pnh.param(name, value, fallback);
-  return value;
-}
-}  // namespace
 
 CloudAssemblerNode::CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
 {
+  rejectUnknownParams(pnh_, {"fixed_frame", "tf_tolerance_s", "sweep_wait_s", "max_buffered_scans", "queue_size"});
   fixed_frame_ = param<std::string>(pnh_, "fixed_frame", "odom");
   if (fixed_frame_.empty())
     throw ConfigError("~fixed_frame must not be empty");
@@ -107,10 +99,7 @@ CloudAssemblerNode::CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     throw ConfigError("~queue_size must be > 0");
   assembler_ = std::make_unique<cloud::SweepAssembler>(config);  // validates sweep_wait_s
 
-  std::string urdf;
-  if (!nh_.getParam("robot_description", urdf))
-    throw ConfigError("parameter robot_description is not set");
-  tilt_ = TiltReference::fromGeometry(common::vehicleGeometryFromUrdf(urdf));
+  tilt_ = TiltReference::fromGeometry(vehicleFromParamServer(nh_));
 
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("sweep_cloud", 2, true);
   scan_sub_.subscribe(nh_, "scan", queue_size);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -54,7 +55,7 @@ std::vector<teleop::RelayRule> rulesFromParams(const ros::NodeHandle& pnh, doubl
       rules.push_back(rule);
     }
   }
-  const std::string operator_ns = pnh.param<std::string>("operator_ns", "");
+  const std::string operator_ns = param<std::string>(pnh, "operator_ns", "");
   const auto uplink = stringList(pnh, "uplink");
   const auto downlink = stringList(pnh, "downlink");
   if (!operator_ns.empty())
@@ -72,10 +73,12 @@ std::vector<teleop::RelayRule> rulesFromParams(const ros::NodeHandle& pnh, doubl
 
 DelayRelayNode::DelayRelayNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
 {
-  const double delay_s = pnh.param("delay_s", 0.0);
-  const int max_queue = pnh.param("max_queue", 1000);
-  const double poll_rate_hz = pnh.param("poll_rate_hz", 100.0);
-  connect_timeout_s_ = pnh.param("connect_timeout_s", 2.0);
+  rejectUnknownParams(pnh, {"delay_s", "topics", "operator_ns", "uplink", "downlink", "max_queue", "poll_rate_hz",
+                            "connect_timeout_s"});
+  const double delay_s = param(pnh, "delay_s", 0.0);
+  const int max_queue = param(pnh, "max_queue", 1000);
+  const double poll_rate_hz = param(pnh, "poll_rate_hz", 100.0);
+  connect_timeout_s_ = param(pnh, "connect_timeout_s", 2.0);
   if (!std::isfinite(connect_timeout_s_) || connect_timeout_s_ < 0.0)
     throw ConfigError("~connect_timeout_s must be finite and >= 0, got " + std::to_string(connect_timeout_s_));
   if (!std::isfinite(delay_s) || delay_s < 0.0)

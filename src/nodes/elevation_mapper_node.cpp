@@ -13,6 +13,7 @@
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/map_io.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -235,30 +236,19 @@ visualization_msgs::Marker toMesh(const ElevationMap& map, const std::string& la
 ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
 {
-  std::string urdf;
-  if (!nh_.getParam("robot_description", urdf))
-    throw ConfigError("parameter robot_description (the URDF) is not set");
-  vehicle_ = common::vehicleGeometryFromUrdf(urdf);
-
-  XmlRpc::XmlRpcValue all;
-  if (pnh_.getParam(pnh_.getNamespace(), all) && all.getType() == XmlRpc::XmlRpcValue::TypeStruct)
-  {
-    const auto& core = elevation::mapperConfigKeys();
-    for (auto it = all.begin(); it != all.end(); ++it)
-      if (std::find(core.begin(), core.end(), it->first) == core.end() &&
-          std::find(NODE_KEYS.begin(), NODE_KEYS.end(), it->first) == NODE_KEYS.end())
-        throw ConfigError("unknown parameter ~" + it->first);
-  }
-  pnh_.param<std::string>("fixed_frame", fixed_frame_, fixed_frame_);
-  pnh_.param<std::string>("robot_frame", robot_frame_, robot_frame_);
-  pnh_.param("follow_robot", follow_robot_, follow_robot_);
-  pnh_.param("mesh_cell_stride", mesh_cell_stride_, mesh_cell_stride_);
+  vehicle_ = vehicleFromParamServer(nh_);
+  std::vector<std::string> known = elevation::mapperConfigKeys();
+  known.insert(known.end(), NODE_KEYS.begin(), NODE_KEYS.end());
+  rejectUnknownParams(pnh_, known);
+  readParam(pnh_, "fixed_frame", fixed_frame_);
+  readParam(pnh_, "robot_frame", robot_frame_);
+  readParam(pnh_, "follow_robot", follow_robot_);
+  readParam(pnh_, "mesh_cell_stride", mesh_cell_stride_);
   if (fixed_frame_.empty() || robot_frame_.empty())
     throw ConfigError("~fixed_frame and ~robot_frame must not be empty");
   if (mesh_cell_stride_ < 1 || mesh_cell_stride_ > 100)
     throw ConfigError("~mesh_cell_stride = " + std::to_string(mesh_cell_stride_) + " must be in 1..100");
-  if (!pnh_.getParam("map_layers", map_layers_))
-    map_layers_ = DEFAULT_LAYERS;
+  map_layers_ = param(pnh_, "map_layers", DEFAULT_LAYERS);
 
   Settings s = readSettings();
   mapper_ = std::make_unique<elevation::Mapper>(s.mapper, elevation::FilterChain(s.filters), 0.0, 0.0);

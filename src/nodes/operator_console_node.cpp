@@ -11,6 +11,7 @@
 
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -56,9 +57,9 @@ std::string summary(const rover_turn_assist::Maneuver& m)
 
 std::vector<std::string> methodsParam(const ros::NodeHandle& pnh)
 {
-  std::vector<std::string> methods{"auto", "seven_atomic", "six_atomic", "smooth", "turn", "shift", "reeds_shepp"};
-  if (pnh.hasParam("methods") && !pnh.getParam("methods", methods))
-    throw ConfigError("~methods must be a list of method names");
+  rejectUnknownParams(pnh, {"console_frame", "server_wait_s", "auto_execute", "methods"});
+  const auto methods = param<std::vector<std::string>>(
+      pnh, "methods", {"auto", "seven_atomic", "six_atomic", "smooth", "turn", "shift", "reeds_shepp"});
   if (methods.empty())
     throw ConfigError("~methods must name at least one method");
   for (const auto& m : methods)
@@ -70,9 +71,9 @@ std::vector<std::string> methodsParam(const ros::NodeHandle& pnh)
 
 OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh)
-  , console_frame_(pnh.param<std::string>("console_frame", "base_link"))
-  , server_wait_s_(pnh.param("server_wait_s", 5.0))
-  , logic_(pnh.param("auto_execute", false), methodsParam(pnh))
+  , console_frame_(param<std::string>(pnh, "console_frame", "base_link"))
+  , server_wait_s_(param(pnh, "server_wait_s", 5.0))
+  , logic_(param(pnh, "auto_execute", false), methodsParam(pnh))
 {
   if (!std::isfinite(server_wait_s_) || server_wait_s_ < 0.0)
     throw ConfigError("~server_wait_s must be finite and >= 0, got " + std::to_string(server_wait_s_));

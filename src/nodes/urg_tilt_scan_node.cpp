@@ -9,19 +9,12 @@
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
 namespace
 {
-// A present parameter of the wrong type must fail, not silently fall back to the default.
-template <typename T>
-void readParam(const ros::NodeHandle& pnh, const std::string& name, T& value)
-{
-  if (pnh.hasParam(name) && !pnh.getParam(name, value))
-    throw ConfigError("parameter ~" + name + " has the wrong type");
-}
-
 void requireFinite(const std::string& name, double v)
 {
   if (!std::isfinite(v))
@@ -34,6 +27,12 @@ double hostNow() { return ros::Time::now().toSec(); }
 UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
 {
   UrgTiltScanConfig c;
+  rejectUnknownParams(pnh, {"port", "baud", "frame_id", "angle_min", "angle_max", "cluster", "range_gain",
+                            "range_offset", "error6_as_inf", "time_offset_s", "timestamp_at_rear", "interval",
+                            "reply_timeout_s", "clock_sync_rounds", "error_limit", "reconnect_interval_s",
+                            "tilt/enabled", "tilt/joint", "tilt/step", "tilt/settle_time", "tilt/tolerance_rad",
+                            "tilt/timeout_s", "sweep_on_start", "continuous_sweeps", "tilt/min_angle",
+                            "tilt/max_angle"});
   readParam(pnh, "port", c.port);
   readParam(pnh, "baud", c.baud);
   readParam(pnh, "frame_id", c.frame_id);
