@@ -16,32 +16,17 @@
 #include "rover_turn_assist/cloud/sweep_assembler.h"
 #include "rover_turn_assist/nodes/cloud_assembler_node.h"
 #include "synthetic_sweep.h"
+#include "tf_stamped.h"
 
 #include "bench_stats.h"
 
 namespace rc = rover_turn_assist::cloud;
+using rover_turn_assist::cloud::test::stamped;
 namespace rn = rover_turn_assist::nodes;
 
 namespace
 {
 
-geometry_msgs::TransformStamped stamped(const tf2::Transform& T, const std::string& parent, const std::string& child,
-                                        double t)
-{
-  geometry_msgs::TransformStamped m;
-  m.header.frame_id = parent;
-  m.header.stamp = ros::Time(t);
-  m.child_frame_id = child;
-  m.transform.translation.x = T.getOrigin().x();
-  m.transform.translation.y = T.getOrigin().y();
-  m.transform.translation.z = T.getOrigin().z();
-  const tf2::Quaternion q = T.getRotation();
-  m.transform.rotation.x = q.x();
-  m.transform.rotation.y = q.y();
-  m.transform.rotation.z = q.z();
-  m.transform.rotation.w = q.w();
-  return m;
-}
 
 }  // namespace
 
@@ -59,12 +44,12 @@ int main(int argc, char** argv)
   tf2::BufferCore tf(ros::Duration(100.0));
   const double t0 = 100.0, scan_period = 0.2;
   tf.setTransform(stamped(tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(0.45, 0, 0.35)), "base_link",
-                          "tilt_base", 0.0),
+                          "tilt_base", ros::Time(0.0)),
                   "urdf", true);
   for (double t = t0 - 1.0; t < t0 + scan_period * 92; t += 0.02)
     tf.setTransform(stamped(tf2::Transform(tf2::Quaternion(tf2::Vector3(0, 0, 1), 0.01 * (t - t0)),
                                            tf2::Vector3(0.1 * (t - t0), 0, 0)),
-                            "odom", "base_link", t),
+                            "odom", "base_link", ros::Time(t)),
                     "bridge");
   std::vector<sensor_msgs::LaserScan> scans;
   for (std::size_t k = 0; k < sweep.size(); ++k)
@@ -72,7 +57,7 @@ int main(int argc, char** argv)
     const double t = t0 + scan_period * k;
     for (double ts : {t - 0.04, t + 0.14})
       tf.setTransform(stamped(tf2::Transform(tf2::Quaternion(tf2::Vector3(0, -1, 0), sweep[k].tilt_rad)), "tilt_base",
-                              "laser", ts),
+                              "laser", ros::Time(ts)),
                       "rsp");
     sensor_msgs::LaserScan s;
     s.header.frame_id = "laser";

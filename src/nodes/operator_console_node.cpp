@@ -67,6 +67,30 @@ std::vector<std::string> methodsParam(const ros::NodeHandle& pnh)
       throw ConfigError("~methods: '" + m + "' is not a method name");
   return methods;
 }
+
+/// An interactive marker whose one control shows visual and opens the menu on right-click.
+visualization_msgs::InteractiveMarker menuMarker(const std::string& frame, const std::string& name,
+                                                 const std::string& description, float scale,
+                                                 visualization_msgs::Marker visual, float r, float g, float b)
+{
+  visualization_msgs::InteractiveMarker marker;
+  marker.header.frame_id = frame;
+  marker.name = name;
+  marker.description = description;
+  marker.pose.orientation.w = 1.0;
+  marker.scale = scale;
+  visual.color.r = r;
+  visual.color.g = g;
+  visual.color.b = b;
+  visual.color.a = 1.0f;
+  visualization_msgs::InteractiveMarkerControl control;
+  control.name = "menu";
+  control.interaction_mode = visualization_msgs::InteractiveMarkerControl::MENU;
+  control.always_visible = true;
+  control.markers.push_back(visual);
+  marker.controls.push_back(control);
+  return marker;
+}
 }  // namespace
 
 OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
@@ -407,29 +431,15 @@ void OperatorConsoleNode::showPreviewMarker()
 {
   if (!shown_marker_.empty())
     markers_->erase(shown_marker_);
-  visualization_msgs::InteractiveMarker marker;
-  marker.header.frame_id = preview_.header.frame_id;
-  marker.name = PREVIEW_PREFIX + std::to_string(preview_.id);
-  marker.description = summary(preview_) + " - right-click: Execute / Cancel / Replan";
-  marker.pose = poseFrom2D(preview_.goal, 0.05);
-  marker.scale = 0.6;
-
   visualization_msgs::Marker arrow;
   arrow.type = visualization_msgs::Marker::ARROW;
   arrow.scale.x = 0.5;
   arrow.scale.y = 0.08;
   arrow.scale.z = 0.08;
-  arrow.color.r = 1.0f;
-  arrow.color.g = 0.8f;
-  arrow.color.b = 0.1f;
-  arrow.color.a = 1.0f;
-  visualization_msgs::InteractiveMarkerControl control;
-  control.name = "menu";
-  control.interaction_mode = visualization_msgs::InteractiveMarkerControl::MENU;
-  control.always_visible = true;
-  control.markers.push_back(arrow);
-  marker.controls.push_back(control);
-
+  auto marker = menuMarker(preview_.header.frame_id, PREVIEW_PREFIX + std::to_string(preview_.id),
+                           summary(preview_) + " - right-click: Execute / Cancel / Replan", 0.6f, arrow, 1.0f, 0.8f,
+                           0.1f);
+  marker.pose = poseFrom2D(preview_.goal, 0.05);
   markers_->insert(marker);
   preview_menu_.apply(*markers_, marker.name);
   markers_->applyChanges();
@@ -438,26 +448,12 @@ void OperatorConsoleNode::showPreviewMarker()
 
 void OperatorConsoleNode::showConsoleMarker()
 {
-  visualization_msgs::InteractiveMarker marker;
-  marker.header.frame_id = console_frame_;
-  marker.name = CONSOLE_MARKER;
-  marker.description = "rover - right-click: Request new sweep / Cancel";
-  marker.pose.position.z = 0.7;
-  marker.pose.orientation.w = 1.0;
-  marker.scale = 0.3;
   visualization_msgs::Marker sphere;
   sphere.type = visualization_msgs::Marker::SPHERE;
   sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.12;
-  sphere.color.r = 0.2f;
-  sphere.color.g = 0.6f;
-  sphere.color.b = 1.0f;
-  sphere.color.a = 1.0f;
-  visualization_msgs::InteractiveMarkerControl control;
-  control.name = "menu";
-  control.interaction_mode = visualization_msgs::InteractiveMarkerControl::MENU;
-  control.always_visible = true;
-  control.markers.push_back(sphere);
-  marker.controls.push_back(control);
+  auto marker = menuMarker(console_frame_, CONSOLE_MARKER, "rover - right-click: Request new sweep / Cancel", 0.3f,
+                           sphere, 0.2f, 0.6f, 1.0f);
+  marker.pose.position.z = 0.7;
   markers_->insert(marker);
   console_menu_.apply(*markers_, marker.name);
   markers_->applyChanges();

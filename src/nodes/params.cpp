@@ -30,8 +30,8 @@ common::VehicleGeometry vehicleFromParamServer(const ros::NodeHandle& nh)
 {
   std::string urdf;
   if (!nh.getParam("robot_description", urdf))
-    throw ConfigError("parameter " + nh.resolveName("robot_description") +
-                      " is not set (load urdf/outdoor_merlin.urdf)");
+    throw ConfigError("parameter robot_description (" + nh.resolveName("robot_description") +
+                      ") is not set (load urdf/outdoor_merlin.urdf)");
   return common::vehicleGeometryFromUrdf(urdf);
 }
 }  // namespace rover_turn_assist::nodes

@@ -1,6 +1,10 @@
 # elevation: the PCD reader fed arbitrary bytes, then the grid and traversability on the points.
+find_package(urdfdom REQUIRED)
 rta_fuzz_target(elevation_pcd_fuzz
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_pcd_fuzz.cpp ${RTA_ROOT}/src/elevation/pcd_reader.cpp
           ${RTA_ROOT}/src/elevation/elevation_grid.cpp ${RTA_ROOT}/src/elevation/elevation_map.cpp
           ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ROOT}/src/elevation/filters.cpp
-          ${RTA_ROOT}/src/elevation/param_map.cpp)
+          ${RTA_ROOT}/src/elevation/gap_fill.cpp ${RTA_ROOT}/src/elevation/param_map.cpp
+          ${RTA_ROOT}/src/common/vehicle_geometry.cpp
+  INCLUDES ${urdfdom_INCLUDE_DIRS}
+  LIBS ${urdfdom_LIBRARIES})

@@ -47,6 +47,9 @@ TEST(ElevationMarsYard, RocksAreLethalAndOpenGroundIsNot)
 
   double max_step_m = 0.0;
   ASSERT_TRUE(ros::param::get("elevation_mapper/max_step_m", max_step_m));
+  // What blocks a path is a cost at or above the planner's threshold, not only 100.
+  int blocking = 0;
+  ASSERT_TRUE(ros::param::get("planner/lethal_threshold", blocking));
   const sim::Scene scene = sim::loadScene("mars_yard");
   const auto obs = obstacles(scene);
   const auto& info = grid->info;
@@ -78,13 +81,13 @@ TEST(ElevationMarsYard, RocksAreLethalAndOpenGroundIsNot)
         if (v < 0)
           continue;
         ++known;
-        lethal += v == 100;
+        lethal += v >= blocking;
       }
     if (known < 5)
       continue;  // hidden, or at the edge of the field of view
     ++checked;
     // Where the rim passes tangentially to the rays, a rim cell can be plain floor: 90 %.
-    EXPECT_GE(lethal, 0.9 * known) << o.name << ": " << lethal << " of " << known << " seen cells lethal";
+    EXPECT_GE(lethal, 0.9 * known) << o.name << ": " << lethal << " of " << known << " seen cells blocking";
   }
   EXPECT_GE(checked, 4);
 
@@ -100,10 +103,10 @@ TEST(ElevationMarsYard, RocksAreLethalAndOpenGroundIsNot)
       if (near || v < 0)
         continue;
       ++open;
-      open_lethal += v == 100;
+      open_lethal += v >= blocking;
     }
   ASSERT_GT(open, 2000);
-  EXPECT_EQ(open_lethal, 0) << open_lethal << " of " << open << " open cells lethal";
+  EXPECT_EQ(open_lethal, 0) << open_lethal << " of " << open << " open cells blocking";
 }
 
 int main(int argc, char** argv)

@@ -15,10 +15,12 @@
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/nodes/cloud_assembler_node.h"
 #include "rover_turn_assist/nodes/mount_calibration_node.h"
+#include "tf_stamped.h"
 #include "synthetic_sweep.h"
 
 namespace rc = rover_turn_assist::cloud;
 namespace rn = rover_turn_assist::nodes;
+using rover_turn_assist::cloud::test::stamped;
 
 namespace
 {
@@ -40,23 +42,6 @@ std::string readUrdf(double roll_rad, double yaw_rad)
   return text;
 }
 
-geometry_msgs::TransformStamped stamped(const tf2::Transform& T, const std::string& parent, const std::string& child,
-                                        const ros::Time& t)
-{
-  geometry_msgs::TransformStamped m;
-  m.header.frame_id = parent;
-  m.header.stamp = t;
-  m.child_frame_id = child;
-  m.transform.translation.x = T.getOrigin().x();
-  m.transform.translation.y = T.getOrigin().y();
-  m.transform.translation.z = T.getOrigin().z();
-  const tf2::Quaternion q = T.getRotation();
-  m.transform.rotation.x = q.x();
-  m.transform.rotation.y = q.y();
-  m.transform.rotation.z = q.z();
-  m.transform.rotation.w = q.w();
-  return m;
-}
 
 tf2::Transform origin(const urdf::Pose& p)
 {
