@@ -163,23 +163,37 @@ GroundSpec parseGround(const Reader& r, const YAML::Node& node, const std::strin
 
 std::string itemKey(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
 
-BoxSpec parseBox(const Reader& r, const YAML::Node& n, const std::string& key)
+/// The fields boxes and ramps share: name, centre, size (x, y, z), yaw and base height.
+struct Block
+{
+  std::string name;
+  double center_x_m, center_y_m, size_x_m, size_y_m, size_z_m, yaw_rad, z_base_m;
+};
+
+Block parseBlock(const Reader& r, const YAML::Node& n, const std::string& key)
 {
   r.checkKeys(n, key, {"name", "center", "size", "yaw_deg", "z_base_m"});
-  BoxSpec b;
-  b.name = r.text(n, key, "name", false, key);
   const auto c = r.numbers(n, key, "center", 2);
   const auto s = r.numbers(n, key, "size", 3);
   for (int i = 0; i < 3; ++i)
     if (!(s[i] > 0.0))
       r.fail(key + ".size", "sizes must be positive");
-  b.center_x_m = c[0];
-  b.center_y_m = c[1];
-  b.size_x_m = s[0];
-  b.size_y_m = s[1];
-  b.size_z_m = s[2];
-  b.yaw_rad = r.number(n, key, "yaw_deg", false, 0.0) * DEG;
-  b.z_base_m = r.number(n, key, "z_base_m", false, 0.0);
+  return {r.text(n, key, "name", false, key), c[0], c[1], s[0], s[1], s[2],
+          r.number(n, key, "yaw_deg", false, 0.0) * DEG, r.number(n, key, "z_base_m", false, 0.0)};
+}
+
+BoxSpec parseBox(const Reader& r, const YAML::Node& n, const std::string& key)
+{
+  const Block k = parseBlock(r, n, key);
+  BoxSpec b;
+  b.name = k.name;
+  b.center_x_m = k.center_x_m;
+  b.center_y_m = k.center_y_m;
+  b.size_x_m = k.size_x_m;
+  b.size_y_m = k.size_y_m;
+  b.size_z_m = k.size_z_m;
+  b.yaw_rad = k.yaw_rad;
+  b.z_base_m = k.z_base_m;
   return b;
 }
 
@@ -199,21 +213,16 @@ CylinderSpec parseCylinder(const Reader& r, const YAML::Node& n, const std::stri
 
 RampSpec parseRamp(const Reader& r, const YAML::Node& n, const std::string& key)
 {
-  r.checkKeys(n, key, {"name", "center", "size", "yaw_deg", "z_base_m"});
+  const Block k = parseBlock(r, n, key);
   RampSpec ramp;
-  ramp.name = r.text(n, key, "name", false, key);
-  const auto c = r.numbers(n, key, "center", 2);
-  const auto s = r.numbers(n, key, "size", 3);
-  for (int i = 0; i < 3; ++i)
-    if (!(s[i] > 0.0))
-      r.fail(key + ".size", "sizes must be positive");
-  ramp.center_x_m = c[0];
-  ramp.center_y_m = c[1];
-  ramp.length_m = s[0];
-  ramp.width_m = s[1];
-  ramp.height_m = s[2];
-  ramp.yaw_rad = r.number(n, key, "yaw_deg", false, 0.0) * DEG;
-  ramp.z_base_m = r.number(n, key, "z_base_m", false, 0.0);
+  ramp.name = k.name;
+  ramp.center_x_m = k.center_x_m;
+  ramp.center_y_m = k.center_y_m;
+  ramp.length_m = k.size_x_m;
+  ramp.width_m = k.size_y_m;
+  ramp.height_m = k.size_z_m;
+  ramp.yaw_rad = k.yaw_rad;
+  ramp.z_base_m = k.z_base_m;
   return ramp;
 }
 
