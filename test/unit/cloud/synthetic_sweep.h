@@ -62,7 +62,7 @@ inline std::vector<SyntheticScan> synthesiseSweep(const common::VehicleGeometry&
                                                   double noise_m = 0.0, unsigned seed = 7)
 {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, noise_m > 0 ? noise_m : 1.0);
+  std::normal_distribution<double> noise(0.0, 1.0);
   std::vector<SyntheticScan> out;
   for (int k = 0; k < scans; ++k)
   {
