@@ -52,7 +52,7 @@ if(CATKIN_ENABLE_TESTING)
       SOURCES test/ros/calibration_rostest.cpp LIBS rover_turn_assist_cloud)
     add_dependencies(calibration_rostest rover_sim urg_tilt_scan_node c167_bridge_node cloud_assembler_node
       mount_calibration_node)
-    add_rostest(test/ros/calibration_featureless.test DEPENDENCIES calibration_rostest)
+    add_rostest(test/ros/calibration_no_floor.test DEPENDENCIES calibration_rostest)
     roslaunch_add_file_check(launch/calibrate.launch)
   endif()
 endif()

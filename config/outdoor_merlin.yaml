@@ -39,7 +39,6 @@ mount_calibration:
   max_range_m: 3.0              # floor points used, horizontally from the laser
   floor_threshold_m: 0.02       # RANSAC inlier distance
   max_residual_rms_m: 0.01      # larger: the floor is not planar
-  estimate_yaw: true            # needs a straight edge (wall, step) ahead, perpendicular to the rover
 
 # elevation_mapper_node / elevation_map_tool
 elevation_mapper:

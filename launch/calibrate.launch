@@ -1,20 +1,18 @@
 <launch>
   <!-- Laser mount calibration (docs/cloud.md, "Calibration procedure"): the rover stands still on a
-       flat floor facing a straight wall or step; one tilt sweep is assembled in base_link and
-       mount_calibration_node (~calibrate_on_start) fits the floor and the edge, logs the result and
-       writes calibration_file; calibrate_mount stays available for further runs.
+       flat horizontal floor; one tilt sweep is assembled in base_link and mount_calibration_node
+       (~calibrate_on_start) fits the mount to the floor, logs the result and writes
+       calibration_file; calibrate_mount stays available for further runs.
        sim:=true (default) runs rover_sim; sim:=false uses the real rover on urg_port / c167_port.
        Afterwards restart the rover's launch files: robot_description is built by
        scripts/calibrated_urdf from calibration_file, so the corrected mount appears in tf. -->
   <arg name="sim" default="true"/>
-  <arg name="scene" default="$(find rover_turn_assist)/test/ros/calibration_floor_wall.yaml"
-       doc="rover_sim scene; flat_floor alone has no edge, so use estimate_yaw:=false there"/>
+  <arg name="scene" default="flat_floor" doc="rover_sim scene"/>
   <arg name="mount_roll_deg" default="2.0" doc="rover_sim: injected mount roll"/>
   <arg name="mount_yaw_deg" default="1.5" doc="rover_sim: injected mount yaw"/>
   <arg name="urg_port" default="/dev/ttyACM0" doc="real rover: URG-04LX serial port"/>
   <arg name="c167_port" default="/dev/ttyUSB0" doc="real rover: C167 serial port"/>
   <arg name="calibration_file" default="$(find rover_turn_assist)/config/calibration.yaml"/>
-  <arg name="estimate_yaw" default="true"/>
   <arg name="write_file" default="true"/>
   <arg name="sim_urg" value="/tmp/$(anon calibrate_urg)"/>
   <arg name="sim_c167" value="/tmp/$(anon calibrate_c167)"/>
@@ -45,7 +43,6 @@
   </node>
   <node pkg="rover_turn_assist" type="mount_calibration_node" name="mount_calibration" output="screen">
     <param name="calibration_file" value="$(arg calibration_file)"/>
-    <param name="estimate_yaw" value="$(arg estimate_yaw)"/>
     <param name="calibrate_on_start" value="true"/>
     <param name="write_file" value="$(arg write_file)"/>
     <param name="sweep_timeout_s" value="120"/>

@@ -8,9 +8,9 @@
   Replace them with measured values of the real rover; nothing else needs to change.
 
   Frames (REP-103/105): base_link is the rear-axle midpoint on the ground, x forward, y left, z up.
-  The chassis box is the footprint used for collision checking. tilt_joint turns the laser about
-  its y axis; its axis is -y so that a positive tilt angle pitches the laser up and the -40 deg
-  limit looks down at the terrain in front of the rover.
+  The chassis box is the footprint used for collision checking. tilt_joint turns the laser (on
+  its bracket tilt_link) about its y axis; its axis is -y so that a positive tilt angle pitches the
+  laser up and the -40 deg limit looks down at the terrain in front of the rover.
 -->
 <robot name="outdoor_merlin">
   <material name="body"><color rgba="0.75 0.45 0.15 1"/></material>
@@ -97,7 +97,8 @@
     <axis xyz="0 1 0"/>
   </joint>
 
-  <!-- tilting unit: servo housing fixed to the chassis, the laser turns on tilt_joint -->
+  <!-- tilting unit: servo housing fixed to the chassis; tilt_joint turns the bracket tilt_link,
+       which carries the laser (thesis Fig. 3.2: O2 = tilt_joint's frame, O1 = laser) -->
   <link name="tilt_base">
     <visual><origin xyz="0 0 -0.03"/><geometry><box size="0.04 0.06 0.04"/></geometry><material name="sensor"/></visual>
   </link>
@@ -106,15 +107,24 @@
     <child link="tilt_base"/>
     <origin xyz="0.45 0 0.35" rpy="0 0 0"/>
   </joint>
+  <link name="tilt_link"/>
+  <joint name="tilt_joint" type="revolute">
+    <parent link="tilt_base"/>
+    <child link="tilt_link"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 -1 0"/>
+    <limit lower="-0.6981317" upper="0.1745329" effort="2" velocity="1.5"/>
+  </joint>
   <link name="laser">
     <visual><geometry><box size="0.05 0.05 0.07"/></geometry><material name="sensor"/></visual>
     <collision><geometry><box size="0.05 0.05 0.07"/></geometry></collision>
   </link>
-  <joint name="tilt_joint" type="revolute">
-    <parent link="tilt_base"/>
+  <!-- The laser on the bracket: xyz is the thesis' offset [a, b, c] of the sensor from the servo
+       axis, rpy its misalignment relative to the axis (thesis 3.3.3), identity here. The mount
+       calibration's correction is composed into this origin by scripts/calibrated_urdf. -->
+  <joint name="laser_mount_joint" type="fixed">
+    <parent link="tilt_link"/>
     <child link="laser"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
-    <limit lower="-0.6981317" upper="0.1745329" effort="2" velocity="1.5"/>
   </joint>
 </robot>

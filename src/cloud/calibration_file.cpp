@@ -8,11 +8,42 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <map>
 
 #include "rover_turn_assist/common/errors.h"
 
 namespace rover_turn_assist::cloud
 {
+namespace
+{
+// Reads the keys of one section; an unknown key is an error, so that a misspelt (or old-format)
+// file is never taken as zero correction.
+void readSection(const YAML::Node& root, const std::string& path, const std::string& section,
+                 const std::map<std::string, double*>& keys)
+{
+  const YAML::Node node = root[section];
+  if (!node || !node.IsMap())
+    throw ConfigError("calibration file '" + path + "': no '" + section + "' map");
+  for (const auto& entry : node)
+  {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("(not a scalar)");
+    const auto it = keys.find(key);
+    if (!entry.first.IsScalar() || it == keys.end())
+      throw ConfigError("calibration file '" + path + "': unknown key " + section + "/" + key);
+    try
+    {
+      *it->second = entry.second.as<double>();
+    }
+    catch (const YAML::Exception&)
+    {
+      throw ConfigError("calibration file '" + path + "': " + section + "/" + key + " is not a number");
+    }
+    if (!std::isfinite(*it->second))
+      throw ConfigError("calibration file '" + path + "': " + section + "/" + key + " is not finite");
+  }
+}
+}  // namespace
+
 MountCorrection readMountCorrection(const std::string& path)
 {
   YAML::Node root;
@@ -24,27 +55,12 @@ MountCorrection readMountCorrection(const std::string& path)
   {
     throw ConfigError("calibration file '" + path + "': " + e.what());
   }
-  const YAML::Node joint = root["tilt_joint"];
-  if (!joint || !joint.IsMap())
-    throw ConfigError("calibration file '" + path + "': no 'tilt_joint' map");
+  if (!root.IsMap())
+    throw ConfigError("calibration file '" + path + "': not a YAML map");
   MountCorrection c;
-  auto get = [&](const char* key, double& value) {
-    if (!joint[key])
-      return;
-    try
-    {
-      value = joint[key].as<double>();
-    }
-    catch (const YAML::Exception&)
-    {
-      throw ConfigError("calibration file '" + path + "': tilt_joint/" + key + " is not a number");
-    }
-    if (!std::isfinite(value))
-      throw ConfigError("calibration file '" + path + "': tilt_joint/" + key + " is not finite");
-  };
-  get("roll_rad", c.roll_rad);
-  get("yaw_rad", c.yaw_rad);
-  get("z_offset_m", c.z_offset_m);
+  readSection(root, path, "laser_mount_joint",
+              {{"roll_rad", &c.roll_rad}, {"pitch_rad", &c.pitch_rad}, {"yaw_rad", &c.yaw_rad}});
+  readSection(root, path, "tilt_joint", {{"z_offset_m", &c.z_offset_m}});
   return c;
 }
 
@@ -57,12 +73,15 @@ void writeMountCorrection(const std::string& path, const MountCorrection& c, con
     if (!out)
       throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));
     out << std::setprecision(12);
-    out << "# Laser mount correction, applied to tilt_joint's origin by scripts/calibrated_urdf:\n"
-        << "# rotation Rz(yaw_rad) * Rx(roll_rad) before the URDF's origin rotation, z_offset_m added to its z.\n"
+    out << "# Laser mount correction (docs/cloud.md), applied by scripts/calibrated_urdf: the rotation\n"
+        << "# Rz(yaw_rad) * Ry(pitch_rad) * Rx(roll_rad) after laser_mount_joint's origin rotation, and\n"
+        << "# z_offset_m added to tilt_joint's origin z.\n"
         << "# " << comment << "\n"
-        << "tilt_joint:\n"
+        << "laser_mount_joint:\n"
         << "  roll_rad: " << c.roll_rad << "\n"
+        << "  pitch_rad: " << c.pitch_rad << "\n"
         << "  yaw_rad: " << c.yaw_rad << "\n"
+        << "tilt_joint:\n"
         << "  z_offset_m: " << c.z_offset_m << "\n";
     if (!out.flush())
       throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));

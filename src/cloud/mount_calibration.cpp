@@ -5,7 +5,7 @@
 #include <pcl/point_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
@@ -16,29 +16,62 @@ namespace rover_turn_assist::cloud
 {
 namespace
 {
-// Least-squares plane (normal = smallest principal axis) through points; normal has n_z >= 0.
-void fitPlane(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& normal, double& d)
+// A floor candidate: z(c) = a . (R_c q) + m + dz * u_z for the correction (R_c, dz).
+struct Candidate
 {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : pts)
-    c += p;
-  c /= static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts)
-    cov += (p - c) * (p - c).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  normal = es.eigenvectors().col(0);
-  if (normal.z() < 0)
-    normal = -normal;
-  d = -normal.dot(c);
+  Eigen::Vector3d p_base;  // as in the cloud
+  Eigen::Vector3d q;       // in the modelled laser frame of its scan
+  Eigen::Vector3d a;       // row 2 of the modelled R_base_laser: z in base_link of a laser-frame vector
+  double m = 0.0;          // z of the modelled laser origin in base_link
+};
+
+struct Fit
+{
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // correction rotation, applied after the model's laser frame
+  double dz = 0.0;                                  // added to tilt_joint's origin z
+  double u_z = 1.0;                                 // base_link z of tilt_base's z axis
+
+  double z(const Candidate& c) const { return c.a.dot(R * c.q) + c.m + dz * u_z; }
+};
+
+// Gauss-Newton on sum z^2 over the floor points, the rotation updated on the right
+// (R <- R exp([w]x)): dz/dw = q x (R^T a). Returns the normal matrix of the last step.
+Eigen::Matrix4d solve(const std::vector<const Candidate*>& floor, Fit& fit)
+{
+  Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+  for (int iteration = 0; iteration < 20; ++iteration)
+  {
+    H.setZero();
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    for (const Candidate* c : floor)
+    {
+      Eigen::Vector4d J;
+      J.head<3>() = c->q.cross(fit.R.transpose() * c->a);
+      J(3) = fit.u_z;
+      const double r = fit.z(*c);
+      H += J * J.transpose();
+      g += J * r;
+    }
+    const Eigen::Vector4d step = -H.ldlt().solve(g);
+    if (!step.allFinite())
+      break;
+    const Eigen::Vector3d w = step.head<3>();
+    if (w.norm() > 0.0)
+      fit.R = fit.R * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+    fit.dz += step(3);
+    if (step.norm() < 1e-12)
+      break;
+  }
+  return H;
 }
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const std::vector<Eigen::Vector3d>& pts)
+pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const std::vector<Candidate>& candidates)
 {
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(pts.size());
-  for (const auto& p : pts)
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  cloud->reserve(candidates.size());
+  for (const auto& c : candidates)
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(c.p_base.x()), static_cast<float>(c.p_base.y()),
+                                   static_cast<float>(c.p_base.z())));
   return cloud;
 }
 
@@ -49,7 +82,19 @@ std::string fmt(double v)
   os << v;
   return os.str();
 }
+
+std::string deg(double rad) { return fmt(rad * 180.0 / M_PI) + " deg"; }
 }  // namespace
+
+MountCorrection MountCalibrationResult::correction() const
+{
+  MountCorrection c;
+  c.roll_rad = roll_rad;
+  c.pitch_rad = pitch_rad;
+  c.yaw_rad = yaw_rad;
+  c.z_offset_m = -height_error_m;
+  return c;
+}
 
 void validate(const MountCalibrationConfig& c)
 {
@@ -61,47 +106,49 @@ void validate(const MountCalibrationConfig& c)
   positive(c.floor_search_height_m, "floor_search_height_m");
   positive(c.floor_threshold_m, "floor_threshold_m");
   positive(c.max_floor_tilt_rad, "max_floor_tilt_rad");
+  positive(c.floor_band_m, "floor_band_m");
   positive(c.max_residual_rms_m, "max_residual_rms_m");
-  positive(c.edge_max_height_m, "edge_max_height_m");
-  positive(c.max_edge_distance_m, "max_edge_distance_m");
-  positive(c.edge_threshold_m, "edge_threshold_m");
-  positive(c.max_yaw_rad, "max_yaw_rad");
-  if (c.max_floor_tilt_rad >= M_PI / 2 || c.max_yaw_rad >= M_PI / 2)
-    throw ConfigError("max_floor_tilt_rad and max_yaw_rad must be below pi/2");
-  // Points below edge_min_height_m count as floor level for the planarity test, so it must exceed
-  // the inlier distance.
-  if (!(c.edge_min_height_m > c.floor_threshold_m) || c.edge_min_height_m >= c.edge_max_height_m)
-    throw ConfigError("edge_min_height_m must be in (floor_threshold_m, edge_max_height_m)");
+  positive(c.max_angle_std_rad, "max_angle_std_rad");
+  if (c.max_floor_tilt_rad >= M_PI / 2)
+    throw ConfigError("max_floor_tilt_rad must be below pi/2");
+  // The planarity test compares the inliers with the points of a wider band.
+  if (!(c.floor_band_m > c.floor_threshold_m))
+    throw ConfigError("floor_band_m must exceed floor_threshold_m");
   if (!(c.min_floor_fraction >= 0.0 && c.min_floor_fraction <= 1.0))
     throw ConfigError("min_floor_fraction must be in [0, 1]");
-  if (c.min_floor_points < 3 || c.min_edge_points < 2)
-    throw ConfigError("min_floor_points must be >= 3 and min_edge_points >= 2");
+  if (c.min_floor_points < 5)
+    throw ConfigError("min_floor_points must be >= 5 (four unknowns)");
   if (c.max_iterations < 1)
     throw ConfigError("max_iterations must be >= 1");
 }
 
-MountCalibrationResult calibrateMount(const std::vector<Eigen::Vector3d>& points_base,
-                                      const common::VehicleGeometry& geometry, const MountCalibrationConfig& config)
+MountCalibrationResult calibrateMount(const std::vector<TiltedPoint>& points, const common::VehicleGeometry& geometry,
+                                      const MountCalibrationConfig& config)
 {
   validate(config);
   MountCalibrationResult res;
-  const Eigen::Isometry3d T_tb_base = geometry.T_base_tilt_base.inverse();
-  const Eigen::Vector3d joint_tb = geometry.T_tilt_base_laser0.translation();
-  const Eigen::Vector3d joint_base = geometry.T_base_tilt_base * joint_tb;
+  const Eigen::Vector3d laser0 = geometry.laserPose(0.0).translation();
 
-  // Work in tilt_base: the misalignment is a rotation about tilt_joint's origin in that frame.
-  std::vector<Eigen::Vector3d> all_tb, candidates;
-  all_tb.reserve(points_base.size());
-  for (const auto& p : points_base)
+  std::vector<Candidate> candidates;
+  std::size_t valid = 0;
+  for (const auto& tp : points)
   {
-    if (!p.allFinite())
+    const Eigen::Vector3d& p = tp.point_base;
+    if (!p.allFinite() || !std::isfinite(tp.tilt_rad))
       continue;
-    all_tb.push_back(T_tb_base * p);
-    const double horizontal = std::hypot(p.x() - joint_base.x(), p.y() - joint_base.y());
-    if (horizontal <= config.max_range_m && std::abs(p.z()) <= config.floor_search_height_m)
-      candidates.push_back(all_tb.back());
+    ++valid;
+    if (std::hypot(p.x() - laser0.x(), p.y() - laser0.y()) > config.max_range_m ||
+        std::abs(p.z()) > config.floor_search_height_m)
+      continue;
+    const Eigen::Isometry3d T_base_laser = geometry.laserPose(tp.tilt_rad);
+    Candidate c;
+    c.p_base = p;
+    c.q = T_base_laser.inverse() * p;
+    c.a = T_base_laser.linear().row(2).transpose();
+    c.m = T_base_laser.translation().z();
+    candidates.push_back(c);
   }
-  if (all_tb.empty())
+  if (valid == 0)
   {
     res.message = "the sweep has no valid rays";
     return res;
@@ -114,12 +161,12 @@ MountCalibrationResult calibrateMount(const std::vector<Eigen::Vector3d>& points
     return res;
   }
 
-  const Eigen::Matrix3d R_tb_base = T_tb_base.linear();
-  const Eigen::Vector3d up_tb = R_tb_base * Eigen::Vector3d::UnitZ();
+  // Robust start: the dominant near-horizontal plane; the misalignment bends the floor by a few
+  // centimetres at most, so its inliers are floor returns.
   pcl::SACSegmentation<pcl::PointXYZ> seg;
   seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
   seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setAxis(up_tb.cast<float>());
+  seg.setAxis(Eigen::Vector3f::UnitZ());
   seg.setEpsAngle(config.max_floor_tilt_rad);
   seg.setDistanceThreshold(config.floor_threshold_m);
   seg.setMaxIterations(config.max_iterations);
@@ -130,54 +177,54 @@ MountCalibrationResult calibrateMount(const std::vector<Eigen::Vector3d>& points
   if (inliers.indices.size() < config.min_floor_points)
   {
     res.message = "too few floor points: " + std::to_string(inliers.indices.size()) + " on a plane within " +
-                  fmt(config.max_floor_tilt_rad) + " rad of horizontal, need " + std::to_string(config.min_floor_points);
+                  fmt(config.max_floor_tilt_rad) + " rad of horizontal, need " +
+                  std::to_string(config.min_floor_points);
     return res;
   }
 
-  // RANSAC's plane comes from three points; refine by least squares on the inliers, twice, so the
-  // inlier set follows the refined plane.
-  Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-  double d = coefficients.values[3];
-  n /= n.norm();
-  d /= Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]).norm();
-  std::vector<Eigen::Vector3d> floor;
-  for (int iteration = 0; iteration < 2; ++iteration)
+  // Fit the mount, then re-select the floor with the corrected model (which takes in the far
+  // lateral returns the bent floor had pushed out of the plane), twice.
+  Fit fit;
+  fit.u_z = (geometry.T_base_tilt_base.linear() * Eigen::Vector3d::UnitZ()).z();
+  std::vector<const Candidate*> floor;
+  for (int i : inliers.indices)
+    floor.push_back(&candidates[static_cast<std::size_t>(i)]);
+  Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+  for (int round = 0; round < 3; ++round)
   {
-    floor.clear();
-    for (const auto& p : candidates)
-      if (std::abs(n.dot(p) + d) <= config.floor_threshold_m)
-        floor.push_back(p);
+    if (round > 0)
+    {
+      floor.clear();
+      for (const auto& c : candidates)
+        if (std::abs(fit.z(c)) <= config.floor_threshold_m)
+          floor.push_back(&c);
+    }
     if (floor.size() < config.min_floor_points)
-      break;
-    fitPlane(floor, n, d);
+    {
+      res.message = "too few floor points after refinement: " + std::to_string(floor.size()) + ", need " +
+                    std::to_string(config.min_floor_points);
+      return res;
+    }
+    H = solve(floor, fit);
   }
-  if (n.dot(up_tb) < 0)
-  {
-    n = -n;
-    d = -d;
-  }
+
   double ss = 0.0;
-  for (const auto& p : floor)
-    ss += (n.dot(p) + d) * (n.dot(p) + d);
+  for (const Candidate* c : floor)
+    ss += fit.z(*c) * fit.z(*c);
   res.inlier_count = floor.size();
-  res.residual_rms_m = floor.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(floor.size()));
+  res.residual_rms_m = std::sqrt(ss / static_cast<double>(floor.size()));
   // Walls and obstacles standing on the floor are not evidence against planarity: compare the
-  // inliers with the points at floor level only (below the height of an edge).
+  // inliers with the points near floor level only.
   std::size_t floor_level = 0;
-  for (const auto& p : candidates)
-    if (std::abs(n.dot(p) + d) < config.edge_min_height_m)
+  for (const auto& c : candidates)
+    if (std::abs(fit.z(c)) < config.floor_band_m)
       ++floor_level;
-  const double fraction =
-      floor_level == 0 ? 0.0 : static_cast<double>(floor.size()) / static_cast<double>(floor_level);
-  if (floor.size() < config.min_floor_points)
-  {
-    res.message = "too few floor points after refinement: " + std::to_string(floor.size());
-    return res;
-  }
+  const double fraction = static_cast<double>(floor.size()) / static_cast<double>(floor_level);
   if (fraction < config.min_floor_fraction)
   {
-    res.message = "the floor is not planar: only " + fmt(100.0 * fraction) + " % of the points within " + fmt(config.edge_min_height_m) + " m of the best plane lie within " +
-                  fmt(config.floor_threshold_m) + " m of it";
+    res.message = "the floor is not planar: only " + fmt(100.0 * fraction) + " % of the points within " +
+                  fmt(config.floor_band_m) + " m of the fitted floor lie within " + fmt(config.floor_threshold_m) +
+                  " m of it";
     return res;
   }
   if (res.residual_rms_m > config.max_residual_rms_m)
@@ -186,78 +233,28 @@ MountCalibrationResult calibrateMount(const std::vector<Eigen::Vector3d>& points
                   fmt(config.max_residual_rms_m) + " m";
     return res;
   }
-
-  // n = R_err^-1 * z with R_err = Rz(yaw) Ry(pitch) Rx(roll) gives n = (-sin p, sin r cos p, cos r cos p).
-  res.roll_rad = std::atan2(n.y(), n.z());
-  res.pitch_rad = std::atan2(-n.x(), std::hypot(n.y(), n.z()));
-  const double joint_height = n.dot(joint_tb) + d;
-  res.height_error_m = joint_base.z() - joint_height;
-
-  if (config.estimate_yaw)
+  // Standard deviations of the angles from the residual scatter: large when the floor returns do
+  // not separate roll from yaw (e.g. they all come from one tilt angle).
+  const double sigma2 = ss / static_cast<double>(floor.size() - 4);
+  const Eigen::Vector4d variance = sigma2 * H.ldlt().solve(Eigen::Matrix4d::Identity()).diagonal();
+  const double angle_std = std::sqrt(variance.head<3>().maxCoeff());
+  if (!(angle_std <= config.max_angle_std_rad))
   {
-    const Eigen::Matrix3d R_level = (Eigen::AngleAxisd(res.pitch_rad, Eigen::Vector3d::UnitY()) *
-                                     Eigen::AngleAxisd(res.roll_rad, Eigen::Vector3d::UnitX()))
-                                        .toRotationMatrix();
-    std::vector<Eigen::Vector3d> edge;
-    for (const auto& p : all_tb)
-    {
-      const double h = n.dot(p) + d;
-      if (h < config.edge_min_height_m || h > config.edge_max_height_m)
-        continue;
-      const Eigen::Vector3d q = R_level * (p - joint_tb);
-      if (q.x() <= 0.0 || q.x() > config.max_edge_distance_m)
-        continue;
-      edge.emplace_back(q.x(), q.y(), 0.0);
-    }
-    if (edge.size() < config.min_edge_points)
-    {
-      res.message = "no straight edge ahead (" + std::to_string(edge.size()) + " returns " +
-                    fmt(config.edge_min_height_m) + "-" + fmt(config.edge_max_height_m) +
-                    " m above the floor, need " + std::to_string(config.min_edge_points) +
-                    "): yaw is unobservable on a featureless floor";
-      return res;
-    }
-    pcl::SACSegmentation<pcl::PointXYZ> line_seg;
-    line_seg.setModelType(pcl::SACMODEL_PARALLEL_LINE);
-    line_seg.setMethodType(pcl::SAC_RANSAC);
-    line_seg.setAxis(Eigen::Vector3f::UnitY());
-    line_seg.setEpsAngle(config.max_yaw_rad);
-    line_seg.setDistanceThreshold(config.edge_threshold_m);
-    line_seg.setMaxIterations(config.max_iterations);
-    line_seg.setInputCloud(toPcl(edge));
-    pcl::PointIndices line_inliers;
-    pcl::ModelCoefficients line;
-    line_seg.segment(line_inliers, line);
-    res.edge_inlier_count = line_inliers.indices.size();
-    if (line_inliers.indices.size() < config.min_edge_points)
-    {
-      res.message = "no straight edge within " + fmt(config.max_yaw_rad) + " rad of base_link y ahead (" +
-                    std::to_string(line_inliers.indices.size()) + " inliers)";
-      return res;
-    }
-    // Least-squares direction of the inliers (principal axis in the horizontal plane).
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for (int i : line_inliers.indices)
-      c += edge[static_cast<std::size_t>(i)].head<2>();
-    c /= static_cast<double>(line_inliers.indices.size());
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    for (int i : line_inliers.indices)
-    {
-      const Eigen::Vector2d v = edge[static_cast<std::size_t>(i)].head<2>() - c;
-      cov += v * v.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
-    Eigen::Vector2d dir = es.eigenvectors().col(1);
-    if (dir.y() < 0)
-      dir = -dir;
-    res.yaw_rad = std::atan2(dir.x(), dir.y());
+    res.message = "the mount is unobservable from these floor returns: angle standard deviation " + fmt(angle_std) +
+                  " rad > " + fmt(config.max_angle_std_rad) +
+                  " rad (the floor must be seen over a range of tilt angles)";
+    return res;
   }
 
+  const MountCorrection c = MountCorrection::fromRotation(fit.R, fit.dz);
+  res.roll_rad = c.roll_rad;
+  res.pitch_rad = c.pitch_rad;
+  res.yaw_rad = c.yaw_rad;
+  res.height_error_m = -fit.dz;
   res.success = true;
-  res.message = "roll " + fmt(res.roll_rad * 180.0 / M_PI) + " deg, yaw " + fmt(res.yaw_rad * 180.0 / M_PI) +
-                " deg, height error " + fmt(res.height_error_m) + " m, pitch (not corrected) " +
-                fmt(res.pitch_rad * 180.0 / M_PI) + " deg, " + std::to_string(res.inlier_count) + " floor and " +
-                std::to_string(res.edge_inlier_count) + " edge inliers";
+  res.message = "roll " + deg(res.roll_rad) + ", pitch " + deg(res.pitch_rad) + ", yaw " + deg(res.yaw_rad) +
+                ", height error " + fmt(res.height_error_m) + " m, " + std::to_string(res.inlier_count) +
+                " floor inliers, residual RMS " + fmt(res.residual_rms_m) + " m";
   return res;
 }
 }  // namespace rover_turn_assist::cloud

@@ -96,7 +96,8 @@ double VehicleGeometry::footprintCircleRadiusM() const { return std::hypot(0.5 *
 
 Eigen::Isometry3d VehicleGeometry::laserPose(double tilt_rad) const
 {
-  return T_base_tilt_base * T_tilt_base_laser0 * Eigen::Isometry3d(Eigen::AngleAxisd(tilt_rad, tilt_axis));
+  return T_base_tilt_base * T_tilt_base_tilt0 * Eigen::Isometry3d(Eigen::AngleAxisd(tilt_rad, tilt_axis)) *
+         T_tilt_laser;
 }
 
 VehicleGeometry vehicleGeometryFromUrdf(const std::string& urdf_xml)
@@ -166,10 +167,15 @@ VehicleGeometry vehicleGeometryFromUrdf(const std::string& urdf_xml)
   const auto tilt = requireJoint(*model, "tilt_joint");
   if (tilt->type != urdf::Joint::REVOLUTE || !tilt->limits)
     throw ConfigError("URDF: joint 'tilt_joint' must be revolute with limits");
-  if (tilt->parent_link_name != "tilt_base" || tilt->child_link_name != "laser")
-    throw ConfigError("URDF: joint 'tilt_joint' must connect tilt_base to laser");
+  if (tilt->parent_link_name != "tilt_base")
+    throw ConfigError("URDF: joint 'tilt_joint' must have tilt_base as its parent");
+  const auto mount = requireJoint(*model, "laser_mount_joint");
+  if (mount->type != urdf::Joint::FIXED || mount->parent_link_name != tilt->child_link_name ||
+      mount->child_link_name != "laser")
+    throw ConfigError("URDF: joint 'laser_mount_joint' must be fixed and connect tilt_joint's child link to laser");
   g.T_base_tilt_base = poses.at("tilt_base");
-  g.T_tilt_base_laser0 = toEigen(tilt->parent_to_joint_origin_transform);
+  g.T_tilt_base_tilt0 = toEigen(tilt->parent_to_joint_origin_transform);
+  g.T_tilt_laser = toEigen(mount->parent_to_joint_origin_transform);
   g.tilt_axis = Eigen::Vector3d(tilt->axis.x, tilt->axis.y, tilt->axis.z).normalized();
   g.tilt_min_rad = tilt->limits->lower;
   g.tilt_max_rad = tilt->limits->upper;

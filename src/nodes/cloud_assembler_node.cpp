@@ -15,15 +15,16 @@ static_assert(sizeof(cloud::SweepPoint) == 5 * sizeof(float), "SweepPoint must b
 TiltReference TiltReference::fromGeometry(const common::VehicleGeometry& geometry)
 {
   TiltReference t;
-  t.R_origin = geometry.T_tilt_base_laser0.linear();
+  t.R_origin = geometry.T_tilt_base_tilt0.linear();
   t.axis = geometry.tilt_axis.normalized();
+  t.R_mount = geometry.T_tilt_laser.linear();
   return t;
 }
 
 double TiltReference::tiltOf(const Eigen::Matrix3d& R_tilt_base_laser) const
 {
   // R_joint = AngleAxis(tilt, axis): its skew part is sin(tilt) [axis]x, its trace 1 + 2 cos(tilt).
-  const Eigen::Matrix3d R = R_origin.transpose() * R_tilt_base_laser;
+  const Eigen::Matrix3d R = R_origin.transpose() * R_tilt_base_laser * R_mount.transpose();
   const Eigen::Vector3d s(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
   return std::atan2(0.5 * s.dot(axis), 0.5 * (R.trace() - 1.0));
 }

@@ -13,9 +13,9 @@
 
 namespace rover_turn_assist::nodes
 {
-std::vector<Eigen::Vector3d> cloudPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& T)
+std::vector<cloud::TiltedPoint> cloudPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& T)
 {
-  for (const char* name : {"x", "y", "z"})
+  for (const char* name : {"x", "y", "z", "tilt"})
   {
     bool found = false;
     for (const auto& f : cloud.fields)
@@ -23,11 +23,11 @@ std::vector<Eigen::Vector3d> cloudPoints(const sensor_msgs::PointCloud2& cloud, 
     if (!found)
       throw DataError(std::string("cloud has no float32 field '") + name + "'");
   }
-  std::vector<Eigen::Vector3d> out;
+  std::vector<cloud::TiltedPoint> out;
   out.reserve(static_cast<std::size_t>(cloud.width) * cloud.height);
-  sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
-  for (; x != x.end(); ++x, ++y, ++z)
-    out.push_back(T * Eigen::Vector3d(*x, *y, *z));
+  sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z"), tilt(cloud, "tilt");
+  for (; x != x.end(); ++x, ++y, ++z, ++tilt)
+    out.push_back({T * Eigen::Vector3d(*x, *y, *z), *tilt});
   return out;
 }
 
@@ -69,15 +69,10 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
   c.floor_threshold_m = doubleParam(pnh_, "floor_threshold_m", c.floor_threshold_m);
   c.max_floor_tilt_rad = doubleParam(pnh_, "max_floor_tilt_rad", c.max_floor_tilt_rad);
   c.min_floor_points = countParam(pnh_, "min_floor_points", c.min_floor_points);
+  c.floor_band_m = doubleParam(pnh_, "floor_band_m", c.floor_band_m);
   c.min_floor_fraction = doubleParam(pnh_, "min_floor_fraction", c.min_floor_fraction);
   c.max_residual_rms_m = doubleParam(pnh_, "max_residual_rms_m", c.max_residual_rms_m);
-  pnh_.param("estimate_yaw", c.estimate_yaw, c.estimate_yaw);
-  c.edge_min_height_m = doubleParam(pnh_, "edge_min_height_m", c.edge_min_height_m);
-  c.edge_max_height_m = doubleParam(pnh_, "edge_max_height_m", c.edge_max_height_m);
-  c.max_edge_distance_m = doubleParam(pnh_, "max_edge_distance_m", c.max_edge_distance_m);
-  c.edge_threshold_m = doubleParam(pnh_, "edge_threshold_m", c.edge_threshold_m);
-  c.max_yaw_rad = doubleParam(pnh_, "max_yaw_rad", c.max_yaw_rad);
-  c.min_edge_points = countParam(pnh_, "min_edge_points", c.min_edge_points);
+  c.max_angle_std_rad = doubleParam(pnh_, "max_angle_std_rad", c.max_angle_std_rad);
   c.max_iterations = static_cast<int>(countParam(pnh_, "max_iterations", static_cast<std::size_t>(c.max_iterations)));
   cloud::validate(config_);
   // A malformed file is a configuration error now, not after a calibration; a missing one is a
@@ -177,6 +172,7 @@ void MountCalibrationNode::run(bool write_file, rover_turn_assist::CalibrateMoun
       tf2::transformToEigen(tf_buffer_.lookupTransform(base_frame_, cloud->header.frame_id, cloud->header.stamp));
   const auto result = cloud::calibrateMount(cloudPoints(*cloud, T), geometry_, config_);
   response.roll_rad = result.roll_rad;
+  response.pitch_rad = result.pitch_rad;
   response.yaw_rad = result.yaw_rad;
   response.height_error_m = result.height_error_m;
   response.residual_rms_m = result.residual_rms_m;
@@ -189,7 +185,7 @@ void MountCalibrationNode::run(bool write_file, rover_turn_assist::CalibrateMoun
     // The running robot_description already contains the file's correction: compose, not replace.
     const auto previous = std::ifstream(calibration_file_).good() ? cloud::readMountCorrection(calibration_file_)
                                                                    : cloud::MountCorrection{};
-    const auto next = cloud::composeCorrection(previous, result.roll_rad, result.yaw_rad, result.height_error_m);
+    const auto next = cloud::composeCorrection(previous, result.correction());
     cloud::writeMountCorrection(calibration_file_, next, "mount_calibration_node: " + result.message);
     response.message += "; wrote " + calibration_file_ + " (restart robot_state_publisher's launch to apply)";
   }

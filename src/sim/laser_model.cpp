@@ -39,17 +39,16 @@ LaserModel::LaserModel(const Terrain* terrain, const common::VehicleGeometry& ge
     throw ConfigError("laser model: max_incidence_rad must lie in (0, pi/2]");
   if (!(config.mixed_pixel_jump_m > 0.0))
     throw ConfigError("laser model: mixed_pixel_jump_m must be positive");
-  // The misalignment belongs to the mount (the tilt_joint origin), so the tilt turns the
-  // misaligned laser: the calibration estimates exactly these two angles.
-  T_tilt_base_laser0_misaligned_ = geometry.T_tilt_base_laser0 *
-                                   Eigen::AngleAxisd(config.mount_yaw_rad, Eigen::Vector3d::UnitZ()) *
-                                   Eigen::AngleAxisd(config.mount_roll_rad, Eigen::Vector3d::UnitX());
+  // The sensor sits crooked on its bracket (laser_mount_joint), so the misalignment turns with the
+  // tilt: the calibration estimates exactly this rotation.
+  T_tilt_laser_misaligned_ = geometry.T_tilt_laser * Eigen::AngleAxisd(config.mount_yaw_rad, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(config.mount_roll_rad, Eigen::Vector3d::UnitX());
 }
 
 Eigen::Isometry3d LaserModel::laserInBase(double tilt_rad) const
 {
-  return geometry_.T_base_tilt_base * T_tilt_base_laser0_misaligned_ *
-         Eigen::Isometry3d(Eigen::AngleAxisd(tilt_rad, geometry_.tilt_axis));
+  return geometry_.T_base_tilt_base * geometry_.T_tilt_base_tilt0 *
+         Eigen::Isometry3d(Eigen::AngleAxisd(tilt_rad, geometry_.tilt_axis)) * T_tilt_laser_misaligned_;
 }
 
 Eigen::Isometry3d LaserModel::laserInWorld(const Pose2& pose, double tilt_rad) const

@@ -1,4 +1,4 @@
-// calibration_mount.test / calibration_featureless.test: the calibrate_mount service end to end.
+// calibration_mount.test / calibration_no_floor.test: the calibrate_mount service end to end.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -51,35 +51,37 @@ TEST(MountCalibration, RecoversRollAndYawAndFlattensTheFloor)
   ASSERT_TRUE(res.success) << res.message;
   EXPECT_NEAR(res.roll_rad / DEG, 2.0, 0.1);
   EXPECT_NEAR(res.yaw_rad / DEG, 1.5, 0.1);
+  EXPECT_NEAR(res.pitch_rad / DEG, 0.0, 0.1);
   EXPECT_NEAR(res.height_error_m, 0.0, 0.005);
   EXPECT_LT(res.residual_rms_m, 0.01);
   EXPECT_GT(res.inlier_count, 5000u);
 
+  // The shipped calibration is zero, so the file holds exactly the correction found.
   const auto written = rc::readMountCorrection(calibrationFile());
-  EXPECT_NEAR(written.roll_rad, res.roll_rad, 1e-3 * DEG);
-  EXPECT_NEAR(written.yaw_rad, res.yaw_rad, 1e-3 * DEG);
+  EXPECT_NEAR(written.roll_rad, res.roll_rad, 1e-6 * DEG);
+  EXPECT_NEAR(written.pitch_rad, res.pitch_rad, 1e-6 * DEG);
+  EXPECT_NEAR(written.yaw_rad, res.yaw_rad, 1e-6 * DEG);
   EXPECT_NEAR(written.z_offset_m, -res.height_error_m, 1e-9);
   std::remove(calibrationFile().c_str());
 
-  // The corrected mount: the cloud (computed with the old mount) turned by the correction about
-  // tilt_joint's origin is what the corrected tf would give for the same rays.
+  // The corrected mount: each ray of the cloud (computed with the old mount) taken back into its
+  // laser frame and projected with the corrected one is what the corrected tf gives.
   ASSERT_TRUE(cloud);
   ASSERT_EQ(cloud->header.frame_id, "base_link");
   std::string urdf;
   ASSERT_TRUE(nh.getParam("robot_description", urdf));
   const auto g = rover_turn_assist::common::vehicleGeometryFromUrdf(urdf);
-  const Eigen::Vector3d joint = g.T_base_tilt_base * g.T_tilt_base_laser0.translation();
-  const Eigen::Matrix3d R = g.T_base_tilt_base.linear() * written.rotation() * g.T_base_tilt_base.linear().transpose();
+  const auto corrected = rc::applyMountCorrection(g, written);
+  const Eigen::Vector3d laser = g.laserPose(0.0).translation();
   double ss_before = 0.0, ss_after = 0.0;
   std::size_t n = 0;
-  sensor_msgs::PointCloud2ConstIterator<float> x(*cloud, "x"), y(*cloud, "y"), z(*cloud, "z");
-  for (; x != x.end(); ++x, ++y, ++z)
+  sensor_msgs::PointCloud2ConstIterator<float> x(*cloud, "x"), y(*cloud, "y"), z(*cloud, "z"), tilt(*cloud, "tilt");
+  for (; x != x.end(); ++x, ++y, ++z, ++tilt)
   {
     const Eigen::Vector3d p(*x, *y, *z);
-    // floor returns out to 3 m from the laser, clear of the wall at x = 3 m
-    if (std::hypot(p.x() - joint.x(), p.y() - joint.y()) > 3.0 || p.x() > 2.9 || std::abs(p.z()) > 0.2)
+    if (std::hypot(p.x() - laser.x(), p.y() - laser.y()) > 3.0)  // flat_floor: every return is the floor
       continue;
-    const Eigen::Vector3d q = joint + R * (p - joint) + Eigen::Vector3d(0, 0, written.z_offset_m);
+    const Eigen::Vector3d q = corrected.laserPose(*tilt) * (g.laserPose(*tilt).inverse() * p);
     ss_before += p.z() * p.z();
     ss_after += q.z() * q.z();
     ++n;
@@ -89,11 +91,11 @@ TEST(MountCalibration, RecoversRollAndYawAndFlattensTheFloor)
   EXPECT_LE(std::sqrt(ss_after / n), 0.005);
 }
 
-TEST(MountCalibration, FeaturelessFloorFailsAndWritesNothing)
+TEST(MountCalibration, NoFloorInRangeFailsAndWritesNothing)
 {
   const auto res = callCalibrate();
   EXPECT_FALSE(res.success);
-  EXPECT_NE(res.message.find("unobservable"), std::string::npos) << res.message;
+  EXPECT_NE(res.message.find("too few floor points"), std::string::npos) << res.message;
   EXPECT_FALSE(std::ifstream(calibrationFile()).good());
 }
 

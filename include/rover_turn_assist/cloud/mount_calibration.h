@@ -1,41 +1,46 @@
 #pragma once
 /// @file Laser mount calibration from one sweep of a flat horizontal floor (thesis §3.3.3).
 ///
-/// Model: the real tilt_joint origin rotation is R_err * R_model with R_err = Rz(yaw) * Rx(roll), a
-/// rotation about tilt_joint's origin before the tilt. A cloud computed with R_model is then the
-/// true scene rotated by R_err^-1 about that origin, so
-///  - roll (thesis alpha, eq. 3.10) follows from the fitted floor normal n (in tilt_base):
-///    roll = atan2(n_y, n_z);
-///  - yaw (thesis beta, eq. 3.11) turns the cloud about the vertical, which leaves an unbounded
-///    floor unchanged: it is only observable from a straight edge where non-floor returns begin
-///    (a wall or step ahead, perpendicular to base_link x). After levelling, the edge's direction d
-///    in the horizontal plane gives yaw = atan2(d_x, d_y).
+/// Model (thesis Fig. 3.6, 3.8): the sensor is misaligned relative to the servo axis, i.e. the true
+/// laser frame is the modelled one turned by R = Rz(yaw) * Ry(pitch) * Rx(roll) after the tilt
+/// (laser_mount_joint), and the servo axis may sit higher or lower than modelled. Seen through the
+/// model, the scan at depression delta puts the floor at, to first order,
+///   z = -y (roll cos(delta) + yaw sin(delta)) + pitch x + e
+/// (x, y from the laser, e the height error): roll tilts the floor sideways (thesis eq. 3.10), yaw
+/// adds a sideways tilt that grows with the depression, pitch (a tilt zero offset) tilts it along
+/// x. The sweep covers many depressions, so all three angles and the height follow from the floor
+/// alone. They are found exactly (no small-angle approximation) by least squares of the floor
+/// points' z over the tilted scans: every point is taken back into its scan's modelled laser frame
+/// and projected again with the candidate correction.
 #include <Eigen/Core>
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "rover_turn_assist/cloud/tilt_geometry.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 
 namespace rover_turn_assist::cloud
 {
 struct MountCalibrationConfig
 {
-  double max_range_m = 3.0;               ///< floor points farther than this from the laser (horizontally) are ignored [m]
-  double floor_search_height_m = 0.3;     ///< floor candidates lie within +-this of z = 0 in base_link [m]
-  double floor_threshold_m = 0.02;        ///< RANSAC inlier distance from the floor plane [m]
-  double max_floor_tilt_rad = 0.17;       ///< largest angle between the floor normal and tilt_base z [rad]
-  std::size_t min_floor_points = 500;     ///< fewer floor inliers: failure
-  double min_floor_fraction = 0.6;        ///< floor inliers / points within edge_min_height_m of the plane below this: "not planar"
-  double max_residual_rms_m = 0.01;       ///< RMS of the inliers from the plane above this: "not planar" [m]
-  bool estimate_yaw = true;               ///< false: yaw is reported as 0 and needs no edge
-  double edge_min_height_m = 0.05;        ///< edge points lie this far above the floor at least [m]
-  double edge_max_height_m = 0.5;         ///< ... and at most [m]
-  double max_edge_distance_m = 4.0;       ///< edge points lie at most this far ahead of the laser [m]
-  double edge_threshold_m = 0.02;         ///< RANSAC inlier distance from the edge line [m]
-  double max_yaw_rad = 0.17;              ///< largest angle between the edge and base_link y [rad]
-  std::size_t min_edge_points = 100;      ///< fewer edge inliers: failure (yaw unobservable)
-  int max_iterations = 2000;              ///< RANSAC iterations (plane and line)
+  double max_range_m = 3.0;            ///< floor points farther than this from the laser (horizontally) are ignored [m]
+  double floor_search_height_m = 0.3;  ///< floor candidates lie within +-this of z = 0 in base_link [m]
+  double floor_threshold_m = 0.02;     ///< inlier distance from the floor [m]
+  double max_floor_tilt_rad = 0.17;    ///< largest angle between the uncorrected floor's normal and base_link z [rad]
+  std::size_t min_floor_points = 500;  ///< fewer floor inliers: failure
+  double floor_band_m = 0.05;          ///< candidates within this of the floor count as floor level [m]
+  double min_floor_fraction = 0.6;     ///< floor inliers / floor-level candidates below this: "not planar"
+  double max_residual_rms_m = 0.01;    ///< RMS of the inliers from the floor above this: "not planar" [m]
+  double max_angle_std_rad = 5e-4;     ///< standard deviation of roll, pitch or yaw above this: "unobservable" [rad]
+  int max_iterations = 2000;           ///< RANSAC iterations of the initial plane
+};
+
+/// One return of the sweep: the point as the cloud was computed and the tilt it was measured at.
+struct TiltedPoint
+{
+  Eigen::Vector3d point_base = Eigen::Vector3d::Zero();  ///< in base_link [m]
+  double tilt_rad = 0.0;                                  ///< tilt_joint position [rad]
 };
 
 /// Outcome of one calibration (fields as in srv/CalibrateMount.srv).
@@ -43,23 +48,25 @@ struct MountCalibrationResult
 {
   bool success = false;
   std::string message;          ///< why it failed, or a summary
-  double roll_rad = 0.0;        ///< misalignment about tilt_base x [rad]
-  double yaw_rad = 0.0;         ///< misalignment about tilt_base z [rad]
-  double pitch_rad = 0.0;       ///< floor tilt about y, i.e. a tilt zero offset (reported, not corrected) [rad]
-  double height_error_m = 0.0;  ///< floor height in base_link (after levelling) minus 0 [m]
-  double residual_rms_m = 0.0;  ///< RMS distance of the floor inliers from the fitted plane [m]
+  double roll_rad = 0.0;        ///< misalignment about the laser's x axis (thesis alpha) [rad]
+  double pitch_rad = 0.0;       ///< misalignment about the laser's y axis (a tilt zero offset) [rad]
+  double yaw_rad = 0.0;         ///< misalignment about the laser's z axis (thesis beta) [rad]
+  double height_error_m = 0.0;  ///< floor height seen through the model minus 0 (the servo axis is this much lower) [m]
+  double residual_rms_m = 0.0;  ///< RMS distance of the floor inliers from the floor after the correction [m]
   std::size_t inlier_count = 0; ///< floor inliers
-  std::size_t edge_inlier_count = 0;
+
+  /// The correction to compose with the model's (composeCorrection).
+  MountCorrection correction() const;
 };
 
 /// @throw ConfigError naming the first invalid field.
 void validate(const MountCalibrationConfig& config);
 
 /// Estimate the mount misalignment from a sweep taken with the rover standing still on a flat
-/// horizontal floor. Bad data never throws: it yields success = false with the reason.
-/// @param points_base sweep points in base_link [m] (non-finite points are ignored).
-/// @param geometry the geometry the cloud was computed with (tilt_joint origin = tilt_base -> laser at tilt 0).
+/// horizontal floor (z = 0 in base_link). Bad data never throws: it yields success = false with the reason.
+/// @param points sweep returns (non-finite ones are ignored).
+/// @param geometry the geometry the cloud was computed with.
 /// @throw ConfigError if config is invalid.
-MountCalibrationResult calibrateMount(const std::vector<Eigen::Vector3d>& points_base,
-                                      const common::VehicleGeometry& geometry, const MountCalibrationConfig& config);
+MountCalibrationResult calibrateMount(const std::vector<TiltedPoint>& points, const common::VehicleGeometry& geometry,
+                                      const MountCalibrationConfig& config);
 }  // namespace rover_turn_assist::cloud

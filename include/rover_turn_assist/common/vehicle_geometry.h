@@ -19,8 +19,9 @@ struct VehicleGeometry
   double ground_clearance_m = 0.0;  ///< lowest point of the chassis box above the ground
   double height_m = 0.0;            ///< highest point of any collision geometry above the ground
   Eigen::Isometry3d T_base_tilt_base = Eigen::Isometry3d::Identity();  ///< servo housing in base_link
-  Eigen::Isometry3d T_tilt_base_laser0 = Eigen::Isometry3d::Identity(); ///< laser at tilt angle 0
-  Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitY();  ///< tilt_joint axis in the laser frame
+  Eigen::Isometry3d T_tilt_base_tilt0 = Eigen::Isometry3d::Identity();  ///< tilt_joint's origin: tilt_link at tilt 0
+  Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitY();  ///< tilt_joint axis in tilt_link
+  Eigen::Isometry3d T_tilt_laser = Eigen::Isometry3d::Identity();  ///< laser in tilt_link (laser_mount_joint)
   double tilt_min_rad = 0.0;
   double tilt_max_rad = 0.0;
 
@@ -32,7 +33,8 @@ struct VehicleGeometry
   double circumscribedRadiusM() const;
   /// Radius of the smallest circle about the footprint centre that contains the footprint.
   double footprintCircleRadiusM() const;
-  /// Pose of the laser in base_link for a given tilt angle (REP-103, active transform).
+  /// Pose of the laser in base_link for a given tilt angle (REP-103, active transform):
+  /// T_base_tilt_base * T_tilt_base_tilt0 * R(tilt_axis, tilt_rad) * T_tilt_laser.
   Eigen::Isometry3d laserPose(double tilt_rad) const;
 };
 

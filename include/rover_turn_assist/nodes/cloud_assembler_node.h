@@ -27,12 +27,13 @@ namespace rover_turn_assist::nodes
 struct TiltReference
 {
   std::string tilt_base_frame = "tilt_base";
-  Eigen::Matrix3d R_origin = Eigen::Matrix3d::Identity();  ///< tilt_joint origin rotation (mount correction included)
+  Eigen::Matrix3d R_origin = Eigen::Matrix3d::Identity();  ///< tilt_joint origin rotation
   Eigen::Vector3d axis = -Eigen::Vector3d::UnitY();         ///< tilt_joint axis (unit)
+  Eigen::Matrix3d R_mount = Eigen::Matrix3d::Identity();   ///< laser_mount_joint rotation (mount correction included)
 
-  /// From the robot description (VehicleGeometry::T_tilt_base_laser0, tilt_axis).
+  /// From the robot description (VehicleGeometry::T_tilt_base_tilt0, tilt_axis, T_tilt_laser).
   static TiltReference fromGeometry(const common::VehicleGeometry& geometry);
-  /// Tilt angle [rad] of a tilt_base -> laser rotation R = R_origin * AngleAxis(tilt, axis).
+  /// Tilt angle [rad] of a tilt_base -> laser rotation R = R_origin * AngleAxis(tilt, axis) * R_mount.
   double tiltOf(const Eigen::Matrix3d& R_tilt_base_laser) const;
 };
 

@@ -21,9 +21,9 @@
 
 namespace rover_turn_assist::nodes
 {
-/// The x, y, z fields of a cloud (any float32 layout) transformed by T [m].
-/// @throw DataError if the cloud has no float32 x, y and z fields.
-std::vector<Eigen::Vector3d> cloudPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& T);
+/// The x, y, z fields of a cloud (any float32 layout) transformed by T [m], with each point's tilt field [rad].
+/// @throw DataError if the cloud has no float32 x, y, z and tilt fields.
+std::vector<cloud::TiltedPoint> cloudPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& T);
 
 /// Subscribes `sweep_cloud` on its own spinner thread so that the service can wait for a fresh
 /// sweep; offers `calibrate_mount` (rover_turn_assist/CalibrateMount). With ~calibrate_on_start it

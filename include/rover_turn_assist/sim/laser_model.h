@@ -46,8 +46,8 @@ struct LaserModelConfig
   bool mixed_pixels = true;       ///< values between foreground and background at depth edges
   double range_gain = 1.0;        ///< reported = range_gain * true + range_offset_m (before noise), > 0
   double range_offset_m = 0.0;    ///< [m]
-  double mount_roll_rad = 0.0;    ///< misalignment about the laser's x axis [rad] (see laserInBase)
-  double mount_yaw_rad = 0.0;     ///< misalignment about the laser's z axis [rad]
+  double mount_roll_rad = 0.0;    ///< misalignment about the laser's x axis, after the tilt [rad] (see laserInBase)
+  double mount_yaw_rad = 0.0;     ///< misalignment about the laser's z axis, after the tilt [rad]
   double max_incidence_rad = 80.0 * M_PI / 180.0;  ///< more grazing than this: code 6, in (0, pi/2]
   double mixed_pixel_jump_m = 0.10;  ///< depth difference inside one beam that makes a mixed pixel [m], > 0
   std::uint32_t seed = 1;         ///< of the noise generator
@@ -62,10 +62,10 @@ public:
   /// @throw ConfigError if a config value is out of the range documented in LaserModelConfig
   LaserModel(const Terrain* terrain, const common::VehicleGeometry& geometry, const LaserModelConfig& config);
 
-  /// Laser pose in base_link at a tilt angle, misalignment included:
-  /// T_base_tilt_base * T_tilt_base_laser0 * Rz(mount_yaw) * Rx(mount_roll) * R(tilt_axis, tilt).
-  /// With the URDF's zero tilt_joint origin rotation this is the tilt_joint origin rpy
-  /// (mount_roll, 0, mount_yaw), applied before the joint rotation.
+  /// Laser pose in base_link at a tilt angle, misalignment included: the sensor is misaligned
+  /// relative to the servo axis (thesis 3.3.3), so the misalignment follows the tilt:
+  /// T_base_tilt_base * T_tilt_base_tilt0 * R(tilt_axis, tilt) * T_tilt_laser * Rz(mount_yaw) * Rx(mount_roll),
+  /// i.e. laser_mount_joint's origin rotation composed with rpy (mount_roll, 0, mount_yaw).
   Eigen::Isometry3d laserInBase(double tilt_rad) const;
   /// T_world_laser for a planar rover pose (resting on the terrain: Terrain::groundContact) and a
   /// tilt angle [rad].
@@ -87,7 +87,7 @@ private:
   const Terrain* terrain_;
   common::VehicleGeometry geometry_;
   LaserModelConfig config_;
-  Eigen::Isometry3d T_tilt_base_laser0_misaligned_;
+  Eigen::Isometry3d T_tilt_laser_misaligned_;
   std::mt19937 rng_;
 };
 

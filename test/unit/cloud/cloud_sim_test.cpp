@@ -129,29 +129,29 @@ TEST(CloudSim, CorridorTurnWallPointsLieWithin2cmOfTheWalls)
   EXPECT_LT(e.rms_m, 0.006);
 }
 
-TEST(CloudSim, MountCalibrationRecoversTheSimulatedMisalignment)
+TEST(CloudSim, MountCalibrationRecoversTheSimulatedMisalignmentOnTheFlatFloor)
 {
   const auto g = urdfGeometry();
-  sim::World world(floorWithWall(3.0), g);
+  const auto world = sim::World::load("flat_floor", g);
   sim::LaserModelConfig config;  // default noise and mixed pixels
   config.mount_roll_rad = 2.0 * DEG;
   config.mount_yaw_rad = 1.5 * DEG;
-  const auto sweep = sim::generateSweep(world, g, sim::Pose2{}, tilts(g, 91), config);
-  std::vector<Eigen::Vector3d> cloud;
+  const auto sweep = sim::generateSweep(*world, g, world->scene().start_pose, tilts(g, 91), config);
+  std::vector<rc::TiltedPoint> cloud;
   for (const auto& p : assemble(sweep, g))
-    cloud.emplace_back(p.x, p.y, p.z);
+    cloud.push_back({Eigen::Vector3d(p.x, p.y, p.z), p.tilt_rad});
   const auto r = rc::calibrateMount(cloud, g, rc::MountCalibrationConfig{});
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_NEAR(r.roll_rad / DEG, 2.0, 0.1);
   EXPECT_NEAR(r.yaw_rad / DEG, 1.5, 0.1);
+  EXPECT_NEAR(r.pitch_rad / DEG, 0.0, 0.1);
 
-  const auto corrected =
-      rc::applyMountCorrection(g, rc::composeCorrection(rc::MountCorrection{}, r.roll_rad, r.yaw_rad, r.height_error_m));
+  const auto corrected = rc::applyMountCorrection(g, rc::composeCorrection(rc::MountCorrection{}, r.correction()));
   auto floorRms = [&](const VehicleGeometry& model) {
     double ss = 0.0;
     std::size_t n = 0;
     for (const auto& p : assemble(sweep, model))
-      if (std::hypot(p.x - 0.45, p.y) <= 3.0 && p.x < 2.9)  // floor returns, clear of the wall
+      if (std::hypot(p.x - 0.45, p.y) <= 3.0)
       {
         ss += double(p.z) * p.z;
         ++n;
@@ -161,26 +161,6 @@ TEST(CloudSim, MountCalibrationRecoversTheSimulatedMisalignment)
   };
   EXPECT_GT(floorRms(g), 0.02);
   EXPECT_LE(floorRms(corrected), 0.005);
-}
-
-TEST(CloudSim, FlatFloorSceneGivesRollButNotYaw)
-{
-  const auto g = urdfGeometry();
-  const auto world = sim::World::load("flat_floor", g);
-  sim::LaserModelConfig config;
-  config.mount_roll_rad = 2.0 * DEG;
-  config.mount_yaw_rad = 1.5 * DEG;
-  std::vector<Eigen::Vector3d> cloud;
-  for (const auto& p : assemble(sim::generateSweep(*world, g, world->scene().start_pose, tilts(g, 91), config), g))
-    cloud.emplace_back(p.x, p.y, p.z);
-  const auto with_yaw = rc::calibrateMount(cloud, g, rc::MountCalibrationConfig{});
-  EXPECT_FALSE(with_yaw.success);
-  EXPECT_NE(with_yaw.message.find("unobservable"), std::string::npos) << with_yaw.message;
-  rc::MountCalibrationConfig roll_only;
-  roll_only.estimate_yaw = false;
-  const auto r = rc::calibrateMount(cloud, g, roll_only);
-  ASSERT_TRUE(r.success) << r.message;
-  EXPECT_NEAR(r.roll_rad / DEG, 2.0, 0.1);
 }
 
 TEST(CloudSim, RangeCalibrationCorrectsAnInjectedLinearErrorTo2mm)

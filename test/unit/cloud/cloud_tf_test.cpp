@@ -30,8 +30,8 @@ std::string readUrdf(double roll_rad, double yaw_rad)
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
-  // A misaligned mount in tilt_joint's origin, as scripts/calibrated_urdf would write it.
-  const std::string joint = "<joint name=\"tilt_joint\"";
+  // A misaligned laser on its bracket, as scripts/calibrated_urdf would write it.
+  const std::string joint = "<joint name=\"laser_mount_joint\"";
   const auto j = text.find(joint);
   const auto o = text.find("<origin", j);
   const auto e = text.find("/>", o);
@@ -69,9 +69,13 @@ struct Rig
 {
   explicit Rig(const std::string& urdf_text) : model(urdf::parseURDF(urdf_text))
   {
-    const auto base_joint = model->getJoint("tilt_base_joint");
-    tf.setTransform(stamped(origin(base_joint->parent_to_joint_origin_transform), "base_link", "tilt_base", ros::Time(0)),
-                    "urdf", true);
+    for (const char* name : {"tilt_base_joint", "laser_mount_joint"})
+    {
+      const auto j = model->getJoint(name);
+      tf.setTransform(stamped(origin(j->parent_to_joint_origin_transform), j->parent_link_name, j->child_link_name,
+                              ros::Time(0)),
+                      "urdf", true);
+    }
   }
   void setBase(double t, double x, double y, double yaw)
   {
@@ -83,7 +87,8 @@ struct Rig
   {
     const auto j = model->getJoint("tilt_joint");
     const tf2::Transform motion(tf2::Quaternion(tf2::Vector3(j->axis.x, j->axis.y, j->axis.z), tilt_rad));
-    tf.setTransform(stamped(origin(j->parent_to_joint_origin_transform) * motion, "tilt_base", "laser", ros::Time(t)),
+    tf.setTransform(stamped(origin(j->parent_to_joint_origin_transform) * motion, "tilt_base", j->child_link_name,
+                            ros::Time(t)),
                     "rsp");
   }
   urdf::ModelInterfaceSharedPtr model;
@@ -203,7 +208,8 @@ TEST(CloudTf, TiltIsRecoveredFromAMisalignedJoint)
   const auto ref = rn::TiltReference::fromGeometry(g);
   for (double tilt : {-40.0 * DEG, -0.5 * DEG, 0.0, 10.0 * DEG})
   {
-    const Eigen::Matrix3d R = g.T_tilt_base_laser0.linear() * Eigen::AngleAxisd(tilt, g.tilt_axis).toRotationMatrix();
+    const Eigen::Matrix3d R = g.T_tilt_base_tilt0.linear() * Eigen::AngleAxisd(tilt, g.tilt_axis).toRotationMatrix() *
+                              g.T_tilt_laser.linear();
     EXPECT_NEAR(ref.tiltOf(R), tilt, 1e-12);
   }
 }
@@ -238,14 +244,23 @@ TEST(CloudTf, PointCloud2HasTheDocumentedFields)
   EXPECT_FLOAT_EQ(*x, 1.5f);
   const auto back = rn::cloudPoints(msg, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1)));
   ASSERT_EQ(back.size(), 2u);
-  EXPECT_NEAR(back[1].z(), 1.25, 1e-6);
+  EXPECT_NEAR(back[1].point_base.z(), 1.25, 1e-6);
+  EXPECT_FLOAT_EQ(back[1].tilt_rad, -0.3f);
 }
 
-TEST(CloudTf, CloudWithoutZIsADataError)
+TEST(CloudTf, CloudWithoutZOrTiltIsADataError)
 {
-  sensor_msgs::PointCloud2 msg;
-  sensor_msgs::PointCloud2Modifier m(msg);
-  m.setPointCloud2FieldsByString(1, "xyz");
-  msg.fields.pop_back();
-  EXPECT_THROW(rn::cloudPoints(msg, Eigen::Isometry3d::Identity()), rover_turn_assist::DataError);
+  rc::AssembledSweep sweep;
+  sweep.points.resize(2);
+  auto msg = rn::toPointCloud2(sweep, "odom");
+  msg.fields.pop_back();  // time_offset: not needed
+  EXPECT_EQ(rn::cloudPoints(msg, Eigen::Isometry3d::Identity()).size(), 2u);
+  for (const char* name : {"z", "tilt"})
+  {
+    auto without = msg;
+    for (auto& f : without.fields)
+      if (f.name == name)
+        f.name = "other";
+    EXPECT_THROW(rn::cloudPoints(without, Eigen::Isometry3d::Identity()), rover_turn_assist::DataError) << name;
+  }
 }

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "rover_turn_assist/cloud/mount_calibration.h"
 #include "rover_turn_assist/cloud/scan_projection.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 
@@ -143,12 +144,13 @@ inline std::vector<SweepPoint> reconstruct(const std::vector<SyntheticScan>& swe
   return pts;
 }
 
-inline std::vector<Eigen::Vector3d> toEigen(const std::vector<SweepPoint>& pts)
+// The cloud as mount calibration takes it (base_link = the cloud's frame here).
+inline std::vector<TiltedPoint> toTilted(const std::vector<SweepPoint>& pts)
 {
-  std::vector<Eigen::Vector3d> out;
+  std::vector<TiltedPoint> out;
   out.reserve(pts.size());
   for (const auto& p : pts)
-    out.emplace_back(p.x, p.y, p.z);
+    out.push_back({Eigen::Vector3d(p.x, p.y, p.z), p.tilt_rad});
   return out;
 }
 }  // namespace rover_turn_assist::cloud::test

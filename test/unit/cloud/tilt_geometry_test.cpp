@@ -71,45 +71,82 @@ TEST(TiltGeometry, RejectsAServoAxisOtherThanY)
   EXPECT_THROW(rc::tiltUnitModel(g), ConfigError);
 }
 
-TEST(TiltGeometry, MisalignedMountIsAppliedBeforeTheTilt)
+TEST(TiltGeometry, MountCorrectionIsAppliedAfterTheTilt)
 {
   const auto g = vehicleGeometryFromUrdfFile(URDF);
   rc::MountCorrection c;
   c.roll_rad = 2.0 * DEG;
+  c.pitch_rad = -0.7 * DEG;
   c.yaw_rad = 1.5 * DEG;
   c.z_offset_m = 0.01;
   const auto gc = rc::applyMountCorrection(g, c);
   const double tilt = -0.3;
+  // The sensor is misaligned relative to the servo axis: the correction turns with the tilt.
   const Eigen::Isometry3d expected = g.T_base_tilt_base * Eigen::Translation3d(0, 0, 0.01) *
+                                     Eigen::AngleAxisd(tilt, -Eigen::Vector3d::UnitY()) *
                                      Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                                     Eigen::AngleAxisd(c.roll_rad, Eigen::Vector3d::UnitX()) *
-                                     Eigen::AngleAxisd(tilt, -Eigen::Vector3d::UnitY());
+                                     Eigen::AngleAxisd(c.pitch_rad, Eigen::Vector3d::UnitY()) *
+                                     Eigen::AngleAxisd(c.roll_rad, Eigen::Vector3d::UnitX());
   EXPECT_TRUE(gc.laserPose(tilt).isApprox(expected, 1e-12));
-  // The closed form follows the corrected origin too.
-  const auto m = rc::tiltUnitModel(gc);
-  EXPECT_LT((rc::closedFormPoint(m, 2.0, 0.4, tilt) - expected * Eigen::Vector3d(2.0 * std::cos(0.4), 2.0 * std::sin(0.4), 0))
-                .norm(),
-            1e-12);
 }
 
-TEST(TiltGeometry, ComposingACorrectionWithItsInverseCancels)
+// Thesis eq. 3.1-3.5 with the sensor misaligned on its bracket and offset from the axis.
+TEST(TiltGeometry, ClosedFormIncludesTheMountMisalignmentAndOffset)
+{
+  auto g = vehicleGeometryFromUrdfFile(URDF);
+  g.T_tilt_laser.translation() = Eigen::Vector3d(0.03, -0.01, 0.05);
+  rc::MountCorrection c;
+  c.roll_rad = 2.0 * DEG;
+  c.pitch_rad = 0.4 * DEG;
+  c.yaw_rad = 1.5 * DEG;
+  const auto gc = rc::applyMountCorrection(g, c);
+  const auto m = rc::tiltUnitModel(gc);
+  EXPECT_TRUE(m.R_mount.isApprox(c.rotation(), 1e-12));
+  EXPECT_TRUE(m.offset_abc_m.isApprox(Eigen::Vector3d(0.03, -0.01, 0.05), 1e-12));
+  for (double tilt : {-40.0 * DEG, -12.0 * DEG, 10.0 * DEG})
+    for (double beam : {-2.0, 0.0, 1.1})
+    {
+      const double r = 2.345;
+      const Eigen::Vector3d expected = gc.laserPose(tilt) * Eigen::Vector3d(r * std::cos(beam), r * std::sin(beam), 0);
+      EXPECT_LT((rc::closedFormPoint(m, r, beam, tilt) - expected).norm(), 1e-12);
+    }
+}
+
+TEST(TiltGeometry, RotationDecomposesIntoUrdfRollPitchYaw)
 {
   rc::MountCorrection c;
   c.roll_rad = 0.03;
-  c.yaw_rad = -0.02;
-  c.z_offset_m = 0.004;
-  const auto first = rc::composeCorrection(rc::MountCorrection{}, c.roll_rad, c.yaw_rad, -c.z_offset_m);
-  EXPECT_NEAR(first.roll_rad, c.roll_rad, 1e-12);
-  EXPECT_NEAR(first.yaw_rad, c.yaw_rad, 1e-12);
-  EXPECT_NEAR(first.z_offset_m, c.z_offset_m, 1e-12);
-  // The residual error measured after applying `first` to a mount that is exactly `c` is zero, so
-  // composing zero keeps it; composing the inverse rotation brings it back to zero.
-  const auto same = rc::composeCorrection(first, 0.0, 0.0, 0.0);
-  EXPECT_NEAR(same.roll_rad, c.roll_rad, 1e-12);
-  const Eigen::Matrix3d inv = c.rotation().transpose();
-  const double inv_roll = std::atan2(inv(2, 1), inv(2, 2)), inv_yaw = std::atan2(inv(1, 0), inv(0, 0));
-  const auto back = rc::composeCorrection(first, inv_roll, inv_yaw, c.z_offset_m);
-  EXPECT_NEAR(back.roll_rad, 0.0, 0.01 * DEG);
-  EXPECT_NEAR(back.yaw_rad, 0.0, 0.01 * DEG);
-  EXPECT_NEAR(back.z_offset_m, 0.0, 1e-12);
+  c.pitch_rad = -0.01;
+  c.yaw_rad = 0.02;
+  const auto back = rc::MountCorrection::fromRotation(c.rotation(), 0.004);
+  EXPECT_NEAR(back.roll_rad, c.roll_rad, 1e-12);
+  EXPECT_NEAR(back.pitch_rad, c.pitch_rad, 1e-12);
+  EXPECT_NEAR(back.yaw_rad, c.yaw_rad, 1e-12);
+  EXPECT_EQ(back.z_offset_m, 0.004);
+}
+
+TEST(TiltGeometry, ComposedCorrectionEqualsApplyingBothInTurn)
+{
+  const auto g = vehicleGeometryFromUrdfFile(URDF);
+  rc::MountCorrection first, second;
+  first.roll_rad = 0.03;
+  first.pitch_rad = 0.01;
+  first.yaw_rad = -0.02;
+  first.z_offset_m = 0.004;
+  second.roll_rad = -0.005;
+  second.pitch_rad = 0.002;
+  second.yaw_rad = 0.007;
+  second.z_offset_m = -0.001;
+  // A calibration run on a robot_description that already holds `first` measures `second`.
+  const auto both = rc::applyMountCorrection(rc::applyMountCorrection(g, first), second);
+  const auto composed = rc::applyMountCorrection(g, rc::composeCorrection(first, second));
+  for (double tilt : {-0.6, 0.0, 0.17})
+    EXPECT_TRUE(composed.laserPose(tilt).isApprox(both.laserPose(tilt), 1e-12)) << tilt;
+  // Composing a correction with its inverse leaves none.
+  const auto inverse = rc::MountCorrection::fromRotation(first.rotation().transpose(), -first.z_offset_m);
+  const auto none = rc::composeCorrection(first, inverse);
+  EXPECT_NEAR(none.roll_rad, 0.0, 1e-12);
+  EXPECT_NEAR(none.pitch_rad, 0.0, 1e-12);
+  EXPECT_NEAR(none.yaw_rad, 0.0, 1e-12);
+  EXPECT_NEAR(none.z_offset_m, 0.0, 1e-12);
 }

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
@@ -44,4 +46,49 @@ TEST(VehicleGeometry, RejectsBadDocuments)
   EXPECT_THROW(vehicleGeometryFromUrdf("<robot"), ConfigError);
   EXPECT_THROW(vehicleGeometryFromUrdf("<robot name='r'><link name='base_link'/></robot>"), ConfigError);
   EXPECT_THROW(vehicleGeometryFromUrdfFile("/nonexistent.urdf"), ConfigError);
+}
+
+namespace
+{
+std::string shippedUrdf()
+{
+  std::ifstream in(URDF);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The shipped URDF with one joint's opening tag through its origin replaced.
+std::string withJoint(const std::string& name, const std::string& replacement)
+{
+  std::string text = shippedUrdf();
+  const auto j = text.find("<joint name=\"" + name + "\"");
+  const auto e = text.find("</joint>", j);
+  text.replace(j, e + 8 - j, replacement);
+  return text;
+}
+}  // namespace
+
+TEST(VehicleGeometry, LaserPoseIncludesTheLaserMount)
+{
+  // The thesis' sensor frame sits on the servo's bracket: offset and misalignment follow the tilt.
+  const auto g = vehicleGeometryFromUrdf(
+      withJoint("laser_mount_joint", "<joint name=\"laser_mount_joint\" type=\"fixed\"><parent link=\"tilt_link\"/>"
+                                     "<child link=\"laser\"/><origin xyz=\"0.02 0 0.03\" rpy=\"0.1 0 0.2\"/></joint>"));
+  const Eigen::Isometry3d mount = Eigen::Translation3d(0.02, 0, 0.03) *
+                                  Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(g.T_tilt_laser.isApprox(mount, 1e-9));
+  const Eigen::Isometry3d expected = Eigen::Translation3d(0.45, 0, 0.35) *
+                                     Eigen::AngleAxisd(-0.5, -Eigen::Vector3d::UnitY()) * mount;
+  EXPECT_TRUE(g.laserPose(-0.5).isApprox(expected, 1e-9));
+}
+
+TEST(VehicleGeometry, LaserMustHangOnAFixedJointFromTheTiltLink)
+{
+  EXPECT_THROW(vehicleGeometryFromUrdf(withJoint("laser_mount_joint", "")), ConfigError);
+  EXPECT_THROW(vehicleGeometryFromUrdf(withJoint(
+                   "laser_mount_joint", "<joint name=\"laser_mount_joint\" type=\"fixed\"><parent link=\"tilt_base\"/>"
+                                        "<child link=\"laser\"/></joint>")),
+               ConfigError);
 }

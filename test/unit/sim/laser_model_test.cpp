@@ -207,7 +207,20 @@ TEST(LaserModel, MixedPixelAtADepthEdge)
   EXPECT_EQ(raw[383], static_cast<std::uint32_t>(std::round(1000 / std::cos(UrgGeometry::angle(383)))));
 }
 
-TEST(LaserModel, MountRollIsAppliedBeforeTheTilt)
+namespace
+{
+// Floor range of a step for a laser pitched down by `down` whose scan plane is turned by R_mount
+// after the tilt (the misalignment rides on the bracket).
+double misalignedFloorRange(double h, double down, const Eigen::Matrix3d& R_mount, int step)
+{
+  const double a = UrgGeometry::angle(step);
+  const Eigen::Vector3d d =
+      Eigen::AngleAxisd(down, Eigen::Vector3d::UnitY()) * R_mount * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+  return h / -d.z();
+}
+}  // namespace
+
+TEST(LaserModel, MountRollIsAppliedAfterTheTilt)
 {
   const auto g = geometry();
   const World world(floorScene(), g);
@@ -218,13 +231,17 @@ TEST(LaserModel, MountRollIsAppliedBeforeTheTilt)
   LaserModel model(&world, g, c);
   UrgRawScan raw;
   model.scan({0, 0, 0}, constant(-0.5), 0.0, raw);
-  // Rx(roll) * tilt turns the front beam (cos d, 0, -sin d) into (cos d, sin r sin d, -cos r sin d).
-  EXPECT_EQ(raw[384], static_cast<std::uint32_t>(std::round(1000 * h / (std::cos(roll) * std::sin(0.5)))));
-  // ... and the scan plane is no longer symmetric: the right side (negative angles) hits nearer.
+  // The roll turns the scan plane about the laser's own x axis: the front beam stays where it was
+  // (a roll before the tilt would have lengthened it by 1 / cos(roll)) ...
+  EXPECT_EQ(raw[384], static_cast<std::uint32_t>(std::round(1000 * floorRange(h, 0.5, 384))));
+  // ... and the sides are no longer symmetric: the right side (negative angles) hits nearer.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (int step : {284, 484})
+    EXPECT_EQ(raw[step], static_cast<std::uint32_t>(std::round(1000 * misalignedFloorRange(h, 0.5, R, step)))) << step;
   EXPECT_LT(raw[384 - 100], raw[384 + 100]);
 }
 
-TEST(LaserModel, MountYawIsAppliedBeforeTheTilt)
+TEST(LaserModel, MountYawIsAppliedAfterTheTilt)
 {
   const auto g = geometry();
   const World world(floorScene(), g);
@@ -234,13 +251,16 @@ TEST(LaserModel, MountYawIsAppliedBeforeTheTilt)
   LaserModel model(&world, g, c);
   UrgRawScan raw;
   model.scan({0, 0, 0}, constant(-0.5), 0.0, raw);
-  // Yaw before the tilt leaves the scan cone symmetric about the front step (yaw after the tilt
-  // would make the ranges 1 / cos(a + yaw), nearest 14 steps to the side).
-  EXPECT_EQ(raw[384], static_cast<std::uint32_t>(std::round(1000 * h / std::sin(0.5))));
-  for (int k : {20, 50, 100})
-    EXPECT_NEAR(raw[384 - k], raw[384 + k], 1.0) << k;
+  // The yaw turns the beams within the tilted scan plane: step s measures what step s + 14.2 would
+  // measure without it, so the nearest floor return moves to the right (a yaw before the tilt
+  // would leave the ranges symmetric about the front step).
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(c.mount_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (int step : {300, 370, 384, 450})
+    EXPECT_EQ(raw[step], static_cast<std::uint32_t>(std::round(1000 * misalignedFloorRange(h, 0.5, R, step)))) << step;
+  EXPECT_LT(raw[384 - 50], raw[384 + 50]);
   const Eigen::Vector3d front = model.laserInBase(-0.5).linear() * Eigen::Vector3d::UnitX();
-  EXPECT_NEAR(std::atan2(front.y(), front.x()), c.mount_yaw_rad, 1e-9);
+  EXPECT_NEAR(std::atan2(front.y(), front.x()),
+              std::atan2(std::sin(c.mount_yaw_rad), std::cos(c.mount_yaw_rad) * std::cos(0.5)), 1e-9);
 }
 
 TEST(LaserModel, EachStepUsesTheTiltAtItsOwnTime)
