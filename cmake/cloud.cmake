@@ -31,8 +31,11 @@ if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(cloud_unit_test SOURCES test/unit/cloud/tilt_geometry_test.cpp
     test/unit/cloud/scan_projection_test.cpp test/unit/cloud/sweep_assembler_test.cpp
     test/unit/cloud/range_calibration_test.cpp test/unit/cloud/mount_calibration_test.cpp
-    test/unit/cloud/calibration_file_test.cpp
+    test/unit/cloud/calibration_file_test.cpp test/unit/cloud/range_calibration_tool_test.cpp
     LIBS rover_turn_assist_cloud)
+  # range_calibration_tool_test runs the executable.
+  add_dependencies(cloud_unit_test range_calibration_tool)
+  target_compile_definitions(cloud_unit_test PRIVATE RTA_RANGE_CALIBRATION_TOOL="$<TARGET_FILE:range_calibration_tool>")
   # The ROS layer's projection through a hand-filled tf2::BufferCore: no roscore needed.
   rta_add_gtest(cloud_ros_unit_test SOURCES test/unit/cloud/cloud_tf_test.cpp LIBS rover_turn_assist_cloud_ros)
   target_include_directories(cloud_ros_unit_test SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
@@ -53,6 +56,9 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(calibration_rostest rover_sim urg_tilt_scan_node c167_bridge_node cloud_assembler_node
       mount_calibration_node)
     add_rostest(test/ros/calibration_no_floor.test DEPENDENCIES calibration_rostest)
+    rta_add_rostest_gtest(range_calibration_rostest TEST test/ros/range_calibration.test
+      SOURCES test/ros/range_calibration_rostest.cpp LIBS rover_turn_assist_common)
+    add_dependencies(range_calibration_rostest rover_sim urg_tilt_scan_node)
     roslaunch_add_file_check(launch/calibrate.launch)
   endif()
 endif()
