@@ -10,6 +10,7 @@
 #include "rover_turn_assist/cloud/calibration_file.h"
 #include "rover_turn_assist/cloud/tilt_geometry.h"
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -33,17 +34,9 @@ std::vector<cloud::TiltedPoint> cloudPoints(const sensor_msgs::PointCloud2& clou
 
 namespace
 {
-double doubleParam(const ros::NodeHandle& pnh, const std::string& name, double fallback)
-{
-  double v;
-  pnh.param(name, v, fallback);
-  return v;
-}
-
 std::size_t countParam(const ros::NodeHandle& pnh, const std::string& name, std::size_t fallback)
 {
-  int v;
-  pnh.param(name, v, static_cast<int>(fallback));
+  const int v = param(pnh, name, static_cast<int>(fallback));
   if (v < 0)
     throw ConfigError("~" + name + " must be >= 0");
   return static_cast<std::size_t>(v);
@@ -53,26 +46,29 @@ std::size_t countParam(const ros::NodeHandle& pnh, const std::string& name, std:
 MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_buffer_(ros::Duration(300.0)), tf_listener_(tf_buffer_)
 {
-  pnh_.param<std::string>("calibration_file", calibration_file_, "");
-  pnh_.param<std::string>("base_frame", base_frame_, "base_link");
-  bool calibrate_on_start = false, write_file = true;
-  pnh_.param("calibrate_on_start", calibrate_on_start, calibrate_on_start);
-  pnh_.param("write_file", write_file, write_file);
+  rejectUnknownParams(pnh_, {"calibration_file", "base_frame", "calibrate_on_start", "write_file", "sweep_timeout_s",
+                             "max_range_m", "floor_search_height_m", "floor_threshold_m", "max_floor_tilt_rad",
+                             "min_floor_points", "floor_band_m", "min_floor_fraction", "max_residual_rms_m",
+                             "max_angle_std_rad", "max_iterations"});
+  calibration_file_ = param<std::string>(pnh_, "calibration_file", "");
+  base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
+  const bool calibrate_on_start = param(pnh_, "calibrate_on_start", false);
+  const bool write_file = param(pnh_, "write_file", true);
   if (base_frame_.empty())
     throw ConfigError("~base_frame must not be empty");
-  sweep_timeout_s_ = doubleParam(pnh_, "sweep_timeout_s", sweep_timeout_s_);
+  sweep_timeout_s_ = param(pnh_, "sweep_timeout_s", sweep_timeout_s_);
   if (!(sweep_timeout_s_ > 0.0))
     throw ConfigError("~sweep_timeout_s must be > 0");
   cloud::MountCalibrationConfig& c = config_;
-  c.max_range_m = doubleParam(pnh_, "max_range_m", c.max_range_m);
-  c.floor_search_height_m = doubleParam(pnh_, "floor_search_height_m", c.floor_search_height_m);
-  c.floor_threshold_m = doubleParam(pnh_, "floor_threshold_m", c.floor_threshold_m);
-  c.max_floor_tilt_rad = doubleParam(pnh_, "max_floor_tilt_rad", c.max_floor_tilt_rad);
+  c.max_range_m = param(pnh_, "max_range_m", c.max_range_m);
+  c.floor_search_height_m = param(pnh_, "floor_search_height_m", c.floor_search_height_m);
+  c.floor_threshold_m = param(pnh_, "floor_threshold_m", c.floor_threshold_m);
+  c.max_floor_tilt_rad = param(pnh_, "max_floor_tilt_rad", c.max_floor_tilt_rad);
   c.min_floor_points = countParam(pnh_, "min_floor_points", c.min_floor_points);
-  c.floor_band_m = doubleParam(pnh_, "floor_band_m", c.floor_band_m);
-  c.min_floor_fraction = doubleParam(pnh_, "min_floor_fraction", c.min_floor_fraction);
-  c.max_residual_rms_m = doubleParam(pnh_, "max_residual_rms_m", c.max_residual_rms_m);
-  c.max_angle_std_rad = doubleParam(pnh_, "max_angle_std_rad", c.max_angle_std_rad);
+  c.floor_band_m = param(pnh_, "floor_band_m", c.floor_band_m);
+  c.min_floor_fraction = param(pnh_, "min_floor_fraction", c.min_floor_fraction);
+  c.max_residual_rms_m = param(pnh_, "max_residual_rms_m", c.max_residual_rms_m);
+  c.max_angle_std_rad = param(pnh_, "max_angle_std_rad", c.max_angle_std_rad);
   c.max_iterations = static_cast<int>(countParam(pnh_, "max_iterations", static_cast<std::size_t>(c.max_iterations)));
   cloud::validate(config_);
   // A malformed file is a configuration error now, not after a calibration; a missing one is a
@@ -80,10 +76,7 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
   if (!calibration_file_.empty() && std::ifstream(calibration_file_).good())
     cloud::readMountCorrection(calibration_file_);
 
-  std::string urdf;
-  if (!nh_.getParam("robot_description", urdf))
-    throw ConfigError("parameter robot_description is not set");
-  geometry_ = common::vehicleGeometryFromUrdf(urdf);
+  geometry_ = vehicleFromParamServer(nh_);
 
   ros::SubscribeOptions options = ros::SubscribeOptions::create<sensor_msgs::PointCloud2>(
       "sweep_cloud", 2, [this](const sensor_msgs::PointCloud2ConstPtr& c) { cloudCallback(c); }, ros::VoidPtr(), &cloud_queue_);
