@@ -130,6 +130,24 @@ Outcome runOmpl(bool bit_star, const FootprintChecker& checker, const VehicleMod
   return o;
 }
 
+// The holonomic paths as the customiser and plan_tool get them: planned between the footprint
+// centres (the planner's disc stands for the body), ends moved back to base_link.
+std::vector<Waypoints> holonomicPaths(planning::CellDecompositionPlanner& holonomic, const VehicleModel& v,
+                                      const Pose2& start, const Pose2& goal)
+{
+  const Point2d hs = holonomicPoint(v, start), hg = holonomicPoint(v, goal);
+  const auto plan = holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, ALTERNATIVES);
+  std::vector<Waypoints> paths;
+  for (const auto& p : plan.paths)
+  {
+    Waypoints w;
+    for (const auto& pt : p.waypoints)
+      w.push_back({pt.x_m, pt.y_m});
+    paths.push_back(toBaseLinkWaypoints(w, start, goal));
+  }
+  return paths;
+}
+
 struct MapCase
 {
   std::string name;
@@ -205,16 +223,8 @@ int main(int argc, char** argv)
     for (const auto& q : c.queries)
     {
       const auto h0 = Clock::now();
-      const auto hplan = holonomic.plan({q.start.x_m, q.start.y_m}, {q.goal.x_m, q.goal.y_m}, ALTERNATIVES);
+      const auto paths = holonomicPaths(holonomic, vehicle, q.start, q.goal);
       const double holonomic_ms = ms(Clock::now() - h0);
-      std::vector<Waypoints> paths;
-      for (const auto& p : hplan.paths)
-      {
-        Waypoints w;
-        for (const auto& pt : p.waypoints)
-          w.push_back({pt.x_m, pt.y_m});
-        paths.push_back(w);
-      }
       const double lower = reedsSheppDistance(q.start, q.goal, vehicle.min_radius_m);
       for (Method m : methods)
       {
@@ -371,15 +381,7 @@ int main(int argc, char** argv)
       for (int rep = 0; rep < 5; ++rep)
       {
         const auto t0 = Clock::now();
-        const auto h = holonomic.plan({start.x_m, start.y_m}, {goal.x_m, goal.y_m}, ALTERNATIVES);
-        std::vector<Waypoints> paths;
-        for (const auto& p : h.paths)
-        {
-          Waypoints w;
-          for (const auto& pt : p.waypoints)
-            w.push_back({pt.x_m, pt.y_m});
-          paths.push_back(w);
-        }
+        const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
         ok = ok && planner.plan(m, start, goal, paths).error == ManeuverError::Ok;
         t.push_back(ms(Clock::now() - t0));
       }
