@@ -25,6 +25,9 @@ constexpr double TURN_POSITION_TOL_M = 1e-3;
 constexpr double SHIFT_HEADING_TOL_RAD = 1e-3;
 // smooth: most distance between consecutive configurations along a leg [m].
 constexpr double CONFIG_SPACING_M = 1.0;
+// seven_atomic: how far from a waypoint a turn on the spot may move, and how many places are tried.
+constexpr double TURN_SEARCH_M = 1.5;
+constexpr std::size_t MAX_TURN_POINTS = 12;
 
 struct MethodName
 {
@@ -218,45 +221,125 @@ struct ManeuverPlanner::Impl
     return {back, psi};
   }
 
+  // Where to turn on the spot instead of at p: p itself, then points within TURN_SEARCH_M whose
+  // free disc lets the footprint swing round base_link, nearest first. A holonomic corner hugs an
+  // obstacle, so the turn usually fits only further into the crossing. With line_yaw the points
+  // lie on the line through p along that heading (the rover reaches them without turning).
+  std::vector<Point2d> turnPoints(const Point2d& p, std::optional<double> line_yaw) const
+  {
+    const double res = checker->grid().resolution_m;
+    const double step = std::max(res, 0.05);
+    const double swing = std::hypot(std::max(vehicle.footprint_max_x_m, -vehicle.footprint_min_x_m),
+                                    vehicle.footprint_half_width_m) + 0.5 * res;
+    std::vector<std::pair<double, Point2d>> found;
+    auto consider = [&](double x, double y) {
+      const double d = std::hypot(x - p.x_m, y - p.y_m);
+      if (d > SAME_POINT_M && d <= TURN_SEARCH_M && checker->obstacleDistanceM(x, y) >= swing)
+        found.push_back({d, {x, y}});
+    };
+    const int n = static_cast<int>(TURN_SEARCH_M / step);
+    if (line_yaw)
+      for (int i = -n; i <= n; ++i)
+        consider(p.x_m + i * step * std::cos(*line_yaw), p.y_m + i * step * std::sin(*line_yaw));
+    else
+      for (int iy = -n; iy <= n; ++iy)
+        for (int ix = -n; ix <= n; ++ix)
+          consider(p.x_m + ix * step, p.y_m + iy * step);
+    std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Point2d> out{p};
+    for (std::size_t i = 0; i < found.size() && out.size() < MAX_TURN_POINTS; ++i)
+      out.push_back(found[i].second);
+    return out;
+  }
+
+  // Straight from the pose's position to `to` with the given heading (the gear follows).
+  Path straightTo(const Pose2& from, double heading, const Point2d& to) const
+  {
+    const double dist = std::hypot(to.x_m - from.x_m, to.y_m - from.y_m);
+    const double along = (to.x_m - from.x_m) * std::cos(heading) + (to.y_m - from.y_m) * std::sin(heading);
+    return PathBuilder({from.x_m, from.y_m, heading}, vehicle.wheelbase_m).drive(0.0, along >= 0 ? dist : -dist).path();
+  }
+
+  // Turn at the pose to face `to` (or its reverse) and drive there; empty if every variant collides.
+  std::optional<Path> turnAndDrive(const Pose2& from, const Point2d& to) const
+  {
+    if (std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) <= SAME_POINT_M)
+      return Path{};
+    for (double heading : legHeadings(from.yaw_rad, std::atan2(to.y_m - from.y_m, to.x_m - from.x_m)))
+    {
+      if (!checker->pathFree(straightTo(from, heading, to)))  // cheaper than the turn: test it first
+        continue;
+      const auto rot = rotateTo(from, heading);
+      if (!rot)
+        continue;
+      Path straight = straightTo(rot->empty() ? from : rot->endPose(), heading, to);
+      if (checker->pathFree(straight))
+        return PathBuilder(from, vehicle.wheelbase_m).append(*rot).append(straight).path();
+    }
+    return std::nullopt;
+  }
+
+  // Per leg: turn on the spot to face the next turn point, drive straight to it. Turn points are
+  // the waypoints or, where a turn does not fit there, roomier points near them (turnPoints); the
+  // start and the goal may move along their heading for the same reason.
   Attempt sevenAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp) const
   {
     Attempt a;
     const auto pts = legPoints(start, goal, wp);
-    PathBuilder b(start, vehicle.wheelbase_m);
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-    {
-      const double dx = pts[i + 1].x_m - pts[i].x_m, dy = pts[i + 1].y_m - pts[i].y_m;
-      const double dist = std::hypot(dx, dy), psi = std::atan2(dy, dx);
-      if (dist <= SAME_POINT_M)
-        continue;
-      bool done = false;
-      for (double heading : legHeadings(b.pose().yaw_rad, psi))
+    // The leg from `from` to a turn point of pts[i]; the last one ends turned to the goal heading
+    // and, from a turn point on the goal's line, a straight to the goal.
+    auto legTo = [&](const Pose2& from, std::size_t i) -> std::optional<Path> {
+      const bool last = i + 1 == pts.size();
+      for (const Point2d& next : turnPoints(pts[i], last ? std::optional<double>(goal.yaw_rad) : std::nullopt))
       {
-        const auto rot = rotateTo(b.pose(), heading);
+        auto leg = turnAndDrive(from, next);
+        if (!leg)
+          continue;
+        if (!last)
+          return leg;
+        const Pose2 at = leg->empty() ? from : leg->endPose();
+        const auto rot = rotateTo(at, goal.yaw_rad);
         if (!rot)
           continue;
-        const Pose2 at = rot->empty() ? b.pose() : rot->endPose();
-        const int gear = std::abs(wrapAngle(heading - psi)) < 1e-6 ? 1 : -1;
-        Path straight = PathBuilder(at, vehicle.wheelbase_m).drive(0.0, gear * dist).path();
-        if (!checker->pathFree(straight))
-          continue;
-        b.append(*rot).append(straight);
-        done = true;
+        Path tail = straightTo(rot->empty() ? at : rot->endPose(), goal.yaw_rad, {goal.x_m, goal.y_m});
+        if (checker->pathFree(tail))
+          return PathBuilder(from, vehicle.wheelbase_m).append(*leg).append(*rot).append(tail).path();
+      }
+      return std::nullopt;
+    };
+    PathBuilder b(start, vehicle.wheelbase_m);
+    // The first turn point may lie on the start's line; each later leg greedily takes the first
+    // turn point that works.
+    bool started = false;
+    for (const Point2d& first : turnPoints({start.x_m, start.y_m}, start.yaw_rad))
+    {
+      Path lead = straightTo(start, start.yaw_rad, first);
+      if (!checker->pathFree(lead))
+        continue;
+      const auto leg = legTo(lead.empty() ? start : lead.endPose(), 1);
+      if (leg)
+      {
+        b.append(lead).append(*leg);
+        started = true;
         break;
       }
-      if (!done)
-      {
-        a.reason = "seven_atomic: no free turn + straight towards waypoint " + std::to_string(i + 1);
-        return a;
-      }
     }
-    const auto last = rotateTo(b.pose(), goal.yaw_rad);
-    if (!last)
+    if (!started)
     {
-      a.reason = "seven_atomic: no free turn to the goal heading";
+      a.reason = "seven_atomic: no free turn + straight towards waypoint 1";
       return a;
     }
-    a.path = b.append(*last).path();
+    for (std::size_t i = 2; i < pts.size(); ++i)
+    {
+      const auto leg = legTo(b.pose(), i);
+      if (!leg)
+      {
+        a.reason = "seven_atomic: no free turn + straight towards waypoint " + std::to_string(i);
+        return a;
+      }
+      b.append(*leg);
+    }
+    a.path = b.path();
     return a;
   }
 

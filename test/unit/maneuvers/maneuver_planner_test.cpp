@@ -168,6 +168,24 @@ TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
   }
 }
 
+TEST(ManeuverPlanner, SevenAtomicTurnsWhereThereIsRoom)
+{
+  // 1 m streets (too narrow to turn on the spot) meeting at a 2 x 2 m square. The first leg needs a
+  // turn the street has no room for at the start: the rover must drive into the square to turn.
+  OccupancyGrid g = t::freeGrid(8.0, 8.0, 0.05);
+  fillRect(g, 0.0, 0.0, 8.0, 1.0);
+  fillRect(g, 0.0, 2.0, 4.5, 8.0);
+  fillRect(g, 4.5, 0.0, 6.5, 0.5);
+  fillRect(g, 4.5, 2.5, 5.0, 8.0);
+  fillRect(g, 6.0, 2.5, 8.0, 8.0);
+  fillRect(g, 6.5, 0.0, 8.0, 2.5);
+  const auto planner = makePlanner(g);
+  const Pose2 start{3.8, 1.25, 0.0}, goal{5.5, 7.0, M_PI / 2};
+  const std::vector<Waypoints> holonomic{{{3.8, 1.25}, {4.6, 1.78}, {5.22, 2.28}, {5.5, 7.0}}};
+  const auto r = planChecked(planner, g, Method::SevenAtomic, start, goal, holonomic);
+  EXPECT_EQ(r.error, ManeuverError::Ok) << r.message;
+}
+
 TEST(ManeuverPlanner, SmoothRetriesOnTheNextShortestPath)
 {
   OccupancyGrid g = t::freeGrid(10.0, 6.0, 0.05);
