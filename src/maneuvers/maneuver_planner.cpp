@@ -343,34 +343,83 @@ struct ManeuverPlanner::Impl
     return a;
   }
 
+  // Turn on the spot to face `to` or its reverse (the heading kept if `to` is at the pose).
+  std::optional<Path> turnToFace(const Pose2& at, const Point2d& to) const
+  {
+    if (std::hypot(to.x_m - at.x_m, to.y_m - at.y_m) <= SAME_POINT_M)
+      return Path{};
+    for (double t : legHeadings(at.yaw_rad, std::atan2(to.y_m - at.y_m, to.x_m - at.x_m)))
+      if (auto rot = rotateTo(at, t))
+        return rot;
+    return std::nullopt;
+  }
+
+  // Per leg: shift to the next turn point (heading unchanged), turn there to face the next leg.
+  // Turn points as in sevenAtomic; away from the start the rover first drives along its heading
+  // and turns to face waypoint 1 where the start has no room for the shift.
   Attempt sixAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp) const
   {
     Attempt a;
     const auto pts = legPoints(start, goal, wp);
+    // Shift from `from` to a turn point of pts[i] and turn there; the last leg turns to the goal
+    // heading and, from a turn point on the goal's line, drives straight to the goal.
+    auto legTo = [&](const Pose2& from, std::size_t i) -> std::optional<Path> {
+      const bool last = i + 1 == pts.size();
+      for (const Point2d& next : turnPoints(pts[i], last ? std::optional<double>(goal.yaw_rad) : std::nullopt))
+      {
+        const auto sh = shiftTo(from, next);
+        if (!sh)
+          continue;
+        PathBuilder b(from, vehicle.wheelbase_m);
+        b.append(*sh);
+        const auto rot = last ? rotateTo(b.pose(), goal.yaw_rad) : turnToFace(b.pose(), pts[i + 1]);
+        if (!rot)
+          continue;
+        b.append(*rot);
+        if (!last)
+          return b.path();
+        Path tail = straightTo(b.pose(), goal.yaw_rad, {goal.x_m, goal.y_m});
+        if (checker->pathFree(tail))
+          return b.append(tail).path();
+      }
+      return std::nullopt;
+    };
     PathBuilder b(start, vehicle.wheelbase_m);
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    bool started = false;
+    for (const Point2d& first : turnPoints({start.x_m, start.y_m}, start.yaw_rad))
     {
-      const auto sh = shiftTo(b.pose(), pts[i + 1]);
-      if (!sh)
+      PathBuilder lead(start, vehicle.wheelbase_m);
+      lead.append(straightTo(start, start.yaw_rad, first));
+      if (!checker->pathFree(lead.path()))
+        continue;
+      if (!lead.path().empty())
       {
-        a.reason = "six_atomic: every shift towards waypoint " + std::to_string(i + 1) + " collides";
+        const auto rot = turnToFace(lead.pose(), pts[1]);
+        if (!rot)
+          continue;
+        lead.append(*rot);
+      }
+      if (const auto leg = legTo(lead.pose(), 1))
+      {
+        b.append(lead.path()).append(*leg);
+        started = true;
+        break;
+      }
+    }
+    if (!started)
+    {
+      a.reason = "six_atomic: no free shift + turn at waypoint 1";
+      return a;
+    }
+    for (std::size_t i = 2; i < pts.size(); ++i)
+    {
+      const auto leg = legTo(b.pose(), i);
+      if (!leg)
+      {
+        a.reason = "six_atomic: no free shift + turn at waypoint " + std::to_string(i);
         return a;
       }
-      b.append(*sh);
-      std::vector<double> targets{goal.yaw_rad};
-      if (i + 2 < pts.size())
-        targets = legHeadings(b.pose().yaw_rad,
-                              std::atan2(pts[i + 2].y_m - pts[i + 1].y_m, pts[i + 2].x_m - pts[i + 1].x_m));
-      std::optional<Path> rot;
-      for (double t : targets)
-        if ((rot = rotateTo(b.pose(), t)))
-          break;
-      if (!rot)
-      {
-        a.reason = "six_atomic: no free turn at waypoint " + std::to_string(i + 1);
-        return a;
-      }
-      b.append(*rot);
+      b.append(*leg);
     }
     a.path = b.path();
     return a;

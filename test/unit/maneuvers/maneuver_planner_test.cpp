@@ -168,12 +168,12 @@ TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
   }
 }
 
-TEST(ManeuverPlanner, SevenAtomicTurnsWhereThereIsRoom)
+TEST(ManeuverPlanner, AtomicMethodsTurnWhereThereIsRoom)
 {
   // 1 m streets (too narrow to turn on the spot) meeting at a 2 x 2 m square. The first leg needs a
   // turn the street has no room for at the start: the rover must drive into the square to turn.
   OccupancyGrid g = t::freeGrid(8.0, 8.0, 0.05);
-  fillRect(g, 0.0, 0.0, 8.0, 1.0);
+  fillRect(g, 0.0, 0.0, 4.5, 1.0);
   fillRect(g, 0.0, 2.0, 4.5, 8.0);
   fillRect(g, 4.5, 0.0, 6.5, 0.5);
   fillRect(g, 4.5, 2.5, 5.0, 8.0);
@@ -184,6 +184,13 @@ TEST(ManeuverPlanner, SevenAtomicTurnsWhereThereIsRoom)
   const std::vector<Waypoints> holonomic{{{3.8, 1.25}, {4.6, 1.78}, {5.22, 2.28}, {5.5, 7.0}}};
   const auto r = planChecked(planner, g, Method::SevenAtomic, start, goal, holonomic);
   EXPECT_EQ(r.error, ManeuverError::Ok) << r.message;
+  // A U-turn in the street: both methods turn in the square, on the goal's line, then drive to the goal.
+  const Pose2 from{1.5, 1.5, 0.0}, back{4.0, 1.5, M_PI};
+  for (Method m : {Method::SixAtomic, Method::SevenAtomic})
+  {
+    const auto u = planChecked(planner, g, m, from, back, {{{1.5, 1.5}, {4.0, 1.5}}});
+    EXPECT_EQ(u.error, ManeuverError::Ok) << toString(m) << ": " << u.message;
+  }
 }
 
 TEST(ManeuverPlanner, SmoothRetriesOnTheNextShortestPath)
