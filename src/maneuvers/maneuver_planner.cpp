@@ -119,6 +119,9 @@ struct ManeuverPlanner::Impl
 
   // ---- shared pieces ------------------------------------------------------------------------
 
+  // What auto minimises.
+  double cost(const Path& p) const { return p.lengthM() + vehicle.limits.cusp_penalty_m * p.cusps(); }
+
   // Turning maneuver to target_yaw at the pose's position: fewest repetitions first, both gears.
   std::optional<Path> rotateTo(const Pose2& pose, double target_yaw) const
   {
@@ -282,7 +285,7 @@ struct ManeuverPlanner::Impl
   // Per leg: turn on the spot to face the next turn point, drive straight to it. Turn points are
   // the waypoints or, where a turn does not fit there, roomier points near them (turnPoints); the
   // start and the goal may move along their heading for the same reason.
-  Attempt sevenAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp) const
+  Attempt sevenAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp, double bound) const
   {
     Attempt a;
     const auto pts = legPoints(start, goal, wp);
@@ -331,6 +334,11 @@ struct ManeuverPlanner::Impl
     }
     for (std::size_t i = 2; i < pts.size(); ++i)
     {
+      if (cost(b.path()) >= bound)
+      {
+        a.reason = "seven_atomic: costlier than a path already found";
+        return a;
+      }
       const auto leg = legTo(b.pose(), i);
       if (!leg)
       {
@@ -357,7 +365,7 @@ struct ManeuverPlanner::Impl
   // Per leg: shift to the next turn point (heading unchanged), turn there to face the next leg.
   // Turn points as in sevenAtomic; away from the start the rover first drives along its heading
   // and turns to face waypoint 1 where the start has no room for the shift.
-  Attempt sixAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp) const
+  Attempt sixAtomic(const Pose2& start, const Pose2& goal, const Waypoints& wp, double bound) const
   {
     Attempt a;
     const auto pts = legPoints(start, goal, wp);
@@ -413,6 +421,11 @@ struct ManeuverPlanner::Impl
     }
     for (std::size_t i = 2; i < pts.size(); ++i)
     {
+      if (cost(b.path()) >= bound)
+      {
+        a.reason = "six_atomic: costlier than a path already found";
+        return a;
+      }
       const auto leg = legTo(b.pose(), i);
       if (!leg)
       {
@@ -821,7 +834,10 @@ struct ManeuverPlanner::Impl
     return a;
   }
 
-  Attempt run(Method method, const Pose2& start, const Pose2& goal, const std::vector<Waypoints>& paths) const
+  // bound: the cost of the best path found so far (auto); the atomic methods stop once their
+  // partial path costs as much, since length and cusps only grow.
+  Attempt run(Method method, const Pose2& start, const Pose2& goal, const std::vector<Waypoints>& paths,
+              double bound) const
   {
     switch (method)
     {
@@ -830,9 +846,9 @@ struct ManeuverPlanner::Impl
       case Method::Shift:
         return shift(start, goal);
       case Method::SixAtomic:
-        return overPaths("six_atomic", paths, [&](const Waypoints& w) { return sixAtomic(start, goal, w); });
+        return overPaths("six_atomic", paths, [&](const Waypoints& w) { return sixAtomic(start, goal, w, bound); });
       case Method::SevenAtomic:
-        return overPaths("seven_atomic", paths, [&](const Waypoints& w) { return sevenAtomic(start, goal, w); });
+        return overPaths("seven_atomic", paths, [&](const Waypoints& w) { return sevenAtomic(start, goal, w, bound); });
       case Method::Smooth:
         return overPaths("smooth", paths, [&](const Waypoints& w) { return smooth(start, goal, w); });
       case Method::ReedsShepp:
@@ -932,7 +948,7 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
   std::string reasons;
   for (Method m : methods)
   {
-    Attempt a = impl_->run(m, start, goal, holonomic_paths);
+    Attempt a = impl_->run(m, start, goal, holonomic_paths, best_cost);
     if (a.path)
     {
       const std::string bad = impl_->violation(*a.path, start, goal);
@@ -947,7 +963,7 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
       reasons += (reasons.empty() ? "" : "; ") + a.reason;
       continue;
     }
-    const double cost = a.path->lengthM() + vehicle_.limits.cusp_penalty_m * a.path->cusps();
+    const double cost = impl_->cost(*a.path);
     if (cost < best_cost)
     {
       best_cost = cost;
