@@ -767,7 +767,11 @@ struct ManeuverPlanner::Impl
         return a;
       }
     }
-    a.path = shortcut(out.path());
+    // A shortcut leaves new segment boundaries that may be joined again: repeat while it pays.
+    Path best = out.path();
+    for (Path next = shortcut(best); cost(next) < cost(best) - 1e-9; next = shortcut(best))
+      best = next;
+    a.path = best;
     a.detail = std::to_string(counts[0]) + " direct, " + std::to_string(counts[1]) + " indirect, " +
                std::to_string(counts[2]) + " reversal transfers before the shortcut";
     return a;
