@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "rover_turn_assist/ElevationMap.h"
+#include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/SweepInfo.h"
 
 namespace rover_turn_assist::nodes
@@ -175,6 +176,23 @@ bool OperatorScript::stage(MissionReport& report, const std::string& name, const
   return result.ok;
 }
 
+std::string OperatorScript::whyNoPreview(const geometry_msgs::PoseStamped& goal)
+{
+  // The customiser only logs why a topic goal failed; its service answers with the reason (the
+  // service does not cross the delay relay, so behind one this stays a plain timeout).
+  ros::ServiceClient client = nh_.serviceClient<rover_turn_assist::PlanManeuver>("plan_maneuver");
+  if (!client.waitForExistence(ros::Duration(1.0)))
+    return " (ackermann_path_customiser_node's plan_maneuver is not reachable to ask why)";
+  rover_turn_assist::PlanManeuver srv;
+  srv.request.goal = goal;
+  srv.request.goal.header.stamp = ros::Time(0);
+  srv.request.method = "auto";
+  if (!client.call(srv))
+    return " (plan_maneuver call failed)";
+  return srv.response.error_code == srv.response.OK ? " (plan_maneuver now finds one: the topic goal was lost)"
+                                                     : "; plan_maneuver says: " + srv.response.message;
+}
+
 MissionReport OperatorScript::run()
 {
   MissionReport report;
@@ -232,6 +250,7 @@ MissionReport OperatorScript::run()
       std::lock_guard<std::mutex> lock(mutex_);
       known_preview = last_preview_ ? last_preview_->id : 0;
     }
+    geometry_msgs::PoseStamped goal_msg;
     if (!stage(report, "goal", [&] {
           report.goal = options_.goal ? *options_.goal
                                       : teleop::compose(report.start, options_.relative_goal_set
@@ -247,6 +266,7 @@ MissionReport OperatorScript::run()
           goal.pose.orientation.z = std::sin(report.goal.yaw_rad / 2.0);
           goal.pose.orientation.w = std::cos(report.goal.yaw_rad / 2.0);
           goal_pub_.publish(goal);
+          goal_msg = goal;
           char text[128];
           std::snprintf(text, sizeof(text), "goal %.2f, %.2f, %.1f deg", report.goal.x_m, report.goal.y_m,
                         report.goal.yaw_rad * 180.0 / M_PI);
@@ -265,7 +285,7 @@ MissionReport OperatorScript::run()
     };
     if (!stage(report, "preview", [&] {
           if (!wait_preview(known_preview))
-            return fail("no maneuver_preview (ackermann_path_customiser_node / planner; see their logs)");
+            return fail("no maneuver_preview" + whyNoPreview(goal_msg));
           return "maneuver " + std::to_string(preview.id) + ": " + preview.method + ", " +
                  std::to_string(preview.metrics.length_m) + " m, " + std::to_string(preview.metrics.cusps) + " cusps";
         }))

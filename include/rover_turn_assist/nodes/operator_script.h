@@ -3,6 +3,7 @@
 /// second sweep) through operator_console_node's topics, the way an operator does in rviz. Used by
 /// scripts/demo, scripts/soak and the end-to-end rostests. Only topics are used, so it also works
 /// on the far side of delay_relay_node (give it the operator namespace).
+#include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -62,6 +63,8 @@ private:
   bool waitFor(Pred pred) const;
   std::optional<teleop::Pose2D> pose() const;
   void command(const std::string& line);
+  /// Why no preview came for goal, asked of the customiser's plan_maneuver service.
+  std::string whyNoPreview(const geometry_msgs::PoseStamped& goal);
   void onStatus(const std::string& json);
 
   ros::NodeHandle nh_;
