@@ -1,5 +1,5 @@
 #pragma once
-// Internal helpers shared by the grid snapshot and the traversability stage.
+// Internal helpers shared by the grid snapshot, the filters and the traversability stage.
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -7,44 +7,98 @@
 
 namespace rover_turn_assist::elevation::detail
 {
-/// Minimum over [i-r, i+r] (cropped) of a strided line, van Herk / Gil-Werman: three
-/// comparisons per sample whatever the window size.
-inline void slidingMinLine(const float* in, std::ptrdiff_t stride, int n, int r, float* out, std::vector<float>& g,
-                           std::vector<float>& h)
+/// Minimum over [x-r, x+r] (cropped) of a row of w values, by doubling spans: each pass is a
+/// branch-free loop the compiler vectorises. pad and tmp are scratch.
+inline void slidingMinRow(const float* in, int w, int r, float* out, std::vector<float>& pad, std::vector<float>& tmp)
 {
+  const float inf = std::numeric_limits<float>::infinity();
+  const int k = 2 * r + 1, len = w + 2 * r;
+  pad.assign(static_cast<std::size_t>(len), inf);
+  tmp.resize(static_cast<std::size_t>(len));
+  std::copy(in, in + w, pad.begin() + r);
+  float* a = pad.data();
+  float* b = tmp.data();
+  int span = 1;  // a[i] = min of pad[i .. i+span)
+  for (; 2 * span <= k; span *= 2)
+  {
+    const int n = len - 2 * span + 1;
+    for (int i = 0; i < n; ++i)
+      b[i] = std::min(a[i], a[i + span]);
+    std::swap(a, b);
+  }
+  const int shift = k - span;  // [x, x+k) = [x, x+span) u [x+k-span, x+k)
+  for (int x = 0; x < w; ++x)
+    out[x] = std::min(a[x], a[x + shift]);
+}
+
+/// Square-window minimum of a w x h row-major layer into out (resized), the window cropped at
+/// the border; NaN counts as +infinity (so an all-NaN window gives +infinity). Columns first by
+/// van Herk / Gil-Werman on whole rows (three row passes whatever r), then rows by slidingMinRow.
+inline void windowMin(const std::vector<float>& v, int w, int h, int r, std::vector<float>& out)
+{
+  const float inf = std::numeric_limits<float>::infinity();
   const int k = 2 * r + 1;
-  g.resize(static_cast<std::size_t>(n));
-  h.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
+  const std::size_t W = static_cast<std::size_t>(w);
+  // Scratch reused across calls: fresh pages cost more than the passes themselves.
+  thread_local std::vector<float> fwd, bwd, row, pad, tmp;
+  fwd.resize(v.size());
+  bwd.resize(v.size());
+  row.resize(W);
+  // fwd: minimum from the start of the row's block of k rows; bwd: to the end of the block
+  // (or of the layer).
+  for (int y = 0; y < h; ++y)
   {
-    const float v = in[i * stride];
-    g[static_cast<std::size_t>(i)] = (i % k == 0) ? v : std::min(g[static_cast<std::size_t>(i - 1)], v);
+    const float* src = v.data() + y * W;
+    float* f = fwd.data() + y * W;
+    if (y % k == 0)
+      for (std::size_t x = 0; x < W; ++x)
+        f[x] = src[x] == src[x] ? src[x] : inf;
+    else
+    {
+      const float* prev = f - W;
+      for (std::size_t x = 0; x < W; ++x)
+        f[x] = std::min(prev[x], src[x] == src[x] ? src[x] : inf);
+    }
   }
-  for (int i = n - 1; i >= 0; --i)
+  for (int y = h - 1; y >= 0; --y)
   {
-    const float v = in[i * stride];
-    h[static_cast<std::size_t>(i)] =
-        (i == n - 1 || (i + 1) % k == 0) ? v : std::min(h[static_cast<std::size_t>(i + 1)], v);
+    const float* src = v.data() + y * W;
+    float* b = bwd.data() + y * W;
+    if (y == h - 1 || (y + 1) % k == 0)
+      for (std::size_t x = 0; x < W; ++x)
+        b[x] = src[x] == src[x] ? src[x] : inf;
+    else
+    {
+      const float* next = b + W;
+      for (std::size_t x = 0; x < W; ++x)
+        b[x] = std::min(next[x], src[x] == src[x] ? src[x] : inf);
+    }
   }
-  for (int i = 0; i < n; ++i)
+  out.resize(v.size());
+  for (int y = 0; y < h; ++y)
   {
-    const int a = std::max(0, i - r), b = std::min(n - 1, i + r);
-    out[i * stride] = std::min(h[static_cast<std::size_t>(a)], g[static_cast<std::size_t>(b)]);
+    // The cropped window [lo, hi] spans at most two blocks. Starting at row 0 it is a prefix
+    // of block 0; within one block it ends at the block's or the layer's end.
+    const int lo = y - r, hi = std::min(h - 1, y + r);
+    if (lo < 0)
+      std::copy_n(fwd.data() + hi * W, W, row.begin());
+    else if (lo / k == hi / k)
+      std::copy_n(bwd.data() + lo * W, W, row.begin());
+    else
+    {
+      const float* b = bwd.data() + lo * W;
+      const float* f = fwd.data() + hi * W;
+      for (std::size_t x = 0; x < W; ++x)
+        row[x] = std::min(b[x], f[x]);
+    }
+    slidingMinRow(row.data(), w, r, out.data() + y * W, pad, tmp);
   }
 }
 
-/// Square-window minimum of a w x h row-major layer; NaN counts as +infinity (so an all-NaN
-/// window gives +infinity).
 inline std::vector<float> windowMin(const std::vector<float>& v, int w, int h, int r)
 {
-  std::vector<float> tmp(v.size()), out(v.size()), gbuf, hbuf;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    tmp[i] = v[i] == v[i] ? v[i] : std::numeric_limits<float>::infinity();
-  for (int y = 0; y < h; ++y)
-    slidingMinLine(tmp.data() + static_cast<std::size_t>(y) * w, 1, w, r, out.data() + static_cast<std::size_t>(y) * w,
-                   gbuf, hbuf);
-  for (int x = 0; x < w; ++x)
-    slidingMinLine(out.data() + x, w, h, r, tmp.data() + x, gbuf, hbuf);
-  return tmp;
+  std::vector<float> out;
+  windowMin(v, w, h, r, out);
+  return out;
 }
 }  // namespace rover_turn_assist::elevation::detail

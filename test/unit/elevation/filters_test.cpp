@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/filters.h"
+#include "../../../src/elevation/window_ops.h"  // internal: windowMin
 
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::elevation;
@@ -287,4 +290,31 @@ TEST(FilterChain, AppliesInOrderAndLoadsTheDefaultChain)
   EXPECT_EQ(def.size(), specs.size());
   def.apply(m);
   EXPECT_EQ(m.layer(layer::FILTERED).size(), m.geometry().cells());
+}
+
+TEST(WindowOps, WindowMinMatchesBruteForceUpToEveryBorder)
+{
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const int w = 1 + static_cast<int>(rng() % 40), h = 1 + static_cast<int>(rng() % 40);
+    const int r = static_cast<int>(rng() % 13);
+    std::vector<float> v(static_cast<std::size_t>(w) * h);
+    for (auto& q : v)
+      q = rng() % 4 == 0 ? NaN : u(rng);
+    const std::vector<float> out = detail::windowMin(v, w, h, r);
+    int bad = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+      {
+        float low = std::numeric_limits<float>::infinity();
+        for (int j = std::max(0, y - r); j <= std::min(h - 1, y + r); ++j)
+          for (int i = std::max(0, x - r); i <= std::min(w - 1, x + r); ++i)
+            if (!std::isnan(v[static_cast<std::size_t>(j) * w + i]))
+              low = std::min(low, v[static_cast<std::size_t>(j) * w + i]);
+        bad += out[static_cast<std::size_t>(y) * w + x] != low;
+      }
+    EXPECT_EQ(bad, 0) << w << " x " << h << " r " << r;
+  }
 }
