@@ -2,17 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "rover_turn_assist/common/errors.h"
+#include "window_ops.h"
 
 namespace rover_turn_assist::elevation
 {
 namespace
 {
 constexpr float NaNf = std::numeric_limits<float>::quiet_NaN();
+
+/// std::isfinite in a form the compiler vectorises (false for NaN and infinity).
+inline bool finite(float v)
+{
+  return std::fabs(v) <= std::numeric_limits<float>::max();
+}
 
 void checkSize(const GridGeometry& g, const std::vector<float>& v, const char* what)
 {
@@ -27,14 +37,329 @@ EdgeHandling edgeParam(const ParamMap& p)
                                                                                 : EdgeHandling::INSIDE;
 }
 
-/// Cells within r of the border become NaN (edge_handling: empty).
-void blankBorder(const GridGeometry& g, int r, std::vector<float>& out)
+// Hot row loops are also compiled for AVX2 and chosen at load time (the rover's CPU may lack
+// it). No FMA: every version rounds alike.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define RTA_ROW_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define RTA_ROW_LOOP
+#endif
+
+RTA_ROW_LOOP int finiteCount(const float* row, int w)
 {
-  const int w = g.width, h = g.height;
+  int n = 0;
+  for (int x = 0; x < w; ++x)
+    n += finite(row[x]);
+  return n;
+}
+
+/// out = src where it is finite, else 0.
+RTA_ROW_LOOP void finiteOrZero(const float* src, int w, float* __restrict out)
+{
+  for (int x = 0; x < w; ++x)
+    out[x] = finite(src[x]) ? src[x] : 0.0f;
+}
+
+/// out = 1 where src is finite, else 0.
+RTA_ROW_LOOP void finiteMask(const float* src, int w, float* __restrict out)
+{
+  for (int x = 0; x < w; ++x)
+    out[x] = finite(src[x]) ? 1.0f : 0.0f;
+}
+
+/// wv = a v and wa = a where v and a are finite, else 0. @return how many are finite.
+RTA_ROW_LOOP int weightedRow(const float* v, const float* a, int w, float* __restrict wv, float* __restrict wa)
+{
+  int n = 0;
+  // Selections and arithmetic are separate loops: the compiler does not vectorise a float
+  // product whose result is selected (it might trap).
+  for (int x = 0; x < w; ++x)
+  {
+    const bool ok = finite(v[x]) & finite(a[x]);
+    wv[x] = ok ? v[x] : 0.0f;
+    wa[x] = ok ? a[x] : 0.0f;
+    n += ok;
+  }
+  for (int x = 0; x < w; ++x)
+    wv[x] *= wa[x];
+  return n;
+}
+
+/// a = 1 / max(var, floor); an unknown variance counts as the floor.
+RTA_ROW_LOOP void inverseVariance(const float* var, float floor, int w, float* __restrict a)
+{
+  for (int x = 0; x < w; ++x)
+    a[x] = 1.0f / std::max(finite(var[x]) ? var[x] : floor, floor);
+}
+
+/// dst = sv / sw where src is finite and sw > 0, else NaN.
+RTA_ROW_LOOP void divideKnown(const float* src, const float* sv, const float* sw, int w, float* __restrict dst)
+{
+  for (int x = 0; x < w; ++x)
+  {
+    const bool ok = finite(src[x]) & (sw[x] > 0.0f);
+    dst[x] = sv[x] / (ok ? sw[x] : NaNf);
+  }
+}
+
+/// Calls f(x) for every x < w with flags[x] != 0, skipping eight clear flags at a time.
+template <class F>
+void forFlagged(const std::uint8_t* flags, int w, F f)
+{
+  int x = 0;
+  for (; x + 8 <= w; x += 8)
+  {
+    std::uint64_t word;
+    std::memcpy(&word, flags + x, 8);
+    if (word == 0)
+      continue;
+    for (int i = x; i < x + 8; ++i)
+      if (flags[i])
+        f(i);
+  }
+  for (; x < w; ++x)
+    if (flags[x])
+      f(x);
+}
+
+/// out[x] = sum over t < n of k[t] rows[t][x], added in t order (k taken as ones if box);
+/// three and five rows in one pass.
+RTA_ROW_LOOP void weightedRows(const float* const* rows, const float* k, int n, bool box, int w, float* __restrict out)
+{
+  if (n == 3)
+  {
+    const float *__restrict a = rows[0], *__restrict b = rows[1], *__restrict c = rows[2];
+    if (box)
+      for (int x = 0; x < w; ++x)
+        out[x] = a[x] + b[x] + c[x];
+    else
+      for (int x = 0; x < w; ++x)
+        out[x] = k[0] * a[x] + k[1] * b[x] + k[2] * c[x];
+    return;
+  }
+  if (n == 5)
+  {
+    const float *__restrict a = rows[0], *__restrict b = rows[1], *__restrict c = rows[2], *__restrict d = rows[3],
+                            *__restrict e = rows[4];
+    if (box)
+      for (int x = 0; x < w; ++x)
+        out[x] = a[x] + b[x] + c[x] + d[x] + e[x];
+    else
+      for (int x = 0; x < w; ++x)
+        out[x] = k[0] * a[x] + k[1] * b[x] + k[2] * c[x] + k[3] * d[x] + k[4] * e[x];
+    return;
+  }
+  std::fill(out, out + w, 0.0f);
+  for (int t = 0; t < n; ++t)
+  {
+    const float* __restrict in = rows[t];
+    const float kk = k[t];
+    if (box)
+      for (int x = 0; x < w; ++x)
+        out[x] += in[x];
+    else
+      for (int x = 0; x < w; ++x)
+        out[x] += kk * in[x];
+  }
+}
+
+/// Window sums of C per-cell channels under a separable kernel, one output row at a time:
+/// S_c(x, y) = sum over the window, cropped to the grid, of k(i) k(j) p_c(x+i, y+j). Each input
+/// row is filtered horizontally once into a ring of 2r+1 rows, so the passes stay in cache and
+/// rows without data are skipped. The additions run in the same order as a plain horizontal
+/// then vertical pass, so results do not depend on which rows were skipped.
+template <int C>
+class SeparableSums
+{
+public:
+  /// fill(j, rows) writes the C channels of input row j (w values each into rows[c]) and
+  /// returns false if they are all zero.
+  using Fill = std::function<bool(int, float* const*)>;
+
+  SeparableSums(int w, int h, const std::vector<float>& kernel, Fill fill)
+    : w_(w),
+      h_(h),
+      r_(static_cast<int>(kernel.size() / 2)),
+      k_(static_cast<int>(kernel.size())),
+      kernel_(kernel),
+      box_(std::all_of(kernel.begin(), kernel.end(), [](float v) { return v == 1.0f; })),
+      fill_(std::move(fill)),
+      padded_(static_cast<std::size_t>(C) * (w + 2 * r_), 0.0f),
+      ring_(static_cast<std::size_t>(C) * k_ * w),
+      slot_row_(static_cast<std::size_t>(k_), -1),
+      slot_used_(static_cast<std::size_t>(k_), 0),
+      sums_(static_cast<std::size_t>(C) * w),
+      rows_(static_cast<std::size_t>(k_)),
+      weights_(static_cast<std::size_t>(k_))
+  {
+  }
+
+  /// Sums of output row y; rows must come in increasing order (gaps allowed).
+  /// @return false if no input row of the window holds data (the sums are then stale).
+  bool row(int y)
+  {
+    const int lo = std::max(0, y - r_), hi = std::min(h_ - 1, y + r_);
+    for (int j = lo; j <= hi; ++j)
+    {
+      const std::size_t s = static_cast<std::size_t>(j % k_);
+      if (slot_row_[s] != j)
+        produce(j, s);
+    }
+    for (int c = 0; c < C; ++c)
+    {
+      // Rows without data add zeros: leave them out.
+      int n = 0;
+      for (int j = lo; j <= hi; ++j)
+        if (slot_used_[static_cast<std::size_t>(j % k_)])
+        {
+          rows_[static_cast<std::size_t>(n)] = ring(c, static_cast<std::size_t>(j % k_));
+          weights_[static_cast<std::size_t>(n++)] = kernel_[static_cast<std::size_t>(j - y + r_)];
+        }
+      if (n == 0)
+        return false;
+      weightedRows(rows_.data(), weights_.data(), n, box_, w_, sums_.data() + static_cast<std::size_t>(c) * w_);
+    }
+    return true;
+  }
+  const float* sum(int c) const { return sums_.data() + static_cast<std::size_t>(c) * w_; }
+
+private:
+  float* ring(int c, std::size_t slot) { return ring_.data() + (static_cast<std::size_t>(c) * k_ + slot) * w_; }
+
+  void produce(int j, std::size_t slot)
+  {
+    const std::size_t stride = static_cast<std::size_t>(w_ + 2 * r_);
+    float* rows[C];
+    for (int c = 0; c < C; ++c)
+      rows[c] = padded_.data() + c * stride + r_;
+    slot_row_[slot] = j;
+    slot_used_[slot] = fill_(j, rows);
+    if (!slot_used_[slot])
+      return;
+    for (int c = 0; c < C; ++c)
+    {
+      // padded_ is zero outside the row, so the border needs no special case.
+      const float* in = padded_.data() + c * stride;
+      for (int t = 0; t < k_; ++t)
+        rows_[static_cast<std::size_t>(t)] = in + t;
+      weightedRows(rows_.data(), kernel_.data(), k_, box_, w_, ring(c, slot));
+    }
+  }
+
+  const int w_, h_, r_, k_;
+  const std::vector<float>& kernel_;
+  const bool box_;
+  Fill fill_;
+  std::vector<float> padded_, ring_;
+  std::vector<int> slot_row_;
+  std::vector<std::uint8_t> slot_used_;
+  std::vector<float> sums_;
+  std::vector<const float*> rows_;
+  std::vector<float> weights_;
+};
+
+/// The weighted filter behind separableWeightedFilter; weights(j, row) writes the per-cell
+/// weights a of input row j (no weights: all ones).
+void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
+                    const std::function<void(int, float*)>& weights, const std::vector<float>& kernel,
+                    EdgeHandling edge, std::vector<float>& out)
+{
+  checkSize(g, v, "heights");
+  if (kernel.empty() || kernel.size() % 2 == 0)
+    throw DataError("separable filter kernel must have an odd size");
+  const int w = g.width, h = g.height, r = static_cast<int>(kernel.size() / 2);
+  const std::size_t W = static_cast<std::size_t>(w);
+  // known[j]: finite cells of row j; full_before[j]: rows below j without an unknown cell.
+  // Rows without data are skipped (their cells stay unknown); without weights, a window of full
+  // rows has the same denominator everywhere inside the map, computed once. Rows are counted
+  // just before the ring reads them, while they are in cache.
+  std::vector<int> known(static_cast<std::size_t>(h)), full_before(static_cast<std::size_t>(h) + 1, 0);
+  int counted = 0;
+  auto countUpTo = [&](int last) {
+    for (; counted <= last; ++counted)
+    {
+      const std::size_t j = static_cast<std::size_t>(counted);
+      known[j] = finiteCount(v.data() + j * W, w);
+      full_before[j + 1] = full_before[j] + (known[j] == w);
+    }
+  };
+  std::vector<float> a(weights ? W : 0);
+  // Numerator and denominator rows: sum k a v and sum k a over the finite cells; without
+  // weights one ring each, so the denominator is only built where a window has gaps.
+  std::optional<SeparableSums<2>> both;
+  std::optional<SeparableSums<1>> num, den;
+  std::vector<float> full_den;
+  if (weights)
+    both.emplace(w, h, kernel, [&](int j, float* const* rows) {
+      weights(j, a.data());
+      return weightedRow(v.data() + j * W, a.data(), w, rows[0], rows[1]) > 0;
+    });
+  else
+  {
+    num.emplace(w, h, kernel, [&](int j, float* const* rows) {
+      finiteOrZero(v.data() + j * W, w, rows[0]);
+      return known[static_cast<std::size_t>(j)] > 0;
+    });
+    den.emplace(w, h, kernel, [&](int j, float* const* rows) {
+      finiteMask(v.data() + j * W, w, rows[0]);
+      return known[static_cast<std::size_t>(j)] > 0;
+    });
+    if (h > 2 * r)
+    {
+      // The same sums as den gives for a window of full rows.
+      SeparableSums<1> ones(w, h, kernel, [&](int, float* const* rows) {
+        std::fill(rows[0], rows[0] + W, 1.0f);
+        return true;
+      });
+      ones.row(r);
+      full_den.assign(ones.sum(0), ones.sum(0) + W);
+    }
+  }
+  out.resize(v.size());
+  const bool empty = edge == EdgeHandling::EMPTY;
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (x < r || y < r || x >= w - r || y >= h - r)
-        out[static_cast<std::size_t>(y) * w + x] = NaNf;
+  {
+    const float* src = v.data() + y * W;
+    float* dst = out.data() + y * W;
+    countUpTo(std::min(h - 1, y + r));
+    // Unknown cells stay unknown, so a row without data needs no sums.
+    if ((empty && (y < r || y >= h - r)) || known[static_cast<std::size_t>(y)] == 0)
+    {
+      std::fill(dst, dst + W, NaNf);
+      continue;
+    }
+    const float *sv, *sw;
+    if (both)
+    {
+      if (!both->row(y))
+      {
+        std::fill(dst, dst + W, NaNf);  // every weight in the window is 0 or NaN
+        continue;
+      }
+      sv = both->sum(0);
+      sw = both->sum(1);
+    }
+    else
+    {
+      num->row(y);
+      sv = num->sum(0);
+      const bool inside = y >= r && y + r < h;
+      if (inside && full_before[static_cast<std::size_t>(y + r + 1)] - full_before[static_cast<std::size_t>(y - r)] ==
+                        2 * r + 1)
+        sw = full_den.data();
+      else
+      {
+        den->row(y);
+        sw = den->sum(0);
+      }
+    }
+    divideKnown(src, sv, sw, w, dst);
+    if (empty)
+    {
+      std::fill(dst, dst + std::min(r, w), NaNf);
+      std::fill(dst + std::max(0, w - r), dst + W, NaNf);
+    }
+  }
 }
 
 /// Median of the finite values in buf[0..n) (reorders buf); NaN if n == 0.
@@ -43,6 +368,24 @@ float medianOf(float* buf, int n)
   if (n == 0)
     return NaNf;
   const int mid = n / 2;
+  if (n <= 9)
+  {
+    // Every 3x3 window: Floyd's 25-comparator sorting network, padded with +inf, has no
+    // data-dependent branches (nth_element's mispredict on random heights).
+    static constexpr int NET[25][2] = {{0, 1}, {3, 4}, {6, 7}, {1, 2}, {4, 5}, {7, 8}, {0, 1}, {3, 4}, {6, 7},
+                                       {0, 3}, {3, 6}, {0, 3}, {1, 4}, {4, 7}, {1, 4}, {2, 5}, {5, 8}, {2, 5},
+                                       {1, 3}, {5, 7}, {2, 6}, {4, 6}, {2, 4}, {2, 3}, {5, 6}};
+    float s[9];
+    for (int i = 0; i < 9; ++i)
+      s[i] = i < n ? buf[i] : std::numeric_limits<float>::infinity();
+    for (const auto& c : NET)
+    {
+      const float lo = std::min(s[c[0]], s[c[1]]), hi = std::max(s[c[0]], s[c[1]]);
+      s[c[0]] = lo;
+      s[c[1]] = hi;
+    }
+    return n % 2 == 1 ? s[mid] : 0.5f * (s[mid - 1] + s[mid]);
+  }
   std::nth_element(buf, buf + mid, buf + n);
   const float upper = buf[mid];
   if (n % 2 == 1)
@@ -64,6 +407,47 @@ inline void sort3(float& a, float& b, float& c)
 inline float med3(float a, float b, float c)
 {
   return std::max(std::min(a, b), std::min(std::max(a, b), c));
+}
+
+/// Columns (a[x], b[x], c[x]) sorted into lo <= mid <= hi; with FLAGS, bad[x] if one is not
+/// finite.
+template <bool FLAGS>
+RTA_ROW_LOOP void sortColumns(const float* a, const float* b, const float* c, int w, float* __restrict lo,
+                              float* __restrict mid, float* __restrict hi, std::uint8_t* __restrict bad)
+{
+  for (int x = 0; x < w; ++x)
+  {
+    float p = a[x], q = b[x], s = c[x];
+    sort3(p, q, s);
+    lo[x] = p;
+    mid[x] = q;
+    hi[x] = s;
+  }
+  if (FLAGS)
+    for (int x = 0; x < w; ++x)
+      bad[x] = !(finite(a[x]) & finite(b[x]) & finite(c[x]));
+}
+
+/// 3x3 medians from sorted columns for 0 < x < w-1; redo[x] at both ends and, with FLAGS,
+/// where the window is not all finite.
+template <bool FLAGS>
+RTA_ROW_LOOP void medianOfColumns(const float* lo, const float* mid, const float* hi, const std::uint8_t* bad, int w,
+                                  float* __restrict dst, std::uint8_t* __restrict redo)
+{
+  for (int x = 1; x + 1 < w; ++x)
+  {
+    const float l = std::max(std::max(lo[x - 1], lo[x]), lo[x + 1]);
+    const float m = med3(mid[x - 1], mid[x], mid[x + 1]);
+    const float u = std::min(std::min(hi[x - 1], hi[x]), hi[x + 1]);
+    dst[x] = med3(l, m, u);
+  }
+  if (FLAGS)
+    for (int x = 1; x + 1 < w; ++x)
+      redo[x] = bad[x - 1] | bad[x] | bad[x + 1];
+  else
+    std::fill(redo + 1, redo + w - 1, 0);
+  redo[0] = 1;
+  redo[w - 1] = 1;
 }
 
 int oddSizeParam(const ParamMap& p, const char* key, long def)
@@ -149,18 +533,19 @@ public:
   {
     const auto& var = map.layer(variance_layer_);
     checkSize(map.geometry(), var, variance_layer_.c_str());
-    weights_.resize(var.size());
-    // Single-point cells have zero spread: the floor keeps their weight finite.
-    for (std::size_t i = 0; i < var.size(); ++i)
-      weights_[i] = std::isfinite(var[i]) ? 1.0f / std::max(var[i], min_variance_m2_) : 1.0f / min_variance_m2_;
-    separableWeightedFilter(map.geometry(), in, weights_, THESIS_KERNEL_1D, edge_, out);
+    const std::size_t w = static_cast<std::size_t>(map.geometry().width);
+    const float floor = min_variance_m2_;
+    weightedFilter(
+        map.geometry(), in,
+        // Single-point cells have zero spread: the floor keeps their weight finite.
+        [&](int j, float* a) { inverseVariance(var.data() + j * w, floor, static_cast<int>(w), a); },
+        THESIS_KERNEL_1D, edge_, out);
   }
 
 private:
   std::string variance_layer_ = layer::VARIANCE;
   float min_variance_m2_ = 1.0e-4f;
   EdgeHandling edge_ = EdgeHandling::INSIDE;
-  mutable std::vector<float> weights_;
 };
 
 /// Cai et al. (thesis 2.1.2): a cell whose height above the window minimum exceeds ratio x the
@@ -182,34 +567,73 @@ public:
     checkSize(g, in, "heights");
     out = in;
     const int w = g.width, h = g.height;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
+    const std::size_t W = static_cast<std::size_t>(w);
+    // Float window sums and minima find the candidates; the rule itself is then applied to
+    // them exactly (double sums in window order). The margins cover the float rounding.
+    thread_local std::vector<float> low;
+    detail::windowMin(in, w, h, 2, low);
+    const std::vector<float> box(5, 1.0f);
+    SeparableSums<3> sums(w, h, box, [&](int j, float* const* rows) {
+      const float* src = in.data() + j * W;
+      int n = 0;
+      for (std::size_t x = 0; x < W; ++x)
       {
-        const float c = in[static_cast<std::size_t>(y) * w + x];
-        if (!std::isfinite(c))
-          continue;
-        double sum = 0.0, mn = c;
-        int n = 0;
-        for (int j = std::max(0, y - 2); j <= std::min(h - 1, y + 2); ++j)
-          for (int i = std::max(0, x - 2); i <= std::min(w - 1, x + 2); ++i)
-          {
-            const float v = in[static_cast<std::size_t>(j) * w + i];
-            if ((i == x && j == y) || !std::isfinite(v))
-              continue;
-            sum += v;
-            mn = std::min<double>(mn, v);
-            ++n;
-          }
-        if (n < min_neighbours_)
-          continue;
-        const double rel_c = c - mn;
-        const double rel_sum = sum - n * mn + rel_c;
-        if (rel_c > min_spike_m_ && rel_c > ratio_ * rel_sum)
-          out[static_cast<std::size_t>(y) * w + x] = static_cast<float>(sum / n);
+        const bool ok = finite(src[x]);
+        rows[0][x] = ok ? src[x] : 0.0f;
+        rows[1][x] = ok ? 1.0f : 0.0f;
+        rows[2][x] = ok ? std::fabs(src[x]) : 0.0f;
+        n += ok;
       }
+      return n > 0;
+    });
+    const float min_spike = static_cast<float>(min_spike_m_ * (1.0 - 1e-5));
+    const float ratio = static_cast<float>(ratio_);
+    const float min_n = static_cast<float>(min_neighbours_ + 1);
+    std::vector<std::uint8_t> flag(W);
+    for (int y = 0; y < h; ++y)
+    {
+      const float* src = in.data() + y * W;
+      if (finiteCount(src, w) == 0 || !sums.row(y))
+        continue;
+      const float* s = sums.sum(0);
+      const float* n = sums.sum(1);
+      const float* a = sums.sum(2);
+      const float* mn = low.data() + y * W;
+      for (std::size_t x = 0; x < W; ++x)
+      {
+        const float rel_c = src[x] - mn[x];
+        const float rel_sum = s[x] - n[x] * mn[x];
+        const float margin = 1e-4f * (a[x] + n[x] * std::fabs(mn[x]));
+        flag[x] = finite(src[x]) & (n[x] >= min_n) & (rel_c > min_spike) & (rel_c + margin > ratio * rel_sum);
+      }
+      forFlagged(flag.data(), w, [&](int x) { applyExact(in, w, h, x, y, out); });
+    }
   }
 
 private:
+  void applyExact(const std::vector<float>& in, int w, int h, int x, int y, std::vector<float>& out) const
+  {
+    const float c = in[static_cast<std::size_t>(y) * w + x];
+    double sum = 0.0, mn = c;
+    int n = 0;
+    for (int j = std::max(0, y - 2); j <= std::min(h - 1, y + 2); ++j)
+      for (int i = std::max(0, x - 2); i <= std::min(w - 1, x + 2); ++i)
+      {
+        const float v = in[static_cast<std::size_t>(j) * w + i];
+        if ((i == x && j == y) || !std::isfinite(v))
+          continue;
+        sum += v;
+        mn = std::min<double>(mn, v);
+        ++n;
+      }
+    if (n < min_neighbours_)
+      return;
+    const double rel_c = c - mn;
+    const double rel_sum = sum - n * mn + rel_c;
+    if (rel_c > min_spike_m_ && rel_c > ratio_ * rel_sum)
+      out[static_cast<std::size_t>(y) * w + x] = static_cast<float>(sum / n);
+  }
+
   double ratio_ = 0.5;
   double min_spike_m_ = 0.03;
   int min_neighbours_ = 8;
@@ -244,47 +668,103 @@ public:
     checkSize(g, count, "count");
     checkSize(g, var, "variance");
     out = in;
-    const int w = g.width, h = g.height, r = size_ / 2;
-    std::vector<float> buf(static_cast<std::size_t>(size_ * size_));
-    auto certain = [&](std::size_t i) { return std::isfinite(in[i]) && count[i] >= min_count_; };
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
+    const int w = g.width, h = g.height;
+    const std::size_t W = static_cast<std::size_t>(w);
+    const int fill_min = min_fill_neighbours_ * (size_ * size_ - 1) / 8;
+    const int certain_min = min_certain_neighbours_ * (size_ * size_ - 1) / 8;
+    // Window counts of the certain cells and sums of their counts pick the cells the rule can
+    // change (most cells: certain, or too few certain neighbours); the rule is then applied to
+    // those exactly. The count sums are exact in float below 2^24; the 1e-3 margin covers more.
+    const std::vector<float> box(static_cast<std::size_t>(size_), 1.0f);
+    const float min_count = min_count_;
+    SeparableSums<2> sums(w, h, box, [&](int j, float* const* rows) {
+      const float* hj = in.data() + j * W;
+      const float* cj = count.data() + j * W;
+      int n = 0;
+      for (std::size_t x = 0; x < W; ++x)
       {
-        const std::size_t c = static_cast<std::size_t>(y) * w + x;
-        int n = 0;
-        double csum = 0.0, wsum = 0.0, whsum = 0.0;
-        for (int j = std::max(0, y - r); j <= std::min(h - 1, y + r); ++j)
-          for (int i = std::max(0, x - r); i <= std::min(w - 1, x + r); ++i)
-          {
-            const std::size_t k = static_cast<std::size_t>(j) * w + i;
-            if (k == c || !certain(k))
-              continue;
-            buf[static_cast<std::size_t>(n++)] = in[k];
-            csum += count[k];
-            wsum += count[k];
-            whsum += static_cast<double>(count[k]) * in[k];
-          }
-        if (!std::isfinite(in[c]))
-        {
-          if (fill_ && n >= min_fill_neighbours_ * (size_ * size_ - 1) / 8)
-            out[c] = static_cast<float>(whsum / wsum);
-          continue;
-        }
-        // Only a cell mostly surrounded by certain cells is judged by them: a sparse cell next
-        // to a densely hit face (few certain neighbours) is not a phantom of that face.
-        if (n < min_certain_neighbours_ * (size_ * size_ - 1) / 8)
-          continue;
-        const float c_avg = static_cast<float>(csum / n);
-        if (count[c] >= ratio_ * c_avg && count[c] >= min_count_)
-          continue;  // certain cells are left untouched
-        const float m = medianOf(buf.data(), n);
-        const float sigma = std::isfinite(var[c]) ? std::sqrt(std::max(var[c], 0.0f)) : 0.0f;
-        if (std::fabs(in[c] - m) > std::max(k_sigma_ * sigma, min_deviation_m_))
-          out[c] = m;
+        const bool certain = finite(hj[x]) & (cj[x] >= min_count);
+        rows[0][x] = certain ? 1.0f : 0.0f;
+        rows[1][x] = certain ? cj[x] : 0.0f;
+        n += certain;
       }
+      return n > 0;
+    });
+    const float ratio_margin = ratio_ * (1.0f + 1e-3f);
+    const float fill_n = fill_ ? static_cast<float>(fill_min) : std::numeric_limits<float>::infinity();
+    const float certain_n = static_cast<float>(certain_min);
+    std::vector<std::uint8_t> flag(W);
+    std::vector<float> own_n(W), own_c(W), buf(static_cast<std::size_t>(size_ * size_));
+    for (int y = 0; y < h; ++y)
+    {
+      if (!sums.row(y))
+        continue;  // no certain cell near this row: nothing to correct or fill from
+      const float* hy = in.data() + y * W;
+      const float* cy = count.data() + y * W;
+      const float* sn = sums.sum(0);
+      const float* sc = sums.sum(1);
+      float* __restrict n = own_n.data();      // certain neighbours (the centre taken out)
+      float* __restrict c_avg = own_c.data();  // their mean count
+      for (std::size_t x = 0; x < W; ++x)
+      {
+        const bool certain = finite(hy[x]) & (cy[x] >= min_count);
+        n[x] = certain ? 1.0f : 0.0f;
+        c_avg[x] = certain ? cy[x] : 0.0f;
+      }
+      for (std::size_t x = 0; x < W; ++x)
+      {
+        n[x] = sn[x] - n[x];
+        c_avg[x] = (sc[x] - c_avg[x]) / n[x];
+      }
+      for (std::size_t x = 0; x < W; ++x)
+      {
+        const bool known = finite(hy[x]);
+        const bool untouched = (cy[x] >= min_count) & (cy[x] >= ratio_margin * c_avg[x]);
+        flag[x] = (known & (n[x] >= certain_n) & !untouched) | (!known & (n[x] >= fill_n));
+      }
+      forFlagged(flag.data(), w, [&](int x) { applyExact(in, count, var, w, h, x, y, buf.data(), out); });
+    }
   }
 
 private:
+  void applyExact(const std::vector<float>& in, const std::vector<float>& count, const std::vector<float>& var, int w,
+                  int h, int x, int y, float* buf, std::vector<float>& out) const
+  {
+    const int r = size_ / 2;
+    const std::size_t c = static_cast<std::size_t>(y) * w + x;
+    auto certain = [&](std::size_t i) { return std::isfinite(in[i]) && count[i] >= min_count_; };
+    int n = 0;
+    double csum = 0.0, wsum = 0.0, whsum = 0.0;
+    for (int j = std::max(0, y - r); j <= std::min(h - 1, y + r); ++j)
+      for (int i = std::max(0, x - r); i <= std::min(w - 1, x + r); ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        if (k == c || !certain(k))
+          continue;
+        buf[n++] = in[k];
+        csum += count[k];
+        wsum += count[k];
+        whsum += static_cast<double>(count[k]) * in[k];
+      }
+    if (!std::isfinite(in[c]))
+    {
+      if (fill_ && n >= min_fill_neighbours_ * (size_ * size_ - 1) / 8)
+        out[c] = static_cast<float>(whsum / wsum);
+      return;
+    }
+    // Only a cell mostly surrounded by certain cells is judged by them: a sparse cell next
+    // to a densely hit face (few certain neighbours) is not a phantom of that face.
+    if (n < min_certain_neighbours_ * (size_ * size_ - 1) / 8)
+      return;
+    const float c_avg = static_cast<float>(csum / n);
+    if (count[c] >= ratio_ * c_avg && count[c] >= min_count_)
+      return;  // certain cells are left untouched
+    const float m = medianOf(buf, n);
+    const float sigma = std::isfinite(var[c]) ? std::sqrt(std::max(var[c], 0.0f)) : 0.0f;
+    if (std::fabs(in[c] - m) > std::max(k_sigma_ * sigma, min_deviation_m_))
+      out[c] = m;
+  }
+
   int size_ = 3;
   float min_count_ = 3.0f;
   float ratio_ = 0.5f;
@@ -399,107 +879,13 @@ FilterFactory factory()
 void separableWeightedFilter(const GridGeometry& g, const std::vector<float>& v, const std::vector<float>& a,
                              const std::vector<float>& kernel, EdgeHandling edge, std::vector<float>& out)
 {
-  checkSize(g, v, "heights");
   if (!a.empty())
     checkSize(g, a, "weights");
-  if (kernel.empty() || kernel.size() % 2 == 0)
-    throw DataError("separable filter kernel must have an odd size");
-  const int w = g.width, h = g.height, r = static_cast<int>(kernel.size() / 2);
-  const std::size_t n = v.size();
-  // Weighted values and weights with NaN as weight 0; then a horizontal pass and a vertical
-  // pass over both, each a plain loop the compiler vectorises.
-  // Scratch reused across calls: fresh pages would cost more than the filter itself.
-  thread_local std::vector<float> av, aw, hv, hw;
-  av.resize(n);
-  aw.resize(n);
-  hv.resize(n);
-  hw.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const float wi = a.empty() ? 1.0f : a[i];
-    const bool ok = std::isfinite(v[i]) && std::isfinite(wi);
-    aw[i] = ok ? wi : 0.0f;
-    av[i] = ok ? wi * v[i] : 0.0f;
-  }
-  for (int y = 0; y < h; ++y)
-  {
-    const float* pv = av.data() + static_cast<std::size_t>(y) * w;
-    const float* pw = aw.data() + static_cast<std::size_t>(y) * w;
-    float* qv = hv.data() + static_cast<std::size_t>(y) * w;
-    float* qw = hw.data() + static_cast<std::size_t>(y) * w;
-    for (int x = 0; x < w; ++x)
-    {
-      if (x >= r && x < w - r)
-        break;
-      float sv = 0.0f, sw = 0.0f;
-      for (int k = -r; k <= r; ++k)
-        if (x + k >= 0 && x + k < w)
-        {
-          sv += kernel[static_cast<std::size_t>(k + r)] * pv[x + k];
-          sw += kernel[static_cast<std::size_t>(k + r)] * pw[x + k];
-        }
-      qv[x] = sv;
-      qw[x] = sw;
-    }
-    for (int x = std::max(r, w - r); x < w; ++x)
-    {
-      float sv = 0.0f, sw = 0.0f;
-      for (int k = -r; k <= r; ++k)
-        if (x + k >= 0 && x + k < w)
-        {
-          sv += kernel[static_cast<std::size_t>(k + r)] * pv[x + k];
-          sw += kernel[static_cast<std::size_t>(k + r)] * pw[x + k];
-        }
-      qv[x] = sv;
-      qw[x] = sw;
-    }
-    if (w > 2 * r)
-    {
-      for (int x = r; x < w - r; ++x)
-      {
-        qv[x] = 0.0f;
-        qw[x] = 0.0f;
-      }
-      for (int k = -r; k <= r; ++k)
-      {
-        const float kk = kernel[static_cast<std::size_t>(k + r)];
-        for (int x = r; x < w - r; ++x)
-        {
-          qv[x] += kk * pv[x + k];
-          qw[x] += kk * pw[x + k];
-        }
-      }
-    }
-  }
-  out.resize(n);
-  std::vector<float> sv(static_cast<std::size_t>(w)), sw(static_cast<std::size_t>(w));
-  for (int y = 0; y < h; ++y)
-  {
-    std::fill(sv.begin(), sv.end(), 0.0f);
-    std::fill(sw.begin(), sw.end(), 0.0f);
-    for (int k = -r; k <= r; ++k)
-    {
-      const int yy = y + k;
-      if (yy < 0 || yy >= h)
-        continue;
-      const float kk = kernel[static_cast<std::size_t>(k + r)];
-      const float* pv = hv.data() + static_cast<std::size_t>(yy) * w;
-      const float* pw = hw.data() + static_cast<std::size_t>(yy) * w;
-      for (int x = 0; x < w; ++x)
-      {
-        sv[static_cast<std::size_t>(x)] += kk * pv[x];
-        sw[static_cast<std::size_t>(x)] += kk * pw[x];
-      }
-    }
-    const float* src = v.data() + static_cast<std::size_t>(y) * w;
-    float* dst = out.data() + static_cast<std::size_t>(y) * w;
-    for (int x = 0; x < w; ++x)
-      dst[x] = (std::isfinite(src[x]) && sw[static_cast<std::size_t>(x)] > 0.0f)
-                   ? sv[static_cast<std::size_t>(x)] / sw[static_cast<std::size_t>(x)]
-                   : NaNf;
-  }
-  if (edge == EdgeHandling::EMPTY)
-    blankBorder(g, r, out);
+  const std::size_t w = static_cast<std::size_t>(g.width);
+  std::function<void(int, float*)> weights;
+  if (!a.empty())
+    weights = [&](int j, float* row) { std::copy_n(a.data() + j * w, w, row); };
+  weightedFilter(g, v, weights, kernel, edge, out);
 }
 
 void medianFilter(const GridGeometry& g, const std::vector<float>& v, int size, EdgeHandling edge,
@@ -509,65 +895,65 @@ void medianFilter(const GridGeometry& g, const std::vector<float>& v, int size, 
   if (size < 1 || size % 2 == 0)
     throw DataError("median size must be odd");
   const int w = g.width, h = g.height, r = size / 2;
+  const std::size_t W = static_cast<std::size_t>(w);
   out.resize(v.size());
-  std::vector<std::uint8_t> done(v.size(), 0);
-  if (size == 3 && w >= 3 && h >= 3)
-  {
-    // Fast path: sort each column of three once, then the 3x3 median is the median of
-    // (max of the lows, median of the middles, min of the highs). Windows with a NaN are
-    // redone by the general path below.
-    std::vector<float> lo(static_cast<std::size_t>(w)), mid(static_cast<std::size_t>(w)), hi(static_cast<std::size_t>(w));
-    std::vector<std::uint8_t> col_nan(static_cast<std::size_t>(w));
-    for (int y = 1; y < h - 1; ++y)
-    {
-      const float* a = v.data() + static_cast<std::size_t>(y - 1) * w;
-      const float* b = a + w;
-      const float* c = b + w;
-      for (int x = 0; x < w; ++x)
-      {
-        float p = a[x], q = b[x], s = c[x];
-        col_nan[static_cast<std::size_t>(x)] = std::isnan(p) | std::isnan(q) | std::isnan(s);
-        sort3(p, q, s);
-        lo[static_cast<std::size_t>(x)] = p;
-        mid[static_cast<std::size_t>(x)] = q;
-        hi[static_cast<std::size_t>(x)] = s;
-      }
-      float* dst = out.data() + static_cast<std::size_t>(y) * w;
-      std::uint8_t* dn = done.data() + static_cast<std::size_t>(y) * w;
-      for (int x = 1; x < w - 1; ++x)
-      {
-        const float l = std::max(std::max(lo[x - 1], lo[x]), lo[x + 1]);
-        const float m = med3(mid[x - 1], mid[x], mid[x + 1]);
-        const float u = std::min(std::min(hi[x - 1], hi[x]), hi[x + 1]);
-        dst[x] = med3(l, m, u);
-        dn[x] = !(col_nan[x - 1] | col_nan[x] | col_nan[x + 1]);
-      }
-    }
-  }
   std::vector<float> buf(static_cast<std::size_t>(size * size));
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-    {
-      const std::size_t c = static_cast<std::size_t>(y) * w + x;
-      if (done[c])
-        continue;
-      if (!std::isfinite(v[c]))
+  // Median of the finite values of the cropped window; NaN for an unknown centre.
+  auto general = [&](int x, int y) {
+    if (!std::isfinite(v[static_cast<std::size_t>(y) * w + x]))
+      return NaNf;
+    int n = 0;
+    for (int j = std::max(0, y - r); j <= std::min(h - 1, y + r); ++j)
+      for (int i = std::max(0, x - r); i <= std::min(w - 1, x + r); ++i)
       {
-        out[c] = NaNf;
-        continue;
+        const float q = v[static_cast<std::size_t>(j) * w + i];
+        if (std::isfinite(q))
+          buf[static_cast<std::size_t>(n++)] = q;
       }
-      int n = 0;
-      for (int j = std::max(0, y - r); j <= std::min(h - 1, y + r); ++j)
-        for (int i = std::max(0, x - r); i <= std::min(w - 1, x + r); ++i)
-        {
-          const float q = v[static_cast<std::size_t>(j) * w + i];
-          if (std::isfinite(q))
-            buf[static_cast<std::size_t>(n++)] = q;
-        }
-      out[c] = medianOf(buf.data(), n);
+    return medianOf(buf.data(), n);
+  };
+  std::vector<int> known(static_cast<std::size_t>(h));
+  for (int y = 0; y < h; ++y)
+    known[static_cast<std::size_t>(y)] = finiteCount(v.data() + y * W, w);
+  std::vector<float> lo(W), mid(W), hi(W);
+  std::vector<std::uint8_t> col_bad(W), redo(W);
+  for (int y = 0; y < h; ++y)
+  {
+    float* dst = out.data() + y * W;
+    const float* src = v.data() + y * W;
+    if ((edge == EdgeHandling::EMPTY && (y < r || y >= h - r)) || known[static_cast<std::size_t>(y)] == 0)
+    {
+      std::fill(dst, dst + W, NaNf);
+      continue;
     }
+    if (size == 3 && W >= 3 && y >= 1 && y < h - 1)
+    {
+      // Sort each column of three, then the 3x3 median is the median of (max of the lows,
+      // median of the middles, min of the highs). Windows with a non-finite cell are redone;
+      // three full rows have none.
+      const bool full = known[y - 1] == w && known[y] == w && known[y + 1] == w;
+      if (full)
+      {
+        sortColumns<false>(src - W, src, src + W, w, lo.data(), mid.data(), hi.data(), col_bad.data());
+        medianOfColumns<false>(lo.data(), mid.data(), hi.data(), col_bad.data(), w, dst, redo.data());
+      }
+      else
+      {
+        sortColumns<true>(src - W, src, src + W, w, lo.data(), mid.data(), hi.data(), col_bad.data());
+        medianOfColumns<true>(lo.data(), mid.data(), hi.data(), col_bad.data(), w, dst, redo.data());
+      }
+    }
+    else
+      std::fill(redo.begin(), redo.end(), 1);
+    forFlagged(redo.data(), w, [&](int x) { dst[x] = general(x, y); });
+  }
   if (edge == EdgeHandling::EMPTY)
-    blankBorder(g, r, out);
+    for (int y = r; y < h - r; ++y)
+    {
+      float* dst = out.data() + y * W;
+      std::fill(dst, dst + std::min(r, w), NaNf);
+      std::fill(dst + std::max(0, w - r), dst + W, NaNf);
+    }
 }
 
 void FilterRegistry::add(const std::string& type, FilterFactory make)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -290,6 +291,247 @@ TEST(FilterChain, AppliesInOrderAndLoadsTheDefaultChain)
   EXPECT_EQ(def.size(), specs.size());
   def.apply(m);
   EXPECT_EQ(m.layer(layer::FILTERED).size(), m.geometry().cells());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The fast filters against direct per-cell definitions, on maps with unknown cells, full and
+// empty rows and spikes, with both edge policies.
+namespace
+{
+/// A map like a sweep's: rows that are empty, full or partly known; a floor with spikes.
+ElevationMap sweepLikeMap(std::mt19937& rng)
+{
+  GridGeometry g;
+  g.width = 1 + static_cast<int>(rng() % 40);
+  g.height = 1 + static_cast<int>(rng() % 40);
+  ElevationMap m(g);
+  auto& e = m.add(layer::ELEVATION);
+  auto& var = m.add(layer::VARIANCE);
+  auto& est = m.add(layer::ESTIMATE_VARIANCE);
+  auto& count = m.add(layer::COUNT);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int y = 0; y < g.height; ++y)
+  {
+    const float row_kind = u(rng);
+    const float p_unknown = row_kind < 0.15f ? 1.0f : row_kind < 0.5f ? 0.0f : 0.8f * u(rng);
+    for (int x = 0; x < g.width; ++x)
+    {
+      const std::size_t i = static_cast<std::size_t>(y) * g.width + x;
+      e[i] = u(rng) < p_unknown ? NaN : (u(rng) < 0.1f ? 0.1f + 0.4f * u(rng) : 0.02f * u(rng));
+      var[i] = u(rng) < 0.1f ? NaN : (u(rng) < 0.2f ? 0.0f : 1e-3f * u(rng));
+      est[i] = 1e-5f + 1e-4f * u(rng);
+      count[i] = std::isnan(e[i]) ? 0.0f : static_cast<float>(1 + rng() % 6);
+    }
+  }
+  return m;
+}
+
+struct Window
+{
+  int x0, x1, y0, y1;  ///< cropped to the map
+  bool leaves;         ///< the full window leaves the map
+};
+
+Window window(const GridGeometry& g, int x, int y, int r)
+{
+  return {std::max(0, x - r), std::min(g.width - 1, x + r), std::max(0, y - r), std::min(g.height - 1, y + r),
+          x < r || y < r || x >= g.width - r || y >= g.height - r};
+}
+
+/// sum k(i) k(j) a v / sum k(i) k(j) a over the finite neighbours, in double.
+float referenceWeighted(const ElevationMap& m, const std::vector<float>& a, const std::vector<float>& k,
+                        EdgeHandling edge, int x, int y)
+{
+  const auto& g = m.geometry();
+  const auto& v = m.layer(layer::ELEVATION);
+  const int r = static_cast<int>(k.size() / 2);
+  const Window win = window(g, x, y, r);
+  if (!std::isfinite(v[static_cast<std::size_t>(y) * g.width + x]) || (edge == EdgeHandling::EMPTY && win.leaves))
+    return NaN;
+  double num = 0.0, den = 0.0;
+  for (int j = win.y0; j <= win.y1; ++j)
+    for (int i = win.x0; i <= win.x1; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * g.width + i;
+      const double ai = a.empty() ? 1.0 : a[c];
+      if (!std::isfinite(v[c]) || !std::isfinite(ai))
+        continue;
+      const double kk = static_cast<double>(k[static_cast<std::size_t>(i - x + r)]) * k[static_cast<std::size_t>(j - y + r)];
+      num += kk * ai * v[c];
+      den += kk * ai;
+    }
+  return den > 0.0 ? static_cast<float>(num / den) : NaN;
+}
+
+float medianOfSorted(std::vector<float> s)
+{
+  if (s.empty())
+    return NaN;
+  std::sort(s.begin(), s.end());
+  const std::size_t n = s.size();
+  return n % 2 ? s[n / 2] : 0.5f * (s[n / 2 - 1] + s[n / 2]);
+}
+
+float referenceMedian(const ElevationMap& m, int size, EdgeHandling edge, int x, int y)
+{
+  const auto& g = m.geometry();
+  const auto& v = m.layer(layer::ELEVATION);
+  const Window win = window(g, x, y, size / 2);
+  if (!std::isfinite(v[static_cast<std::size_t>(y) * g.width + x]) || (edge == EdgeHandling::EMPTY && win.leaves))
+    return NaN;
+  std::vector<float> s;
+  for (int j = win.y0; j <= win.y1; ++j)
+    for (int i = win.x0; i <= win.x1; ++i)
+      if (std::isfinite(v[static_cast<std::size_t>(j) * g.width + i]))
+        s.push_back(v[static_cast<std::size_t>(j) * g.width + i]);
+  return medianOfSorted(s);
+}
+
+/// Cai's rule as documented: the 5x5 window without the centre, heights above its minimum.
+float referenceSpike(const ElevationMap& m, double ratio, double min_spike_m, int min_neighbours, int x, int y)
+{
+  const auto& g = m.geometry();
+  const auto& v = m.layer(layer::ELEVATION);
+  const float c = v[static_cast<std::size_t>(y) * g.width + x];
+  if (!std::isfinite(c))
+    return c;
+  const Window win = window(g, x, y, 2);
+  double sum = 0.0, low = c;
+  int n = 0;
+  for (int j = win.y0; j <= win.y1; ++j)
+    for (int i = win.x0; i <= win.x1; ++i)
+    {
+      const float q = v[static_cast<std::size_t>(j) * g.width + i];
+      if ((i == x && j == y) || !std::isfinite(q))
+        continue;
+      sum += q;
+      low = std::min<double>(low, q);
+      ++n;
+    }
+  if (n < min_neighbours)
+    return c;
+  const double rel_c = c - low, rel_sum = sum - n * low + rel_c;
+  return rel_c > min_spike_m && rel_c > ratio * rel_sum ? static_cast<float>(sum / n) : c;
+}
+
+struct CasParams
+{
+  int size = 3;
+  float min_count = 3.0f, ratio = 0.5f, min_deviation_m = 0.05f, k_sigma = 3.0f;
+  bool fill = true;
+  int min_fill = 5, min_certain = 5;
+};
+
+/// The CAS-style rule as documented (certain = known with count >= min_count).
+float referenceCertainty(const ElevationMap& m, const CasParams& p, int x, int y)
+{
+  const auto& g = m.geometry();
+  const auto& v = m.layer(layer::ELEVATION);
+  const auto& count = m.layer(layer::COUNT);
+  const auto& var = m.layer(layer::VARIANCE);
+  const std::size_t c = static_cast<std::size_t>(y) * g.width + x;
+  const Window win = window(g, x, y, p.size / 2);
+  std::vector<float> heights;
+  double csum = 0.0, whsum = 0.0;
+  for (int j = win.y0; j <= win.y1; ++j)
+    for (int i = win.x0; i <= win.x1; ++i)
+    {
+      const std::size_t k = static_cast<std::size_t>(j) * g.width + i;
+      if (k == c || !std::isfinite(v[k]) || count[k] < p.min_count)
+        continue;
+      heights.push_back(v[k]);
+      csum += count[k];
+      whsum += static_cast<double>(count[k]) * v[k];
+    }
+  const int n = static_cast<int>(heights.size());
+  const int scale = p.size * p.size - 1;
+  if (!std::isfinite(v[c]))
+    return p.fill && n >= p.min_fill * scale / 8 ? static_cast<float>(whsum / csum) : v[c];
+  if (n < p.min_certain * scale / 8)
+    return v[c];
+  const float c_avg = static_cast<float>(csum / n);
+  if (count[c] >= p.ratio * c_avg && count[c] >= p.min_count)
+    return v[c];
+  const float med = medianOfSorted(heights);
+  const float sigma = std::isfinite(var[c]) ? std::sqrt(std::max(var[c], 0.0f)) : 0.0f;
+  return std::fabs(v[c] - med) > std::max(p.k_sigma * sigma, p.min_deviation_m) ? med : v[c];
+}
+
+/// Cells (x, y) where ours differs from the reference by more than tol x (1 + |reference|)
+/// or in being unknown.
+int mismatches(const ElevationMap& m, const std::vector<float>& ours, const std::function<float(int, int)>& ref,
+               double tol)
+{
+  int bad = 0;
+  for (int y = 0; y < m.geometry().height; ++y)
+    for (int x = 0; x < m.geometry().width; ++x)
+    {
+      const float a = ours[static_cast<std::size_t>(y) * m.geometry().width + x], b = ref(x, y);
+      const bool same = std::isnan(a) ? std::isnan(b) : !std::isnan(b) && std::fabs(a - b) <= tol * (1.0 + std::fabs(b));
+      bad += !same;
+    }
+  return bad;
+}
+}  // namespace
+
+TEST(Filters, FastWindowFiltersMatchTheirDefinitionsOnSparseMaps)
+{
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const ElevationMap m = sweepLikeMap(rng);
+    for (const std::string edge_name : {"inside", "empty"})
+    {
+      const EdgeHandling edge = edge_name == "empty" ? EdgeHandling::EMPTY : EdgeHandling::INSIDE;
+      const std::string where = "trial " + std::to_string(trial) + " " + edge_name;
+      for (long size : {3L, 5L, 11L})
+      {
+        const auto out = run(*make("mean", params({{"size", size}, {"edge_handling", edge_name}})), m);
+        const std::vector<float> box(static_cast<std::size_t>(size), 1.0f);
+        EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceWeighted(m, {}, box, edge, x, y); }, 1e-5), 0)
+            << where << " mean " << size;
+      }
+      for (long size : {3L, 5L})
+      {
+        const auto out = run(*make("median", params({{"size", size}, {"edge_handling", edge_name}})), m);
+        EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceMedian(m, static_cast<int>(size), edge, x, y); }, 0.0), 0)
+            << where << " median " << size;
+      }
+      const std::vector<float> thesis{0.5f, 1.0f, 0.5f};
+      auto out = run(*make("convolution", params({{"edge_handling", edge_name}})), m);
+      EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceWeighted(m, {}, thesis, edge, x, y); }, 1e-5), 0)
+          << where << " convolution";
+      for (const std::string& var_layer : {layer::VARIANCE, layer::ESTIMATE_VARIANCE})
+      {
+        out = run(*make("weighted_convolution",
+                        params({{"edge_handling", edge_name}, {"variance_layer", var_layer}, {"min_variance_m2", 1e-4}})),
+                  m);
+        std::vector<float> a;
+        for (float s : m.layer(var_layer))
+          a.push_back(1.0f / std::max(std::isfinite(s) ? s : 1e-4f, 1e-4f));
+        EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceWeighted(m, a, thesis, edge, x, y); }, 1e-5), 0)
+            << where << " weighted_convolution " << var_layer;
+      }
+    }
+    const std::string where = "trial " + std::to_string(trial);
+    auto out = run(*make("spike_median_5x5"), m);
+    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceSpike(m, 0.5, 0.03, 8, x, y); }, 0.0), 0) << where;
+    out = run(*make("spike_median_5x5", params({{"ratio", 0.1}, {"min_spike_m", 0.0}, {"min_neighbours", 3L}})), m);
+    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceSpike(m, 0.1, 0.0, 3, x, y); }, 0.0), 0) << where;
+    out = run(*make("certainty"), m);
+    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceCertainty(m, CasParams{}, x, y); }, 0.0), 0)
+        << where;
+    CasParams wide;
+    wide.size = 5;
+    wide.min_count = 2.0f;
+    wide.ratio = 0.8f;
+    wide.fill = false;
+    wide.min_certain = 3;
+    out = run(*make("certainty", params({{"size", 5L}, {"min_count", 2L}, {"ratio", 0.8}, {"fill", false},
+                                         {"min_certain_neighbours", 3L}})),
+              m);
+    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceCertainty(m, wide, x, y); }, 0.0), 0) << where;
+  }
 }
 
 TEST(WindowOps, WindowMinMatchesBruteForceUpToEveryBorder)
