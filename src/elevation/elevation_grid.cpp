@@ -20,6 +20,9 @@ void requirePositive(double v, const char* name)
     throw ConfigError(std::string("elevation grid: ") + name + " = " + std::to_string(v) + " must be positive");
 }
 
+/// How far ahead (in points or cells) the grid walks prefetch cells.
+constexpr std::size_t PREFETCH = 24;
+
 int positiveMod(int a, int m)
 {
   const int r = a % m;
@@ -82,14 +85,12 @@ ElevationGrid::ElevationGrid(const GridConfig& config, const GridGeometry& geome
 
 void ElevationGrid::allocate()
 {
-  const std::size_t n = geometry_.cells();
-  cells_.assign(n, Cell{});
-  sweep_.assign(n, SweepSlot{});
-  touched_.clear();
+  cells_.assign(geometry_.cells(), Cell{});
   last_touched_.clear();
 }
 
-void ElevationGrid::resetCell(std::size_t s)
+// inline: these run per point or cell, and a shared library call (PLT) costs more than they do.
+inline void ElevationGrid::resetCell(std::size_t s)
 {
   cells_[s] = Cell{};
 }
@@ -118,7 +119,7 @@ GridGeometry ElevationGrid::geometry() const
   return geometry_;
 }
 
-std::size_t ElevationGrid::storageIndex(int cx, int cy) const
+inline std::size_t ElevationGrid::storageIndex(int cx, int cy) const
 {
   int sx = cx + offset_x_;
   if (sx >= geometry_.width)
@@ -129,8 +130,8 @@ std::size_t ElevationGrid::storageIndex(int cx, int cy) const
   return static_cast<std::size_t>(sy) * geometry_.width + sx;
 }
 
-void ElevationGrid::classifySweepCell(const float* z, std::size_t n, float& gap_floor, float& ceiling,
-                                      std::int8_t& cls) const
+inline void ElevationGrid::classifySweepCell(const float* z, std::size_t n, float& gap_floor, float& ceiling,
+                                             std::int8_t& cls) const
 {
   gap_floor = NaNf;
   ceiling = NaNf;
@@ -176,16 +177,13 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
   const auto& g = geometry_;
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
   const double ox = g.origin_x_m, oy = g.origin_y_m;
-  point_cell_.resize(points.size());
-  touched_.clear();
-  // Pass 1: cell of every point and the count per cell (counting sort).
-  for (std::size_t i = 0; i < points.size(); ++i)
+  points_.resize(points.size());
+  std::size_t n_in = 0;
+  for (const Point3f& p : points)
   {
-    const Point3f& p = points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
     {
       ++stats.non_finite;
-      point_cell_[i] = UINT32_MAX;
       continue;
     }
     const float fx = static_cast<float>((p.x - ox) * inv_res);
@@ -193,37 +191,50 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(g.width) && fy < static_cast<float>(g.height)))
     {
       ++stats.outside;
-      point_cell_[i] = UINT32_MAX;
       continue;
     }
-    const std::size_t s = storageIndex(static_cast<int>(fx), static_cast<int>(fy));
-    point_cell_[i] = static_cast<std::uint32_t>(s);
-    if (sweep_[s].count++ == 0)
-      touched_.push_back(static_cast<std::uint32_t>(s));
-    ++stats.accepted;
+    points_[n_in].cell = static_cast<std::uint32_t>(storageIndex(static_cast<int>(fx), static_cast<int>(fy)));
+    points_[n_in++].z = p.z;
   }
-  std::uint32_t offset = 0;
-  for (std::uint32_t s : touched_)
+  points_.resize(n_in);
+  stats.accepted = n_in;
+  // Points by cell, keeping their order within a cell: an LSD radix sort, 11 bits a pass. The
+  // cells are then visited in memory order, which prefetching can run ahead of.
+  constexpr unsigned DIGIT = 11;
+  unsigned bits = 1;
+  while ((std::size_t{1} << bits) < g.cells())
+    ++bits;
+  points_tmp_.resize(points_.size());
+  for (unsigned shift = 0; shift < bits; shift += DIGIT)
   {
-    sweep_[s].offset = offset;
-    offset += sweep_[s].count;
+    std::uint32_t start[(1u << DIGIT) + 1] = {};
+    for (const CellPoint& p : points_)
+      ++start[((p.cell >> shift) & ((1u << DIGIT) - 1)) + 1];
+    for (unsigned d = 0; d < (1u << DIGIT); ++d)
+      start[d + 1] += start[d];
+    for (const CellPoint& p : points_)
+      points_tmp_[start[(p.cell >> shift) & ((1u << DIGIT) - 1)]++] = p;
+    points_.swap(points_tmp_);
   }
-  sorted_z_.resize(offset);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (point_cell_[i] != UINT32_MAX)
-      sorted_z_[sweep_[point_cell_[i]].offset++] = points[i].z;
 
-  if (!config_.fuse_sweeps)
-  {
-    for (std::uint32_t s : last_touched_)
-      resetCell(s);
-  }
+  // Replace mode needs no clearing: toMap() reads only the cells in last_touched_, and each is
+  // written whole here.
+  last_touched_.clear();
   const double point_var = config_.point_noise_m * config_.point_noise_m;
-  for (std::uint32_t s : touched_)
+  for (std::size_t b = 0, e; b < points_.size(); b = e)
   {
-    const std::uint32_t n = sweep_[s].count;
-    float* z = sorted_z_.data() + (sweep_[s].offset - n);
-    sweep_[s].count = 0;
+    const std::uint32_t s = points_[b].cell;
+    e = b + 1;
+    while (e < points_.size() && points_[e].cell == s)
+      ++e;
+    // The grid is far larger than the caches: ask for the cells a few points ahead.
+    __builtin_prefetch(&cells_[points_[std::min(e + PREFETCH, points_.size() - 1)].cell], 1);
+    last_touched_.push_back(s);
+    const std::uint32_t n = static_cast<std::uint32_t>(e - b);
+    cell_z_.resize(n);
+    float* z = cell_z_.data();
+    for (std::uint32_t k = 0; k < n; ++k)
+      z[k] = points_[b + k].z;
     // Welford over the sweep's points, in double: the thesis average and the point spread.
     double mean = 0.0, m2 = 0.0;
     for (std::uint32_t k = 0; k < n; ++k)
@@ -238,7 +249,7 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     classifySweepCell(z, n, gap_floor, ceiling, cls);
     const double meas_var = std::clamp(point_var / n, config_.min_variance_m2, config_.max_variance_m2);
 
-    if (cells_[s].count == 0)
+    if (!config_.fuse_sweeps || cells_[s].count == 0)
     {
       cells_[s].h = static_cast<float>(mean);
       cells_[s].est_var = static_cast<float>(meas_var);
@@ -278,7 +289,6 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     cells_[s].cls = cls;
     ++stats.cells_updated;
   }
-  last_touched_.swap(touched_);
   return stats;
 }
 
@@ -366,8 +376,10 @@ ElevationMap ElevationGrid::toMap() const
   if (!config_.fuse_sweeps)
   {
     // Replace mode: only the last sweep's cells hold data, so visit just those.
-    for (std::uint32_t s : last_touched_)
+    for (std::size_t i = 0; i < last_touched_.size(); ++i)
     {
+      const std::uint32_t s = last_touched_[i];
+      __builtin_prefetch(&cells_[last_touched_[std::min(i + PREFETCH, last_touched_.size() - 1)]]);
       const int cx = positiveMod(static_cast<int>(s % w) - offset_x_, w);
       const int cy = positiveMod(static_cast<int>(s / w) - offset_y_, h);
       write(s, static_cast<std::size_t>(cy) * w + cx);
@@ -395,17 +407,13 @@ void ElevationGrid::inferOverhangs(ElevationMap& map) const
   auto& ceil = map.layer(layer::CEILING);
   auto& elev = map.layer(layer::ELEVATION);
   const float gap_class = static_cast<float>(CellClass::GAP);
-  bool any_gap = false;
+  if (std::find(cls.begin(), cls.end(), gap_class) == cls.end())
+    return;
   // -1 where a proven gap is, so the window minimum finds GAP cells nearby.
   std::vector<float> gap_mark(cls.size(), NaNf);
   for (std::size_t i = 0; i < cls.size(); ++i)
     if (cls[i] == gap_class)
-    {
       gap_mark[i] = -1.0f;
-      any_gap = true;
-    }
-  if (!any_gap)
-    return;
   const std::vector<float> near_gap = detail::windowMin(gap_mark, w, h, r);
   // The floor near a cell: the lowest point of the ordinary cells and the floors under gaps.
   std::vector<float> floor(mn.size(), NaNf);

@@ -96,7 +96,7 @@ private:
   GridGeometry geometry_;
   int offset_x_ = 0;  ///< storage column of cell column 0
   int offset_y_ = 0;
-  /// Everything about one cell in one cache line: a sweep touches cells at random, so one
+  /// Everything about one cell in one cache line: a sweep touches scattered cells, so one
   /// miss per cell instead of one per layer.
   struct alignas(64) Cell
   {
@@ -106,16 +106,16 @@ private:
     std::uint32_t count = 0;
     std::int8_t cls = -1;  ///< CellClass, -1 = empty
   };
-  /// Counting-sort scratch of one sweep; count is zero between calls.
-  struct SweepSlot
+  /// A point of the sweep by its cell (storage index).
+  struct CellPoint
   {
-    std::uint32_t count = 0;
-    std::uint32_t offset = 0;
+    std::uint32_t cell;
+    float z;
   };
-  std::vector<Cell> cells_;
-  std::vector<SweepSlot> sweep_;
-  std::vector<std::uint32_t> touched_, last_touched_;
-  std::vector<std::uint32_t> point_cell_;
-  std::vector<float> sorted_z_;
+  std::vector<Cell> cells_;  ///< replace mode: only the cells in last_touched_ are current
+  std::vector<std::uint32_t> last_touched_;  ///< the last sweep's cells, ascending
+  /// Sweep scratch, sized by the largest sweep so far.
+  std::vector<CellPoint> points_, points_tmp_;
+  std::vector<float> cell_z_;
 };
 }  // namespace rover_turn_assist::elevation

@@ -188,3 +188,50 @@ TEST(ElevationGrid, RejectsBadConfiguration)
   other.resolution_m = 0.02;
   EXPECT_THROW(grid.updateThresholds(other), ConfigError);
 }
+
+TEST(ElevationGrid, ReplaceModeMapIsTheLastSweepAloneAfterMovesAndOverlaps)
+{
+  GridConfig c;
+  c.resolution_m = 0.1;
+  c.length_x_m = 3.0;
+  c.length_y_m = 2.0;
+  c.gap_clearance_m = 0.3;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  // Points around (cx, cy), some outside the map or not finite; stacks that make every class.
+  auto sweep = [&](float cx, float cy) {
+    std::vector<Point3f> pts;
+    for (int i = 0; i < 400; ++i)
+    {
+      const float x = cx + 4.0f * (u(rng) - 0.5f), y = cy + 3.0f * (u(rng) - 0.5f);
+      const float kind = u(rng);
+      const float z = kind < 0.1f ? 0.5f + u(rng) : kind < 0.2f ? 0.3f * u(rng) : 0.01f * u(rng);
+      pts.push_back({x, y, i % 97 == 0 ? NAN : z});
+    }
+    return pts;
+  };
+  ElevationGrid grid(c, 0.0, 0.0);
+  for (int round = 0; round < 12; ++round)
+  {
+    if (round % 3 != 2)
+      grid.moveTo(0.37 * round - 1.0, 0.21 * round - 0.8);
+    const auto pts = sweep(0.4f * round - 1.0f, 0.2f * round - 0.8f);
+    const BinningStats s = grid.integrate(pts);
+    ElevationGrid fresh(c, grid.geometry());
+    const BinningStats f = fresh.integrate(pts);
+    EXPECT_EQ(s.accepted, f.accepted);
+    EXPECT_EQ(s.cells_updated, f.cells_updated);
+    const ElevationMap a = grid.toMap(), b = fresh.toMap();
+    ASSERT_EQ(a.names(), b.names());
+    for (const auto& name : a.names())
+    {
+      int differ = 0;
+      for (std::size_t i = 0; i < a.layer(name).size(); ++i)
+      {
+        const float p = a.layer(name)[i], q = b.layer(name)[i];
+        differ += !(p == q || (std::isnan(p) && std::isnan(q)));
+      }
+      EXPECT_EQ(differ, 0) << "round " << round << " layer " << name;
+    }
+  }
+}
