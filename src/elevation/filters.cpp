@@ -1028,14 +1028,22 @@ FilterChain::FilterChain(const std::vector<FilterSpec>& specs, const FilterRegis
 
 void FilterChain::apply(ElevationMap& map) const
 {
-  std::vector<float> current = map.layer(layer::ELEVATION);
-  std::vector<float> next;
-  for (const auto& f : filters_)
+  // The first filter reads the elevation layer itself; two buffers take turns after it and the
+  // last result becomes the filtered layer without a copy.
+  const std::vector<float>& elevation = map.layer(layer::ELEVATION);
+  if (filters_.empty())
   {
-    f->apply(map, current, next);
+    map.add(layer::FILTERED, std::vector<float>(elevation));
+    return;
+  }
+  std::vector<float> current, next;
+  filters_.front()->apply(map, elevation, current);
+  for (std::size_t i = 1; i < filters_.size(); ++i)
+  {
+    filters_[i]->apply(map, current, next);
     current.swap(next);
   }
-  map.add(layer::FILTERED).swap(current);
+  map.add(layer::FILTERED, std::move(current));
 }
 
 void FilterChain::applyOne(std::size_t index, const ElevationMap& map, const std::vector<float>& in,

@@ -76,6 +76,9 @@ public:
   /// Add a layer filled with fill, or reset an existing one to fill. @return the layer; the
   /// reference stays valid when more layers are added.
   std::vector<float>& add(const std::string& name, float fill = NaN);
+  /// Add (or replace) a layer with the given cells, taking them over without a copy.
+  /// @throw DataError if data does not have geometry().cells() cells.
+  std::vector<float>& add(const std::string& name, std::vector<float>&& data);
   bool has(const std::string& name) const;
   /// @throw DataError naming the layer if it does not exist.
   std::vector<float>& layer(const std::string& name);

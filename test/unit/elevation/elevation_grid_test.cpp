@@ -189,6 +189,20 @@ TEST(ElevationGrid, RejectsBadConfiguration)
   EXPECT_THROW(grid.updateThresholds(other), ConfigError);
 }
 
+TEST(ElevationMap, AddTakesOverCellsAndChecksTheirCount)
+{
+  ElevationMap m(smallGeometry(3, 2));
+  std::vector<float> cells(6, 1.5f);
+  const float* storage = cells.data();
+  const auto& l = m.add("a", std::move(cells));
+  EXPECT_EQ(l.data(), storage);  // taken over, not copied
+  EXPECT_EQ(m.layer("a"), std::vector<float>(6, 1.5f));
+  m.add("a", std::vector<float>(6, 2.0f));
+  EXPECT_EQ(m.names().size(), 1u);
+  EXPECT_EQ(m.at("a", 2, 1), 2.0f);
+  EXPECT_THROW(m.add("b", std::vector<float>(5, 0.0f)), DataError);
+}
+
 TEST(ElevationGrid, ReplaceModeMapIsTheLastSweepAloneAfterMovesAndOverlaps)
 {
   GridConfig c;
