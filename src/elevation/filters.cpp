@@ -102,6 +102,13 @@ RTA_ROW_LOOP void divideKnown(const float* src, const float* sv, const float* sw
   }
 }
 
+/// dst = s sv.
+RTA_ROW_LOOP void scaleRow(const float* sv, float s, int w, float* __restrict dst)
+{
+  for (int x = 0; x < w; ++x)
+    dst[x] = s * sv[x];
+}
+
 /// Calls f(x) for every x < w with flags[x] != 0, skipping eight clear flags at a time.
 template <class F>
 void forFlagged(const std::uint8_t* flags, int w, F f)
@@ -289,6 +296,7 @@ void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
   std::optional<SeparableSums<2>> both;
   std::optional<SeparableSums<1>> num, den;
   std::vector<float> full_den;
+  float full_scale = 0.0f;
   if (weights)
     both.emplace(w, h, kernel, [&](int j, float* const* rows) {
       weights(j, a.data());
@@ -313,6 +321,11 @@ void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
       });
       ones.row(r);
       full_den.assign(ones.sum(0), ones.sum(0) + W);
+      // Away from the left and right borders that is one constant; dividing by a power of two
+      // (the thesis kernel's 4) is an exact multiplication.
+      int exponent = 0;
+      if (w > 2 * r && std::frexp(full_den[static_cast<std::size_t>(r)], &exponent) == 0.5f)
+        full_scale = 1.0f / full_den[static_cast<std::size_t>(r)];
     }
   }
   out.resize(v.size());
@@ -329,6 +342,7 @@ void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
       continue;
     }
     const float *sv, *sw;
+    bool scaled = false;
     if (both)
     {
       if (!both->row(y))
@@ -346,14 +360,24 @@ void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
       const bool inside = y >= r && y + r < h;
       if (inside && full_before[static_cast<std::size_t>(y + r + 1)] - full_before[static_cast<std::size_t>(y - r)] ==
                         2 * r + 1)
+      {
         sw = full_den.data();
+        scaled = full_scale > 0.0f;
+      }
       else
       {
         den->row(y);
         sw = den->sum(0);
       }
     }
-    divideKnown(src, sv, sw, w, dst);
+    if (scaled)
+    {
+      divideKnown(src, sv, sw, r, dst);
+      scaleRow(sv + r, full_scale, w - 2 * r, dst + r);
+      divideKnown(src + w - r, sv + w - r, sw + w - r, r, dst + w - r);
+    }
+    else
+      divideKnown(src, sv, sw, w, dst);
     if (empty)
     {
       std::fill(dst, dst + std::min(r, w), NaNf);
