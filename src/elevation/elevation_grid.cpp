@@ -20,7 +20,7 @@ void requirePositive(double v, const char* name)
     throw ConfigError(std::string("elevation grid: ") + name + " = " + std::to_string(v) + " must be positive");
 }
 
-/// How far ahead (in points or cells) the grid walks prefetch cells.
+/// How many points ahead integrate() prefetches their cell.
 constexpr std::size_t PREFETCH = 24;
 
 int positiveMod(int a, int m)
@@ -335,63 +335,83 @@ void ElevationGrid::moveTo(double center_x_m, double center_y_m)
 
 ElevationMap ElevationGrid::toMap() const
 {
-  ElevationMap map(geometry_);
-  auto& mean = map.add(layer::MEAN);
-  auto& variance = map.add(layer::VARIANCE);
-  auto& count = map.add(layer::COUNT, 0.0f);
-  auto& mn = map.add(layer::MIN);
-  auto& mx = map.add(layer::MAX);
-  auto& est = map.add(layer::ESTIMATE_VARIANCE);
-  auto& gap = map.add(layer::GAP_FLOOR);
-  auto& ceil = map.add(layer::CEILING);
-  auto& cls = map.add(layer::CLASS);
-  auto& elev = map.add(layer::ELEVATION);
+  enum Layer
+  {
+    MEAN,
+    VARIANCE,
+    COUNT,
+    MIN,
+    MAX,
+    EST,
+    GAP,
+    CEIL,
+    CLS,
+    ELEV,
+    LAYERS
+  };
+  const std::string* names[LAYERS] = {&layer::MEAN,      &layer::VARIANCE,          &layer::COUNT,
+                                      &layer::MIN,       &layer::MAX,               &layer::ESTIMATE_VARIANCE,
+                                      &layer::GAP_FLOOR, &layer::CEILING,           &layer::CLASS,
+                                      &layer::ELEVATION};
   const int w = geometry_.width, h = geometry_.height;
-  auto write = [&](std::size_t s, std::size_t o) {
-    const Cell& c = cells_[s];
+  const std::size_t W = static_cast<std::size_t>(w);
+  // Row by row: a row of every layer is filled and written while it is in cache, then appended
+  // (filling whole layers first and scattering the cells into them missed the cache per cell).
+  std::vector<float> data[LAYERS];
+  for (auto& d : data)
+    d.reserve(geometry_.cells());
+  std::vector<float> row(LAYERS * W);
+  auto at = [&](Layer l, int cx) -> float& { return row[l * W + static_cast<std::size_t>(cx)]; };
+  bool any_gap = false;
+  auto write = [&](const Cell& c, int cx) {
     const std::uint32_t n = c.count;
-    if (n == 0)
-      return;
-    mean[o] = c.h;
-    variance[o] = n > 1 ? static_cast<float>(c.pts_m2 / (n - 1)) : 0.0f;
-    count[o] = static_cast<float>(n);
-    mn[o] = c.min;
-    mx[o] = c.max;
-    est[o] = c.est_var;
-    gap[o] = c.gap_floor;
-    ceil[o] = c.ceiling;
-    cls[o] = c.cls;
+    at(MEAN, cx) = c.h;
+    at(VARIANCE, cx) = n > 1 ? static_cast<float>(c.pts_m2 / (n - 1)) : 0.0f;
+    at(COUNT, cx) = static_cast<float>(n);
+    at(MIN, cx) = c.min;
+    at(MAX, cx) = c.max;
+    at(EST, cx) = c.est_var;
+    at(GAP, cx) = c.gap_floor;
+    at(CEIL, cx) = c.ceiling;
+    at(CLS, cx) = c.cls;
     switch (static_cast<CellClass>(c.cls))
     {
       case CellClass::VERTICAL:
-        elev[o] = c.max;
+        at(ELEV, cx) = c.max;
         break;
       case CellClass::GAP:
-        elev[o] = c.gap_floor;
+        at(ELEV, cx) = c.gap_floor;
+        any_gap = true;
         break;
       default:
-        elev[o] = c.h;
+        at(ELEV, cx) = c.h;
     }
   };
-  if (!config_.fuse_sweeps)
+  for (int cy = 0; cy < h; ++cy)
   {
-    // Replace mode: only the last sweep's cells hold data, so visit just those.
-    for (std::size_t i = 0; i < last_touched_.size(); ++i)
+    for (int l = 0; l < LAYERS; ++l)
+      std::fill_n(row.begin() + l * W, W, l == COUNT ? 0.0f : NaNf);
+    if (!config_.fuse_sweeps)
     {
-      const std::uint32_t s = last_touched_[i];
-      __builtin_prefetch(&cells_[last_touched_[std::min(i + PREFETCH, last_touched_.size() - 1)]]);
-      const int cx = positiveMod(static_cast<int>(s % w) - offset_x_, w);
-      const int cy = positiveMod(static_cast<int>(s / w) - offset_y_, h);
-      write(s, static_cast<std::size_t>(cy) * w + cx);
+      // Replace mode: only the last sweep's cells hold data, so visit just those of this row.
+      const std::size_t first = static_cast<std::size_t>(positiveMod(cy + offset_y_, h)) * W;
+      for (auto it = std::lower_bound(last_touched_.begin(), last_touched_.end(), first);
+           it != last_touched_.end() && *it < first + W; ++it)
+        if (cells_[*it].count > 0)  // not cleared by a move since
+          write(cells_[*it], positiveMod(static_cast<int>(*it - first) - offset_x_, w));
     }
-  }
-  else
-  {
-    for (int cy = 0; cy < h; ++cy)
+    else
       for (int cx = 0; cx < w; ++cx)
-        write(storageIndex(cx, cy), static_cast<std::size_t>(cy) * w + cx);
+        if (cells_[storageIndex(cx, cy)].count > 0)
+          write(cells_[storageIndex(cx, cy)], cx);
+    for (int l = 0; l < LAYERS; ++l)
+      data[l].insert(data[l].end(), row.begin() + l * W, row.begin() + (l + 1) * W);
   }
-  inferOverhangs(map);
+  ElevationMap map(geometry_);
+  for (int l = 0; l < LAYERS; ++l)
+    map.add(*names[l], std::move(data[l]));
+  if (any_gap)
+    inferOverhangs(map);
   return map;
 }
 
@@ -407,8 +427,6 @@ void ElevationGrid::inferOverhangs(ElevationMap& map) const
   auto& ceil = map.layer(layer::CEILING);
   auto& elev = map.layer(layer::ELEVATION);
   const float gap_class = static_cast<float>(CellClass::GAP);
-  if (std::find(cls.begin(), cls.end(), gap_class) == cls.end())
-    return;
   // -1 where a proven gap is, so the window minimum finds GAP cells nearby.
   std::vector<float> gap_mark(cls.size(), NaNf);
   for (std::size_t i = 0; i < cls.size(); ++i)

@@ -90,6 +90,7 @@ private:
   void resetCell(std::size_t s);
   std::size_t storageIndex(int cx, int cy) const;
   void classifySweepCell(const float* z_sorted, std::size_t n, float& gap_floor, float& ceiling, std::int8_t& cls) const;
+  /// Called by toMap() when a cell has class GAP.
   void inferOverhangs(ElevationMap& map) const;
 
   GridConfig config_;
