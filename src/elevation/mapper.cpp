@@ -1,9 +1,20 @@
 #include "rover_turn_assist/elevation/mapper.h"
 
+#include <malloc.h>
+
 #include "rover_turn_assist/elevation/traversability.h"
 
 namespace rover_turn_assist::elevation
 {
+void keepFreedMemory()
+{
+#ifdef __GLIBC__
+  // Layers (2.5 MB at 800 x 800) stay on the heap instead of mmap; the heap is never trimmed.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, -1);
+#endif
+}
+
 Mapper::Mapper(const MapperConfig& config, FilterChain chain, double center_x_m, double center_y_m)
   : config_(config), chain_(std::move(chain)), grid_(config.grid, center_x_m, center_y_m)
 {

@@ -4,6 +4,7 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "elevation_mapper");
+  rover_turn_assist::elevation::keepFreedMemory();
   try
   {
     rover_turn_assist::nodes::ElevationMapperNode node(ros::NodeHandle(), ros::NodeHandle("~"));

@@ -8,6 +8,13 @@
 
 namespace rover_turn_assist::elevation
 {
+/// For a process that maps sweep after sweep (the node): keep memory that malloc gets back for
+/// the next update instead of returning it to the kernel. An update allocates and frees tens of
+/// megabytes of layers; returned pages come back as fresh zeroed page faults (a third of an
+/// update's time in bench_elevation) and the resident size swings by some 20 % with the update
+/// phase, which a soak reads as growth. Call once at start; glibc only.
+void keepFreedMemory();
+
 /// Owns the grid and the chain. Not thread-safe.
 class Mapper
 {

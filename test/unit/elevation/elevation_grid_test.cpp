@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <cmath>
 #include <random>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/elevation_grid.h"
+#include "rover_turn_assist/elevation/mapper.h"
 
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::elevation;
@@ -247,5 +251,39 @@ TEST(ElevationGrid, ReplaceModeMapIsTheLastSweepAloneAfterMovesAndOverlaps)
       }
       EXPECT_EQ(differ, 0) << "round " << round << " layer " << name;
     }
+  }
+}
+
+TEST(Mapper, HeapInUseStaysFlatOverManySweeps)
+{
+  // The soak's memory check without RSS: bytes malloc has handed out and not got back, over
+  // sweeps of varying size while the map follows a moving rover, in both modes.
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
+  MapperConfig config = loadMapperConfigFile(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml", vehicle);
+  config.grid.length_x_m = config.grid.length_y_m = 2.0;
+  const auto chain = loadFilterChainFile(std::string(RTA_SOURCE_DIR) + "/config/elevation_filters.yaml");
+  for (bool fuse : {false, true})
+  {
+    config.grid.fuse_sweeps = fuse;
+    Mapper mapper(config, FilterChain(chain), 0.0, 0.0);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    auto update = [&](int i) {
+      const float cx = 0.05f * i, cy = 0.02f * (i % 7);
+      mapper.moveTo(cx, cy);
+      std::vector<Point3f> pts(i % 2 ? 3000 : 5000);
+      for (auto& p : pts)
+        p = {cx + u(rng), cy + u(rng), 0.02f * u(rng)};
+      mapper.integrate(pts);
+      const auto out = mapper.compute("odom");
+      EXPECT_EQ(out.traversability.data.size(), out.map.geometry().cells());
+    };
+    for (int i = 0; i < 4; ++i)
+      update(i);  // scratch grows to the largest sweep
+    const auto before = mallinfo2();
+    for (int i = 4; i < 40; ++i)
+      update(i);
+    const auto after = mallinfo2();
+    EXPECT_LE(after.uordblks + after.hblkhd, before.uordblks + before.hblkhd + 64 * 1024) << "fuse " << fuse;
   }
 }
