@@ -433,6 +433,16 @@ inline float med3(float a, float b, float c)
   return std::max(std::min(a, b), std::min(std::max(a, b), c));
 }
 
+/// Median of the six values of sorted columns i and j: the mean of the 3rd and the 4th smallest,
+/// the k-th smallest being the least max(a_p, b_q) over p + q = k (a_0 = b_0 = -inf).
+float median6(const float* lo, const float* mid, const float* hi, int i, int j)
+{
+  const float a0 = lo[i], a1 = mid[i], a2 = hi[i], b0 = lo[j], b1 = mid[j], b2 = hi[j];
+  const float third = std::min(std::min(a2, b2), std::min(std::max(a0, b1), std::max(a1, b0)));
+  const float fourth = std::min(std::min(std::max(a0, b2), std::max(a1, b1)), std::max(a2, b0));
+  return 0.5f * (third + fourth);
+}
+
 /// Columns (a[x], b[x], c[x]) sorted into lo <= mid <= hi; with FLAGS, bad[x] if one is not
 /// finite.
 template <bool FLAGS>
@@ -960,6 +970,10 @@ void medianFilter(const GridGeometry& g, const std::vector<float>& v, int size, 
       {
         sortColumns<false>(src - W, src, src + W, w, lo.data(), mid.data(), hi.data(), col_bad.data());
         medianOfColumns<false>(lo.data(), mid.data(), hi.data(), col_bad.data(), w, dst, redo.data());
+        // The ends have two sorted columns: their 3rd and 4th smallest values.
+        dst[0] = median6(lo.data(), mid.data(), hi.data(), 0, 1);
+        dst[W - 1] = median6(lo.data(), mid.data(), hi.data(), w - 2, w - 1);
+        redo[0] = redo[W - 1] = 0;
       }
       else
       {
