@@ -1,12 +1,14 @@
-// bench_elevation --output FILE.json: binning 62k points into 800 x 800 cells, each 3x3 filter
-// over 640k cells against its OpenCV counterpart on NaN-free input, and a full update (bin +
-// two filters + traversability + messages). Anchors are measured in the same run.
+// bench_elevation --output FILE.json: binning 62k points into 800 x 800 cells, each filter over
+// 640k cells against its OpenCV counterpart on NaN-free input (both single-threaded, timed in
+// turn), and a full update (bin + two filters + traversability + messages) with the time of
+// each stage. Anchors are measured in the same run.
 #include <sys/utsname.h>
 #include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -48,6 +50,22 @@ std::vector<double> time(const std::function<void()>& f, int repeats = REPEATS)
     f();
     ms.push_back(threadMs() - t0);
   }
+  return ms;
+}
+
+/// Times of each function, called in turn: a figure and its anchors see the same load.
+std::vector<std::vector<double>> timeInterleaved(const std::vector<std::function<void()>>& fs, int repeats = REPEATS)
+{
+  for (const auto& f : fs)
+    f();
+  std::vector<std::vector<double>> ms(fs.size());
+  for (int i = 0; i < repeats; ++i)
+    for (std::size_t k = 0; k < fs.size(); ++k)
+    {
+      const double t0 = threadMs();
+      fs[k]();
+      ms[k].push_back(threadMs() - t0);
+    }
   return ms;
 }
 
@@ -99,6 +117,7 @@ int main(int argc, char** argv)
     return 2;
   }
   cv::setNumThreads(1);  // "on one core"
+  keepFreedMemory();     // as elevation_mapper_node does
   std::mt19937 rng(5);
   nlohmann::json results = nlohmann::json::array();
 
@@ -111,10 +130,9 @@ int main(int argc, char** argv)
   g.origin_x_m = g.origin_y_m = -4.0;
   const auto pts = terrainPoints(62000, rng);
   ElevationGrid grid(gc, g);
-  const auto bin_ms = time([&] { grid.integrate(pts); });
   // Anchor: the plainest mean binning (sum and count arrays, cleared each time).
   std::vector<float> sum(g.cells()), cnt(g.cells());
-  const auto naive_ms = time([&] {
+  const auto naive = [&] {
     std::fill(sum.begin(), sum.end(), 0.0f);
     std::fill(cnt.begin(), cnt.end(), 0.0f);
     for (const auto& p : pts)
@@ -125,46 +143,73 @@ int main(int argc, char** argv)
       sum[i] += p.z;
       cnt[i] += 1.0f;
     }
-  });
+  };
+  const auto bin = timeInterleaved({[&] { grid.integrate(pts); }, naive});
+  const auto& bin_ms = bin[0];
   results.push_back(entry("bin 62k points into 800x800 (mean, Welford, min/max, classes)", bin_ms,
-                          "naive sum/count binning with clearing", median(naive_ms), "<= 2 ms"));
+                          "naive sum/count binning with clearing", median(bin[1]), "<= 2 ms"));
 
-  // Filters on a NaN-free 800 x 800 map.
+  // Filters on a NaN-free 800 x 800 map; OpenCV single-threaded like ours, on the same data,
+  // each anchor timed in turn with its filter.
   elevation::ElevationMap m(g);
   auto& e = m.add(layer::ELEVATION);
-  m.add(layer::VARIANCE, 1e-4f);
+  auto& var = m.add(layer::VARIANCE, 1e-4f);
   m.add(layer::COUNT, 5.0f);
   std::uniform_real_distribution<float> hu(-0.1f, 0.3f);
   for (auto& v : e)
     v = hu(rng);
   const cv::Mat img(SIDE, SIDE, CV_32FC1, e.data());
-  cv::Mat dst;
+  const cv::Mat var_img(SIDE, SIDE, CV_32FC1, var.data());
+  cv::Mat dst, wgt, wh, num, den;
   const cv::Mat thesis = (cv::Mat_<float>(3, 3) << 1, 2, 1, 2, 4, 2, 1, 2, 1) / 16.0f;
-  const auto blur_ms = time([&] { cv::blur(img, dst, cv::Size(3, 3)); });
-  const auto median_ms = time([&] { cv::medianBlur(img, dst, 3); });
-  const auto median5_ms = time([&] { cv::medianBlur(img, dst, 5); });
-  const auto filter2d_ms = time([&] { cv::filter2D(img, dst, CV_32F, thesis); });
+  const cv::Mat thesis_1d = (cv::Mat_<float>(3, 1) << 0.25f, 0.5f, 0.25f);
+  const std::function<void()> blur = [&] { cv::blur(img, dst, cv::Size(3, 3)); };
+  const std::function<void()> median3 = [&] { cv::medianBlur(img, dst, 3); };
+  const std::function<void()> median5 = [&] { cv::medianBlur(img, dst, 5); };
+  const std::function<void()> filter2d = [&] { cv::filter2D(img, dst, CV_32F, thesis); };
+  const std::function<void()> sep2d = [&] { cv::sepFilter2D(img, dst, CV_32F, thesis_1d, thesis_1d); };
+  // The weighted convolution in OpenCV (NaN-unaware): w = 1 / max(var, floor), then
+  // sepFilter2D(w h) / sepFilter2D(w).
+  const std::function<void()> weighted_cv = [&] {
+    cv::max(var_img, 1e-4, wgt);
+    cv::divide(1.0, wgt, wgt);
+    cv::multiply(wgt, img, wh);
+    cv::sepFilter2D(wh, num, CV_32F, thesis_1d, thesis_1d);
+    cv::sepFilter2D(wgt, den, CV_32F, thesis_1d, thesis_1d);
+    cv::divide(num, den, dst);
+  };
   struct Case
   {
-    std::string type, anchor;
-    double anchor_ms;
+    std::string type;
+    std::vector<std::pair<std::string, std::function<void()>>> anchors;  ///< the first is reported
     std::string target;
   };
   const std::vector<Case> cases{
-      {"mean", "cv::blur 3x3", median(blur_ms), "<= 5 ms and <= 1.5x OpenCV"},
-      {"median", "cv::medianBlur 3", median(median_ms), "<= 5 ms and <= 1.5x OpenCV"},
-      {"convolution", "cv::filter2D thesis kernel", median(filter2d_ms), "<= 5 ms and <= 1.5x OpenCV"},
-      {"weighted_convolution", "cv::filter2D thesis kernel", median(filter2d_ms), "<= 5 ms and <= 1.5x OpenCV"},
-      {"certainty", "cv::medianBlur 3", median(median_ms), "<= 5 ms"},
-      {"spike_median_5x5", "cv::medianBlur 5", median(median5_ms), "(5x5, no target)"},
-      {"fill_holes", "cv::blur 3x3", median(blur_ms), "(no target)"},
+      {"mean", {{"cv::blur 3x3", blur}}, "<= 5 ms and <= 1.5x OpenCV"},
+      {"median", {{"cv::medianBlur 3", median3}}, "<= 5 ms and <= 1.5x OpenCV"},
+      {"convolution", {{"cv::sepFilter2D thesis kernel", sep2d}, {"cv::filter2D", filter2d}},
+       "<= 5 ms and <= 1.5x OpenCV"},
+      {"weighted_convolution",
+       {{"OpenCV weighted: max, divide, multiply, 2 x sepFilter2D, divide", weighted_cv}, {"cv::filter2D", filter2d}},
+       "<= 5 ms and <= 1.5x OpenCV"},
+      {"certainty", {{"cv::medianBlur 3", median3}}, "<= 5 ms"},
+      {"spike_median_5x5", {{"cv::medianBlur 5", median5}}, "(5x5, no target)"},
+      {"fill_holes", {{"cv::blur 3x3", blur}}, "(no target)"},
   };
   for (const auto& c : cases)
   {
     FilterChain chain({{c.type, c.type, ParamMap()}});
     std::vector<float> out;
-    const auto ms = time([&] { chain.applyOne(0, m, e, out); });
-    results.push_back(entry("filter " + c.type + " over 640k cells (NaN-free)", ms, c.anchor, c.anchor_ms, c.target));
+    std::vector<std::function<void()>> fs{[&] { chain.applyOne(0, m, e, out); }};
+    for (const auto& a : c.anchors)
+      fs.push_back(a.second);
+    const auto ms = timeInterleaved(fs);
+    std::string note;
+    for (std::size_t k = 1; k < c.anchors.size(); ++k)
+      note += (note.empty() ? "" : "; ") + std::string("vs ") + c.anchors[k].first + " (" +
+              std::to_string(median(ms[k + 1])) + " ms): ratio " + std::to_string(median(ms[0]) / median(ms[k + 1]));
+    results.push_back(entry("filter " + c.type + " over 640k cells (NaN-free)", ms[0], c.anchors[0].first,
+                            median(ms[1]), c.target, note));
   }
 
   // Full update: bin + two filters + traversability + the two map messages.
@@ -182,9 +227,37 @@ int main(int argc, char** argv)
         bytes = map_msg.layers.size() * map_msg.layers[0].data.size() * 4 + grid_msg.data.size();
       },
       20);
+  // Where the time goes: the same steps one at a time.
+  std::vector<std::vector<double>> stage(5);
+  for (int i = 0; i < 20; ++i)
+  {
+    double t = threadMs();
+    auto lap = [&](std::size_t k) {
+      const double now = threadMs();
+      stage[k].push_back(now - t);
+      t = now;
+    };
+    mapper.integrate(pts);
+    lap(0);
+    elevation::ElevationMap snapshot = mapper.grid().toMap();
+    lap(1);
+    mapper.chain().apply(snapshot);
+    lap(2);
+    const auto trav = computeTraversability(snapshot, mapper.config().traversability);
+    lap(3);
+    const auto map_msg = nodes::toMessage(snapshot, {"mean", "variance", "count", "min", "max", "filtered", "class"},
+                                          ros::Time(0));
+    const auto grid_msg = nodes::toMessage(trav, ros::Time(0));
+    lap(4);
+  }
+  char stages[200];
+  std::snprintf(stages, sizeof(stages),
+                "stages (medians): bin %.2f, snapshot %.2f, filters %.2f, traversability %.2f, messages %.2f ms",
+                median(stage[0]), median(stage[1]), median(stage[2]), median(stage[3]), median(stage[4]));
   results.push_back(entry("full update: bin + certainty + weighted_convolution + traversability + messages", full_ms,
                           "bin only", median(bin_ms), "<= 25 ms",
-                          "messages " + std::to_string(bytes / 1000000) + " MB (7 layers + grid)"));
+                          std::string(stages) + "; messages " + std::to_string(bytes / 1000000) +
+                    " MB (7 layers + grid); allocator as in the node (keepFreedMemory)"));
 
   const nlohmann::json doc = {{"area", "elevation"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
   std::ofstream(output) << doc.dump(2) << "\n";
