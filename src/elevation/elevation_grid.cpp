@@ -235,15 +235,17 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     float* z = cell_z_.data();
     for (std::uint32_t k = 0; k < n; ++k)
       z[k] = points_[b + k].z;
-    // Welford over the sweep's points, in double: the thesis average and the point spread.
-    double mean = 0.0, m2 = 0.0;
-    for (std::uint32_t k = 0; k < n; ++k)
+    // Welford over the sweep's points, in double: the thesis average and the point spread. Most
+    // cells of a 1 cm grid hold one point, where it gives mean z and m2 0 without a division.
+    double mean = z[0], m2 = 0.0;
+    for (std::uint32_t k = 1; k < n; ++k)
     {
       const double d = z[k] - mean;
       mean += d / (k + 1);
       m2 += d * (z[k] - mean);
     }
-    std::sort(z, z + n);
+    if (n > 1)
+      std::sort(z, z + n);
     float gap_floor, ceiling;
     std::int8_t cls;
     classifySweepCell(z, n, gap_floor, ceiling, cls);
