@@ -443,11 +443,11 @@ float median6(const float* lo, const float* mid, const float* hi, int i, int j)
   return 0.5f * (third + fourth);
 }
 
-/// Columns (a[x], b[x], c[x]) sorted into lo <= mid <= hi; with FLAGS, bad[x] if one is not
-/// finite.
-template <bool FLAGS>
-RTA_ROW_LOOP void sortColumns(const float* a, const float* b, const float* c, int w, float* __restrict lo,
-                              float* __restrict mid, float* __restrict hi, std::uint8_t* __restrict bad)
+/// Columns (a[x], b[x], c[x]) sorted into lo <= mid <= hi; with flags, bad[x] if one is not
+/// finite. (A plain bool, not a template parameter: clang cannot clone templates.)
+RTA_ROW_LOOP void sortColumns(const float* a, const float* b, const float* c, int w, bool flags,
+                              float* __restrict lo, float* __restrict mid, float* __restrict hi,
+                              std::uint8_t* __restrict bad)
 {
   for (int x = 0; x < w; ++x)
   {
@@ -457,16 +457,15 @@ RTA_ROW_LOOP void sortColumns(const float* a, const float* b, const float* c, in
     mid[x] = q;
     hi[x] = s;
   }
-  if (FLAGS)
+  if (flags)
     for (int x = 0; x < w; ++x)
       bad[x] = !(finite(a[x]) & finite(b[x]) & finite(c[x]));
 }
 
-/// 3x3 medians from sorted columns for 0 < x < w-1; redo[x] at both ends and, with FLAGS,
+/// 3x3 medians from sorted columns for 0 < x < w-1; redo[x] at both ends and, with flags,
 /// where the window is not all finite.
-template <bool FLAGS>
 RTA_ROW_LOOP void medianOfColumns(const float* lo, const float* mid, const float* hi, const std::uint8_t* bad, int w,
-                                  float* __restrict dst, std::uint8_t* __restrict redo)
+                                  bool flags, float* __restrict dst, std::uint8_t* __restrict redo)
 {
   for (int x = 1; x + 1 < w; ++x)
   {
@@ -475,7 +474,7 @@ RTA_ROW_LOOP void medianOfColumns(const float* lo, const float* mid, const float
     const float u = std::min(std::min(hi[x - 1], hi[x]), hi[x + 1]);
     dst[x] = med3(l, m, u);
   }
-  if (FLAGS)
+  if (flags)
     for (int x = 1; x + 1 < w; ++x)
       redo[x] = bad[x - 1] | bad[x] | bad[x + 1];
   else
@@ -966,19 +965,14 @@ void medianFilter(const GridGeometry& g, const std::vector<float>& v, int size, 
       // median of the middles, min of the highs). Windows with a non-finite cell are redone;
       // three full rows have none.
       const bool full = known[y - 1] == w && known[y] == w && known[y + 1] == w;
+      sortColumns(src - W, src, src + W, w, !full, lo.data(), mid.data(), hi.data(), col_bad.data());
+      medianOfColumns(lo.data(), mid.data(), hi.data(), col_bad.data(), w, !full, dst, redo.data());
       if (full)
       {
-        sortColumns<false>(src - W, src, src + W, w, lo.data(), mid.data(), hi.data(), col_bad.data());
-        medianOfColumns<false>(lo.data(), mid.data(), hi.data(), col_bad.data(), w, dst, redo.data());
         // The ends have two sorted columns: their 3rd and 4th smallest values.
         dst[0] = median6(lo.data(), mid.data(), hi.data(), 0, 1);
         dst[W - 1] = median6(lo.data(), mid.data(), hi.data(), w - 2, w - 1);
         redo[0] = redo[W - 1] = 0;
-      }
-      else
-      {
-        sortColumns<true>(src - W, src, src + W, w, lo.data(), mid.data(), hi.data(), col_bad.data());
-        medianOfColumns<true>(lo.data(), mid.data(), hi.data(), col_bad.data(), w, dst, redo.data());
       }
     }
     else
