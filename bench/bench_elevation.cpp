@@ -206,8 +206,12 @@ int main(int argc, char** argv)
     const auto ms = timeInterleaved(fs);
     std::string note;
     for (std::size_t k = 1; k < c.anchors.size(); ++k)
-      note += (note.empty() ? "" : "; ") + std::string("vs ") + c.anchors[k].first + " (" +
-              std::to_string(median(ms[k + 1])) + " ms): ratio " + std::to_string(median(ms[0]) / median(ms[k + 1]));
+    {
+      char other[200];
+      std::snprintf(other, sizeof(other), "%svs %s (%.3g ms): ratio %.3g", note.empty() ? "" : "; ",
+                    c.anchors[k].first.c_str(), median(ms[k + 1]), median(ms[0]) / median(ms[k + 1]));
+      note += other;
+    }
     results.push_back(entry("filter " + c.type + " over 640k cells (NaN-free)", ms[0], c.anchors[0].first,
                             median(ms[1]), c.target, note));
   }
