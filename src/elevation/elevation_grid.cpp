@@ -20,6 +20,9 @@ void requirePositive(double v, const char* name)
     throw ConfigError(std::string("elevation grid: ") + name + " = " + std::to_string(v) + " must be positive");
 }
 
+/// How many points ahead integrate() prefetches their cell.
+constexpr std::size_t PREFETCH = 24;
+
 int positiveMod(int a, int m)
 {
   const int r = a % m;
@@ -82,14 +85,12 @@ ElevationGrid::ElevationGrid(const GridConfig& config, const GridGeometry& geome
 
 void ElevationGrid::allocate()
 {
-  const std::size_t n = geometry_.cells();
-  cells_.assign(n, Cell{});
-  sweep_.assign(n, SweepSlot{});
-  touched_.clear();
+  cells_.assign(geometry_.cells(), Cell{});
   last_touched_.clear();
 }
 
-void ElevationGrid::resetCell(std::size_t s)
+// inline: these run per point or cell, and a shared library call (PLT) costs more than they do.
+inline void ElevationGrid::resetCell(std::size_t s)
 {
   cells_[s] = Cell{};
 }
@@ -118,7 +119,7 @@ GridGeometry ElevationGrid::geometry() const
   return geometry_;
 }
 
-std::size_t ElevationGrid::storageIndex(int cx, int cy) const
+inline std::size_t ElevationGrid::storageIndex(int cx, int cy) const
 {
   int sx = cx + offset_x_;
   if (sx >= geometry_.width)
@@ -129,8 +130,8 @@ std::size_t ElevationGrid::storageIndex(int cx, int cy) const
   return static_cast<std::size_t>(sy) * geometry_.width + sx;
 }
 
-void ElevationGrid::classifySweepCell(const float* z, std::size_t n, float& gap_floor, float& ceiling,
-                                      std::int8_t& cls) const
+inline void ElevationGrid::classifySweepCell(const float* z, std::size_t n, float& gap_floor, float& ceiling,
+                                             std::int8_t& cls) const
 {
   gap_floor = NaNf;
   ceiling = NaNf;
@@ -176,16 +177,13 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
   const auto& g = geometry_;
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
   const double ox = g.origin_x_m, oy = g.origin_y_m;
-  point_cell_.resize(points.size());
-  touched_.clear();
-  // Pass 1: cell of every point and the count per cell (counting sort).
-  for (std::size_t i = 0; i < points.size(); ++i)
+  points_.resize(points.size());
+  std::size_t n_in = 0;
+  for (const Point3f& p : points)
   {
-    const Point3f& p = points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
     {
       ++stats.non_finite;
-      point_cell_[i] = UINT32_MAX;
       continue;
     }
     const float fx = static_cast<float>((p.x - ox) * inv_res);
@@ -193,52 +191,67 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(g.width) && fy < static_cast<float>(g.height)))
     {
       ++stats.outside;
-      point_cell_[i] = UINT32_MAX;
       continue;
     }
-    const std::size_t s = storageIndex(static_cast<int>(fx), static_cast<int>(fy));
-    point_cell_[i] = static_cast<std::uint32_t>(s);
-    if (sweep_[s].count++ == 0)
-      touched_.push_back(static_cast<std::uint32_t>(s));
-    ++stats.accepted;
+    points_[n_in].cell = static_cast<std::uint32_t>(storageIndex(static_cast<int>(fx), static_cast<int>(fy)));
+    points_[n_in++].z = p.z;
   }
-  std::uint32_t offset = 0;
-  for (std::uint32_t s : touched_)
+  points_.resize(n_in);
+  stats.accepted = n_in;
+  // Points by cell, keeping their order within a cell: an LSD radix sort, 11 bits a pass. The
+  // cells are then visited in memory order, which prefetching can run ahead of.
+  constexpr unsigned DIGIT = 11;
+  unsigned bits = 1;
+  while ((std::size_t{1} << bits) < g.cells())
+    ++bits;
+  points_tmp_.resize(points_.size());
+  for (unsigned shift = 0; shift < bits; shift += DIGIT)
   {
-    sweep_[s].offset = offset;
-    offset += sweep_[s].count;
+    std::uint32_t start[(1u << DIGIT) + 1] = {};
+    for (const CellPoint& p : points_)
+      ++start[((p.cell >> shift) & ((1u << DIGIT) - 1)) + 1];
+    for (unsigned d = 0; d < (1u << DIGIT); ++d)
+      start[d + 1] += start[d];
+    for (const CellPoint& p : points_)
+      points_tmp_[start[(p.cell >> shift) & ((1u << DIGIT) - 1)]++] = p;
+    points_.swap(points_tmp_);
   }
-  sorted_z_.resize(offset);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (point_cell_[i] != UINT32_MAX)
-      sorted_z_[sweep_[point_cell_[i]].offset++] = points[i].z;
 
-  if (!config_.fuse_sweeps)
-  {
-    for (std::uint32_t s : last_touched_)
-      resetCell(s);
-  }
+  // Replace mode needs no clearing: toMap() reads only the cells in last_touched_, and each is
+  // written whole here.
+  last_touched_.clear();
   const double point_var = config_.point_noise_m * config_.point_noise_m;
-  for (std::uint32_t s : touched_)
+  for (std::size_t b = 0, e; b < points_.size(); b = e)
   {
-    const std::uint32_t n = sweep_[s].count;
-    float* z = sorted_z_.data() + (sweep_[s].offset - n);
-    sweep_[s].count = 0;
-    // Welford over the sweep's points, in double: the thesis average and the point spread.
-    double mean = 0.0, m2 = 0.0;
+    const std::uint32_t s = points_[b].cell;
+    e = b + 1;
+    while (e < points_.size() && points_[e].cell == s)
+      ++e;
+    // The grid is far larger than the caches: ask for the cells a few points ahead.
+    __builtin_prefetch(&cells_[points_[std::min(e + PREFETCH, points_.size() - 1)].cell], 1);
+    last_touched_.push_back(s);
+    const std::uint32_t n = static_cast<std::uint32_t>(e - b);
+    cell_z_.resize(n);
+    float* z = cell_z_.data();
     for (std::uint32_t k = 0; k < n; ++k)
+      z[k] = points_[b + k].z;
+    // Welford over the sweep's points, in double: the thesis average and the point spread. Most
+    // cells of a 1 cm grid hold one point, where it gives mean z and m2 0 without a division.
+    double mean = z[0], m2 = 0.0;
+    for (std::uint32_t k = 1; k < n; ++k)
     {
       const double d = z[k] - mean;
       mean += d / (k + 1);
       m2 += d * (z[k] - mean);
     }
-    std::sort(z, z + n);
+    if (n > 1)
+      std::sort(z, z + n);
     float gap_floor, ceiling;
     std::int8_t cls;
     classifySweepCell(z, n, gap_floor, ceiling, cls);
     const double meas_var = std::clamp(point_var / n, config_.min_variance_m2, config_.max_variance_m2);
 
-    if (cells_[s].count == 0)
+    if (!config_.fuse_sweeps || cells_[s].count == 0)
     {
       cells_[s].h = static_cast<float>(mean);
       cells_[s].est_var = static_cast<float>(meas_var);
@@ -278,7 +291,6 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     cells_[s].cls = cls;
     ++stats.cells_updated;
   }
-  last_touched_.swap(touched_);
   return stats;
 }
 
@@ -325,61 +337,83 @@ void ElevationGrid::moveTo(double center_x_m, double center_y_m)
 
 ElevationMap ElevationGrid::toMap() const
 {
-  ElevationMap map(geometry_);
-  auto& mean = map.add(layer::MEAN);
-  auto& variance = map.add(layer::VARIANCE);
-  auto& count = map.add(layer::COUNT, 0.0f);
-  auto& mn = map.add(layer::MIN);
-  auto& mx = map.add(layer::MAX);
-  auto& est = map.add(layer::ESTIMATE_VARIANCE);
-  auto& gap = map.add(layer::GAP_FLOOR);
-  auto& ceil = map.add(layer::CEILING);
-  auto& cls = map.add(layer::CLASS);
-  auto& elev = map.add(layer::ELEVATION);
+  enum Layer
+  {
+    MEAN,
+    VARIANCE,
+    COUNT,
+    MIN,
+    MAX,
+    EST,
+    GAP,
+    CEIL,
+    CLS,
+    ELEV,
+    LAYERS
+  };
+  const std::string* names[LAYERS] = {&layer::MEAN,      &layer::VARIANCE,          &layer::COUNT,
+                                      &layer::MIN,       &layer::MAX,               &layer::ESTIMATE_VARIANCE,
+                                      &layer::GAP_FLOOR, &layer::CEILING,           &layer::CLASS,
+                                      &layer::ELEVATION};
   const int w = geometry_.width, h = geometry_.height;
-  auto write = [&](std::size_t s, std::size_t o) {
-    const Cell& c = cells_[s];
+  const std::size_t W = static_cast<std::size_t>(w);
+  // Row by row: a row of every layer is filled and written while it is in cache, then appended
+  // (filling whole layers first and scattering the cells into them missed the cache per cell).
+  std::vector<float> data[LAYERS];
+  for (auto& d : data)
+    d.reserve(geometry_.cells());
+  std::vector<float> row(LAYERS * W);
+  auto at = [&](Layer l, int cx) -> float& { return row[l * W + static_cast<std::size_t>(cx)]; };
+  bool any_gap = false;
+  auto write = [&](const Cell& c, int cx) {
     const std::uint32_t n = c.count;
-    if (n == 0)
-      return;
-    mean[o] = c.h;
-    variance[o] = n > 1 ? static_cast<float>(c.pts_m2 / (n - 1)) : 0.0f;
-    count[o] = static_cast<float>(n);
-    mn[o] = c.min;
-    mx[o] = c.max;
-    est[o] = c.est_var;
-    gap[o] = c.gap_floor;
-    ceil[o] = c.ceiling;
-    cls[o] = c.cls;
+    at(MEAN, cx) = c.h;
+    at(VARIANCE, cx) = n > 1 ? static_cast<float>(c.pts_m2 / (n - 1)) : 0.0f;
+    at(COUNT, cx) = static_cast<float>(n);
+    at(MIN, cx) = c.min;
+    at(MAX, cx) = c.max;
+    at(EST, cx) = c.est_var;
+    at(GAP, cx) = c.gap_floor;
+    at(CEIL, cx) = c.ceiling;
+    at(CLS, cx) = c.cls;
     switch (static_cast<CellClass>(c.cls))
     {
       case CellClass::VERTICAL:
-        elev[o] = c.max;
+        at(ELEV, cx) = c.max;
         break;
       case CellClass::GAP:
-        elev[o] = c.gap_floor;
+        at(ELEV, cx) = c.gap_floor;
+        any_gap = true;
         break;
       default:
-        elev[o] = c.h;
+        at(ELEV, cx) = c.h;
     }
   };
-  if (!config_.fuse_sweeps)
+  for (int cy = 0; cy < h; ++cy)
   {
-    // Replace mode: only the last sweep's cells hold data, so visit just those.
-    for (std::uint32_t s : last_touched_)
+    for (int l = 0; l < LAYERS; ++l)
+      std::fill_n(row.begin() + l * W, W, l == COUNT ? 0.0f : NaNf);
+    if (!config_.fuse_sweeps)
     {
-      const int cx = positiveMod(static_cast<int>(s % w) - offset_x_, w);
-      const int cy = positiveMod(static_cast<int>(s / w) - offset_y_, h);
-      write(s, static_cast<std::size_t>(cy) * w + cx);
+      // Replace mode: only the last sweep's cells hold data, so visit just those of this row.
+      const std::size_t first = static_cast<std::size_t>(positiveMod(cy + offset_y_, h)) * W;
+      for (auto it = std::lower_bound(last_touched_.begin(), last_touched_.end(), first);
+           it != last_touched_.end() && *it < first + W; ++it)
+        if (cells_[*it].count > 0)  // not cleared by a move since
+          write(cells_[*it], positiveMod(static_cast<int>(*it - first) - offset_x_, w));
     }
-  }
-  else
-  {
-    for (int cy = 0; cy < h; ++cy)
+    else
       for (int cx = 0; cx < w; ++cx)
-        write(storageIndex(cx, cy), static_cast<std::size_t>(cy) * w + cx);
+        if (cells_[storageIndex(cx, cy)].count > 0)
+          write(cells_[storageIndex(cx, cy)], cx);
+    for (int l = 0; l < LAYERS; ++l)
+      data[l].insert(data[l].end(), row.begin() + l * W, row.begin() + (l + 1) * W);
   }
-  inferOverhangs(map);
+  ElevationMap map(geometry_);
+  for (int l = 0; l < LAYERS; ++l)
+    map.add(*names[l], std::move(data[l]));
+  if (any_gap)
+    inferOverhangs(map);
   return map;
 }
 
@@ -395,17 +429,11 @@ void ElevationGrid::inferOverhangs(ElevationMap& map) const
   auto& ceil = map.layer(layer::CEILING);
   auto& elev = map.layer(layer::ELEVATION);
   const float gap_class = static_cast<float>(CellClass::GAP);
-  bool any_gap = false;
   // -1 where a proven gap is, so the window minimum finds GAP cells nearby.
   std::vector<float> gap_mark(cls.size(), NaNf);
   for (std::size_t i = 0; i < cls.size(); ++i)
     if (cls[i] == gap_class)
-    {
       gap_mark[i] = -1.0f;
-      any_gap = true;
-    }
-  if (!any_gap)
-    return;
   const std::vector<float> near_gap = detail::windowMin(gap_mark, w, h, r);
   // The floor near a cell: the lowest point of the ordinary cells and the floors under gaps.
   std::vector<float> floor(mn.size(), NaNf);

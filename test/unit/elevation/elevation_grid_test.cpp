@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <cmath>
 #include <random>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/elevation_grid.h"
+#include "rover_turn_assist/elevation/mapper.h"
 
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::elevation;
@@ -187,4 +191,99 @@ TEST(ElevationGrid, RejectsBadConfiguration)
   GridConfig other = c;
   other.resolution_m = 0.02;
   EXPECT_THROW(grid.updateThresholds(other), ConfigError);
+}
+
+TEST(ElevationMap, AddTakesOverCellsAndChecksTheirCount)
+{
+  ElevationMap m(smallGeometry(3, 2));
+  std::vector<float> cells(6, 1.5f);
+  const float* storage = cells.data();
+  const auto& l = m.add("a", std::move(cells));
+  EXPECT_EQ(l.data(), storage);  // taken over, not copied
+  EXPECT_EQ(m.layer("a"), std::vector<float>(6, 1.5f));
+  m.add("a", std::vector<float>(6, 2.0f));
+  EXPECT_EQ(m.names().size(), 1u);
+  EXPECT_EQ(m.at("a", 2, 1), 2.0f);
+  EXPECT_THROW(m.add("b", std::vector<float>(5, 0.0f)), DataError);
+}
+
+TEST(ElevationGrid, ReplaceModeMapIsTheLastSweepAloneAfterMovesAndOverlaps)
+{
+  GridConfig c;
+  c.resolution_m = 0.1;
+  c.length_x_m = 3.0;
+  c.length_y_m = 2.0;
+  c.gap_clearance_m = 0.3;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  // Points around (cx, cy), some outside the map or not finite; stacks that make every class.
+  auto sweep = [&](float cx, float cy) {
+    std::vector<Point3f> pts;
+    for (int i = 0; i < 400; ++i)
+    {
+      const float x = cx + 4.0f * (u(rng) - 0.5f), y = cy + 3.0f * (u(rng) - 0.5f);
+      const float kind = u(rng);
+      const float z = kind < 0.1f ? 0.5f + u(rng) : kind < 0.2f ? 0.3f * u(rng) : 0.01f * u(rng);
+      pts.push_back({x, y, i % 97 == 0 ? NAN : z});
+    }
+    return pts;
+  };
+  ElevationGrid grid(c, 0.0, 0.0);
+  for (int round = 0; round < 12; ++round)
+  {
+    if (round % 3 != 2)
+      grid.moveTo(0.37 * round - 1.0, 0.21 * round - 0.8);
+    const auto pts = sweep(0.4f * round - 1.0f, 0.2f * round - 0.8f);
+    const BinningStats s = grid.integrate(pts);
+    ElevationGrid fresh(c, grid.geometry());
+    const BinningStats f = fresh.integrate(pts);
+    EXPECT_EQ(s.accepted, f.accepted);
+    EXPECT_EQ(s.cells_updated, f.cells_updated);
+    const ElevationMap a = grid.toMap(), b = fresh.toMap();
+    ASSERT_EQ(a.names(), b.names());
+    for (const auto& name : a.names())
+    {
+      int differ = 0;
+      for (std::size_t i = 0; i < a.layer(name).size(); ++i)
+      {
+        const float p = a.layer(name)[i], q = b.layer(name)[i];
+        differ += !(p == q || (std::isnan(p) && std::isnan(q)));
+      }
+      EXPECT_EQ(differ, 0) << "round " << round << " layer " << name;
+    }
+  }
+}
+
+TEST(Mapper, HeapInUseStaysFlatOverManySweeps)
+{
+  // The soak's memory check without RSS: bytes malloc has handed out and not got back, over
+  // sweeps of varying size while the map follows a moving rover, in both modes.
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
+  MapperConfig config = loadMapperConfigFile(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml", vehicle);
+  config.grid.length_x_m = config.grid.length_y_m = 2.0;
+  const auto chain = loadFilterChainFile(std::string(RTA_SOURCE_DIR) + "/config/elevation_filters.yaml");
+  for (bool fuse : {false, true})
+  {
+    config.grid.fuse_sweeps = fuse;
+    Mapper mapper(config, FilterChain(chain), 0.0, 0.0);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    auto update = [&](int i) {
+      const float cx = 0.05f * i, cy = 0.02f * (i % 7);
+      mapper.moveTo(cx, cy);
+      std::vector<Point3f> pts(i % 2 ? 3000 : 5000);
+      for (auto& p : pts)
+        p = {cx + u(rng), cy + u(rng), 0.02f * u(rng)};
+      mapper.integrate(pts);
+      const auto out = mapper.compute("odom");
+      EXPECT_EQ(out.traversability.data.size(), out.map.geometry().cells());
+    };
+    for (int i = 0; i < 4; ++i)
+      update(i);  // scratch grows to the largest sweep
+    const auto before = mallinfo2();
+    for (int i = 4; i < 40; ++i)
+      update(i);
+    const auto after = mallinfo2();
+    EXPECT_LE(after.uordblks + after.hblkhd, before.uordblks + before.hblkhd + 64 * 1024) << "fuse " << fuse;
+  }
 }
