@@ -151,6 +151,23 @@ int main(int argc, char** argv)
            ros::WallTime::now() < deadline)
       ros::WallDuration(0.1).sleep();
 
+    // Warm-up, not timed: the customiser must have the map (a goal before it is refused).
+    const auto goal_msg = [](const Goal& g) {
+      geometry_msgs::PoseStamped goal;
+      goal.header.frame_id = "map";
+      goal.header.stamp = ros::Time::now();
+      goal.pose.position.x = g.x_m;
+      goal.pose.position.y = g.y_m;
+      goal.pose.orientation = transform("map", "goal", g.x_m, g.y_m, g.yaw_rad).transform.rotation;
+      return goal;
+    };
+    deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+    while (previews == 0 && ros::WallTime::now() < deadline)
+    {
+      goal_pub.publish(goal_msg({"warm-up", 1.5, 0.0, 0.0}));
+      ros::WallDuration(1.0).sleep();
+    }
+
     const std::vector<Goal> goals{{"turn around 1 m ahead", 2.0, 0.0, M_PI},
                                   {"straight 1.2 m", 2.2, 0.0, 0.0},
                                   {"0.3 m to the left, 0.8 m ahead", 1.8, 0.3, 0.0}};
@@ -162,13 +179,7 @@ int main(int argc, char** argv)
       int lost = 0;
       for (int r = 0; r < REPEATS; ++r)
       {
-        geometry_msgs::PoseStamped goal;
-        goal.header.frame_id = "map";
-        goal.header.stamp = ros::Time::now();
-        const auto t = transform("map", "goal", g.x_m, g.y_m, g.yaw_rad);
-        goal.pose.position.x = g.x_m;
-        goal.pose.position.y = g.y_m;
-        goal.pose.orientation = t.transform.rotation;
+        const geometry_msgs::PoseStamped goal = goal_msg(g);
         const unsigned before = previews;
         const auto t0 = Clock::now();
         goal_pub.publish(goal);
