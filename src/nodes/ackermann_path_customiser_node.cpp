@@ -170,12 +170,27 @@ void AckermannPathCustomiserNode::onGrid(const nav_msgs::OccupancyGrid::ConstPtr
   {
     ++bad_grids_;
     ROS_ERROR_THROTTLE(10.0, "traversability: %s; grid ignored", e.what());
+    return;
+  }
+  // A goal sent as soon as the first map appeared can overtake that (much larger) map.
+  if (pending_goal_)
+  {
+    const auto goal = *pending_goal_;
+    pending_goal_.reset();
+    ROS_INFO("planning the goal that arrived before the first map");
+    onGoal(boost::make_shared<geometry_msgs::PoseStamped>(goal));
   }
 }
 
 void AckermannPathCustomiserNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
 {
   const Outcome o = planAndPublish(std::nullopt, *msg, default_method_);
+  if (o.error_code == Response::NO_MAP)
+  {
+    pending_goal_ = *msg;
+    ROS_WARN("goal before the first traversability map: planned when the map arrives");
+    return;
+  }
   if (o.error_code == Response::OK)
     ROS_INFO("maneuver %u (%s): %s", o.maneuver.id, o.maneuver.method.c_str(), o.message.c_str());
   else
@@ -338,6 +353,14 @@ std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(co
   {
     note = " (plan_holonomic unavailable)";
     return out;
+  }
+  // The planner may receive the same new map a moment after this node did.
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(holonomic_timeout_s_);
+  while (srv.response.error_code == PlanHolonomic::Response::NO_MAP && ros::WallTime::now() < give_up)
+  {
+    ros::WallDuration(0.1).sleep();
+    if (!holonomic_client_.call(srv))
+      break;
   }
   if (srv.response.error_code != PlanHolonomic::Response::OK)
   {

@@ -238,7 +238,14 @@ TEST_F(CustomiserNode, NoMapBeforeTheGrid)
   const auto res = call(uTurn("seven_atomic"));
   EXPECT_EQ(res.error_code, PlanManeuver::Response::NO_MAP);
   EXPECT_FALSE(res.message.empty());
+  // An rviz goal that overtakes the first map is kept and planned when the map arrives.
+  ASSERT_TRUE(waitFor([] { return goal_pub_.getNumSubscribers() > 0; }));
+  const uint32_t before = preview().id;
+  goal_pub_.publish(pose(1.0, 0.0, M_PI));
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(preview().id, before);
   grid_pub_.publish(corridor());
+  EXPECT_TRUE(waitFor([&] { return preview().id != before; })) << "the early goal was not planned";
   // The grid is latched; planning with it proves it arrived.
   EXPECT_TRUE(waitFor([] { return call(uTurn("turn")).error_code == PlanManeuver::Response::OK; }));
 }

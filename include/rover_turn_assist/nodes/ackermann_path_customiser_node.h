@@ -63,6 +63,7 @@ private:
   uint32_t next_id_ = 1;
   unsigned failures_ = 0;      ///< requests without a maneuver (bad input, no path, internal errors)
   unsigned bad_grids_ = 0;
+  std::optional<geometry_msgs::PoseStamped> pending_goal_;  ///< a topic goal that came before any map
   std::string last_error_;
 
   tf2_ros::Buffer tf_buffer_;
