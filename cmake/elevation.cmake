@@ -22,7 +22,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/elevation/elevation_grid_test.cpp
     test/unit/elevation/filters_test.cpp
     test/unit/elevation/traversability_test.cpp
-    test/unit/elevation/io_test.cpp)
+    test/unit/elevation/io_test.cpp
+    test/unit/elevation/config_test.cpp)
   rta_add_gtest(elevation_unit_test SOURCES ${RTA_ELEVATION_TEST_SOURCES} LIBS rover_turn_assist_elevation)
   target_include_directories(elevation_unit_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(elevation_unit_test ${PCL_LIBRARIES})

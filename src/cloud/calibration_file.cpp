@@ -24,7 +24,8 @@ MountCorrection readMountCorrection(const std::string& path)
   {
     throw ConfigError("calibration file '" + path + "': " + e.what());
   }
-  const YAML::Node joint = root["tilt_joint"];
+  // operator[] throws YAML::BadSubscript on a scalar document.
+  const YAML::Node joint = root.IsMap() ? root["tilt_joint"] : YAML::Node();
   if (!joint || !joint.IsMap())
     throw ConfigError("calibration file '" + path + "': no 'tilt_joint' map");
   MountCorrection c;

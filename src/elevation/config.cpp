@@ -68,7 +68,10 @@ ParamMap paramMapFromYaml(const YAML::Node& node, const std::string& context)
     throw ConfigError(context + ": expected a map of parameters");
   for (const auto& kv : node)
   {
-    const std::string key = kv.first.as<std::string>();
+    // as<std::string>() throws YAML::TypedBadConversion on a sequence or map key.
+    if (!kv.first.IsScalar())
+      throw ConfigError(context + ": parameter names must be scalars");
+    const std::string key = kv.first.Scalar();
     const YAML::Node& v = kv.second;
     if (!v.IsScalar())
       throw ConfigError(context + ": parameter '" + key + "' must be a scalar");
@@ -102,7 +105,8 @@ MapperConfig loadMapperConfigFile(const std::string& path, const common::Vehicle
   {
     throw ConfigError("cannot read vehicle config '" + path + "': " + e.what());
   }
-  const YAML::Node section = root["elevation_mapper"];
+  // operator[] throws YAML::BadSubscript on a scalar document.
+  const YAML::Node section = root.IsMap() ? root["elevation_mapper"] : YAML::Node(YAML::NodeType::Undefined);
   if (!section)
     throw ConfigError("vehicle config '" + path + "' has no elevation_mapper section");
   return mapperConfigFromParams(paramMapFromYaml(section, path + ": elevation_mapper"), vehicle);
@@ -121,7 +125,7 @@ std::vector<FilterSpec> filterSpecsFromYaml(const YAML::Node& list)
       throw ConfigError(where + " must be a map");
     for (const auto& kv : e)
     {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
       if (key != "name" && key != "type" && key != "params")
         throw ConfigError(where + ": unknown key '" + key + "'");
     }

@@ -29,6 +29,9 @@ VehicleLimits loadVehicleLimits(const std::string& yaml_path)
   {
     throw ConfigError("vehicle file '" + yaml_path + "': " + e.what());
   }
+  // An empty file keeps the defaults; operator[] would throw YAML::BadSubscript on a scalar.
+  if (!root.IsNull() && !root.IsMap())
+    throw ConfigError("vehicle file '" + yaml_path + "' is not a map of sections");
   VehicleLimits limits;
   const YAML::Node section = root["customiser"];
   if (section && !section.IsMap())

@@ -4,3 +4,22 @@ rta_fuzz_target(elevation_pcd_fuzz
           ${RTA_ROOT}/src/elevation/elevation_grid.cpp ${RTA_ROOT}/src/elevation/elevation_map.cpp
           ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ROOT}/src/elevation/filters.cpp
           ${RTA_ROOT}/src/elevation/param_map.cpp)
+# elevation: the YAML loaders. Filter-chain files (config/elevation_filters.yaml) through the
+# chain onto a small map; the elevation_mapper section of a vehicle file through the grid and
+# traversability.
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+rta_fuzz_target(elevation_filter_chain_fuzz
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_filter_chain_fuzz.cpp ${RTA_ROOT}/src/elevation/config.cpp
+          ${RTA_ROOT}/src/elevation/filters.cpp ${RTA_ROOT}/src/elevation/param_map.cpp
+          ${RTA_ROOT}/src/elevation/elevation_grid.cpp ${RTA_ROOT}/src/elevation/elevation_map.cpp
+          ${RTA_ROOT}/src/elevation/traversability.cpp
+  INCLUDES ${YAML_CPP_INCLUDE_DIR}
+  LIBS ${YAML_CPP_LIBRARIES})
+rta_fuzz_target(elevation_mapper_config_fuzz
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_mapper_config_fuzz.cpp ${RTA_ROOT}/src/elevation/config.cpp
+          ${RTA_ROOT}/src/elevation/param_map.cpp ${RTA_ROOT}/src/elevation/elevation_grid.cpp
+          ${RTA_ROOT}/src/elevation/elevation_map.cpp ${RTA_ROOT}/src/elevation/traversability.cpp
+          ${RTA_ROOT}/src/elevation/filters.cpp ${RTA_ROOT}/src/common/vehicle_geometry.cpp
+  INCLUDES ${YAML_CPP_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS}
+  LIBS ${YAML_CPP_LIBRARIES} ${urdfdom_LIBRARIES})

@@ -43,7 +43,8 @@ TEST(CalibrationFile, BadFilesAreConfigErrors)
 {
   EXPECT_THROW(rc::readMountCorrection("/nonexistent/calibration.yaml"), rover_turn_assist::ConfigError);
   const std::string path = tempPath("bad.yaml");
-  for (const char* text : {"other: 1\n", "tilt_joint: 3\n", "tilt_joint: {roll_rad: abc}\n",
+  // "tilt_joint\n" (a scalar document) used to leak YAML::BadSubscript (calibration_file_fuzz).
+  for (const char* text : {"other: 1\n", "tilt_joint\n", "tilt_joint: 3\n", "tilt_joint: {roll_rad: abc}\n",
                            "tilt_joint: {yaw_rad: .nan}\n", "tilt_joint: [\n"})
   {
     std::ofstream(path) << text;

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <random>
 
 #include "path_invariants.h"
@@ -90,6 +94,21 @@ TEST(VehicleModel, RejectsBadLimits)
   EXPECT_THROW(loadVehicleLimits("/nonexistent/vehicle.yaml"), rover_turn_assist::ConfigError);
   rover_turn_assist::common::VehicleGeometry g;
   EXPECT_THROW(makeVehicleModel(g, VehicleLimits{}), rover_turn_assist::ConfigError);
+}
+
+// Found by vehicle_limits_fuzz: a document that is not a map of sections must be a ConfigError,
+// not a yaml-cpp exception (a scalar document leaked YAML::BadSubscript).
+TEST(VehicleModel, NonMapVehicleFilesAreConfigErrors)
+{
+  const std::string path = "/tmp/vehicle_limits_test_" + std::to_string(getpid()) + ".yaml";
+  for (const char* text : {"customiser\n", "- customiser\n", "customiser: [1]\n", "customiser: {cusp_penalty_m: [1]}\n"})
+  {
+    std::ofstream(path) << text;
+    EXPECT_THROW(loadVehicleLimits(path), rover_turn_assist::ConfigError) << text;
+  }
+  std::ofstream(path) << "";
+  EXPECT_EQ(loadVehicleLimits(path).cusp_penalty_m, VehicleLimits{}.cusp_penalty_m);
+  std::remove(path.c_str());
 }
 
 TEST(ReedsShepp, SegmentsEndAtTheTargetWithOmplsLength)

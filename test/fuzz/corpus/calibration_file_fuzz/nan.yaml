@@ -1,0 +1,2 @@
+tilt_joint:
+  roll_rad: .nan

@@ -1,0 +1,1 @@
+tilt_joint: 3

@@ -1,0 +1,2 @@
+tilt_joint:
+  yaw_rad: [1, 2]

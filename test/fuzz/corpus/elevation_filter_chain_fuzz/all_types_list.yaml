@@ -1,0 +1,7 @@
+- {name: a, type: mean, params: {size: 5, edge_handling: empty}}
+- {name: b, type: median, params: {size: 3}}
+- {name: c, type: convolution, params: {edge_handling: empty}}
+- {name: d, type: weighted_convolution, params: {variance_layer: estimate_variance}}
+- {name: e, type: spike_median_5x5, params: {min_neighbours: 24}}
+- {name: f, type: certainty, params: {fill: false, k_sigma: 2}}
+- {name: g, type: fill_holes, params: {max_hole_area_m2: 0.5}}

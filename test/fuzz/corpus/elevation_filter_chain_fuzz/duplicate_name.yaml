@@ -1,0 +1,3 @@
+elevation_filters:
+  - {name: a, type: median}
+  - {name: a, type: mean}

@@ -1,0 +1,2 @@
+elevation_filters:
+  - {name: a, type: mean, params: {size: 4}}

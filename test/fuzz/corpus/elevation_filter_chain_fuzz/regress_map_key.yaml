@@ -1,0 +1,1 @@
+- {name: b, type: median, params:, {size: 3}}

@@ -1,0 +1,2 @@
+elevation_filters:
+  - {name: a, type: gaussian, params: {size: 3}}

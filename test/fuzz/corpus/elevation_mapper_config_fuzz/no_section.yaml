@@ -1,0 +1,2 @@
+planner:
+  lethal_threshold: 50

@@ -1,0 +1,2 @@
+customiser:
+  clearance_margin_m: 1.5

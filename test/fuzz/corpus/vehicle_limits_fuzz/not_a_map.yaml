@@ -1,0 +1,1 @@
+customiser: [1, 2]
