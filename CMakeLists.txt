@@ -15,6 +15,12 @@ set(RTA_SANITIZE "" CACHE STRING "comma-separated -fsanitize= list (empty: none)
 if(RTA_SANITIZE)
   add_compile_options(-fsanitize=${RTA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=${RTA_SANITIZE})
+  # Under ASan Eigen switches to its offset ("handmade") aligned allocator, while Debian's
+  # uninstrumented PCL frees Eigen-allocated clouds with plain free() (bad-free in
+  # mount_calibration_node). glibc's and ASan's malloc are 16-byte aligned: keep Eigen on malloc.
+  if(RTA_SANITIZE MATCHES "address")
+    add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
 endif()
 
 set(RTA_CATKIN_COMPONENTS

@@ -35,7 +35,9 @@ void fitPlane(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& normal, 
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const std::vector<Eigen::Vector3d>& pts)
 {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  // As PCL allocates it: Debian's PCL (C++14) frees a cloud it owns last with Eigen's class
+  // operator delete, which a plain C++17 `new` bypasses (ASan: alloc-dealloc-mismatch).
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   cloud->reserve(pts.size());
   for (const auto& p : pts)
     cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
