@@ -29,6 +29,10 @@ void requireFinite(const std::string& name, double v)
 }
 
 double hostNow() { return ros::Time::now().toSec(); }
+
+// robot_state_publisher skips joint states closer than 1/publish_frequency (default 50 Hz) to the
+// last one it published.
+constexpr double STATE_PUBLISHER_PERIOD_S = 0.02;
 }  // namespace
 
 UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
@@ -430,6 +434,7 @@ void UrgTiltScanNode::jointStates(const sensor_msgs::JointState::ConstPtr& msg)
     have_joint_ = true;
     joint_position_ = msg->position[i];
     joint_received_ = ros::Time::now();
+    joint_stamp_ = msg->header.stamp;
     cv_.notify_all();
     return;
   }
@@ -500,6 +505,16 @@ bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
   }
   slot_.pending = false;
   scan = slot_.scan;
+  // tf interpolates the tilt between joint states: hold the servo until robot_state_publisher has
+  // published one after the last ray, or the next move leaks into this scan's projection (its late
+  // rays tilt early). A state one publisher period past the ray guarantees that.
+  const ros::Time last_ray = scan.header.stamp + ros::Duration((scan.ranges.size() - 1) * scan.time_increment);
+  while (!(joint_stamp_ >= last_ray + ros::Duration(STATE_PUBLISHER_PERIOD_S)))
+  {
+    if (!running_ || ros::WallTime::now() > scan_deadline)
+      return false;
+    cv_.wait_for(lock, std::chrono::milliseconds(20));
+  }
   return true;
 }
 

@@ -8,6 +8,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Trigger.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -332,6 +333,12 @@ TEST_F(UrgRos, StopAndScanSweepPublishesOneScanPerAngle)
       EXPECT_NEAR(js.position.at(0), angles[k], 0.01) << "scan " << k << " taken while tilting";
     }
     EXPECT_GT(samples, 0) << "scan " << k;
+    // tf interpolates the tilt between joint states, and robot_state_publisher publishes at most
+    // one per 20 ms (its default): the servo must still stand there in the first one that late.
+    const ros::Time held = to + ros::Duration(0.02);
+    const auto after = std::find_if(joints.begin(), joints.end(), [&](const auto& js) { return js.header.stamp >= held; });
+    ASSERT_NE(after, joints.end());
+    EXPECT_NEAR(after->position.at(0), angles[k], 0.01) << "scan " << k << ": the next move leaks into its rays";
   }
   EXPECT_GE(checked, angles.size() - 2);
   // start_sweep runs the next sweep, downwards from where the last one ended.

@@ -134,6 +134,7 @@ private:
   bool have_joint_ = false;
   double joint_position_ = 0.0;
   ros::Time joint_received_;
+  ros::Time joint_stamp_;  // header stamp of the latest tilt joint state (what tf interpolates)
   std::uint32_t sweep_id_ = 0;
 
   std::thread device_thread_;
