@@ -127,6 +127,19 @@ protected:
     spinner_->start();
   }
 
+  // Static handles would otherwise be destroyed after roscpp's own statics at exit (ASan:
+  // heap-use-after-free in ~Subscriber); release them while roscpp is alive.
+  static void TearDownTestSuite()
+  {
+    spinner_->stop();
+    delete spinner_;
+    preview_sub_ = path_sub_ = markers_sub_ = ros::Subscriber();
+    grid_pub_ = goal_pub_ = ros::Publisher();
+    holonomic_ = ros::ServiceServer();
+    delete tf_;
+    delete nh_;
+  }
+
   // The spinner threads write these while the test reads copies under the lock.
   static void onPreview(const Maneuver::ConstPtr& m)
   {
