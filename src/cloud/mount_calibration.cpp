@@ -67,7 +67,9 @@ Eigen::Matrix4d solve(const std::vector<const Candidate*>& floor, Fit& fit)
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const std::vector<Candidate>& candidates)
 {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  // As PCL allocates it: Debian's PCL (C++14) frees a cloud it owns last with Eigen's class
+  // operator delete, which a plain C++17 `new` bypasses (ASan: alloc-dealloc-mismatch).
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   cloud->reserve(candidates.size());
   for (const auto& c : candidates)
     cloud->push_back(pcl::PointXYZ(static_cast<float>(c.p_base.x()), static_cast<float>(c.p_base.y()),
