@@ -324,17 +324,16 @@ TEST_F(UrgRos, StopAndScanSweepPublishesOneScanPerAngle)
     if (from < joints.front().header.stamp)
       continue;
     ++checked;
-    int samples = 0;
-    for (const auto& js : joints)
-    {
-      if (js.header.stamp < from || js.header.stamp > to)
-        continue;
-      ++samples;
-      EXPECT_NEAR(js.position.at(0), angles[k], 0.01) << "scan " << k << " taken while tilting";
-    }
-    EXPECT_GT(samples, 0) << "scan " << k;
-    // tf interpolates the tilt between joint states, and robot_state_publisher publishes at most
-    // one per 20 ms (its default): the servo must still stand there in the first one that late.
+    // From the last joint state before the first ray to the first one after the last ray (tf
+    // interpolates between them; under sanitizers the simulator's telemetry can pause for a whole
+    // scan while it computes one), every joint state reports the scan's angle.
+    const auto after_from = std::find_if(joints.begin(), joints.end(), [&](const auto& js) { return js.header.stamp > from; });
+    const auto after_to = std::find_if(after_from, joints.end(), [&](const auto& js) { return js.header.stamp >= to; });
+    ASSERT_NE(after_to, joints.end()) << "scan " << k;
+    for (auto js = std::prev(after_from); js != std::next(after_to); ++js)
+      EXPECT_NEAR(js->position.at(0), angles[k], 0.01) << "scan " << k << " taken while tilting";
+    // robot_state_publisher passes on at most one joint state per 20 ms (its default): the servo
+    // must still stand there in the first one that late, so tf has it after the last ray.
     const ros::Time held = to + ros::Duration(0.02);
     const auto after = std::find_if(joints.begin(), joints.end(), [&](const auto& js) { return js.header.stamp >= held; });
     ASSERT_NE(after, joints.end());
