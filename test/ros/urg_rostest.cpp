@@ -198,9 +198,12 @@ TEST_F(UrgRos, StreamingScansEqualTheEmulatorsTruthAt10Hz)
   for (std::size_t i = 1; i < scans.size(); ++i)
   {
     EXPECT_EQ(idx[i], idx[i - 1] + 1) << "a scan was lost";
-    // Stamps come from the sensor clock: 10 Hz +- 5 %.
+    // Stamps come from the sensor clock: their spacing is the emulator's timestamp spacing
+    // (whatever the load did to the emulator's schedule), mapped with the estimated drift.
     const double dt = (scans[i].header.stamp - scans[i - 1].header.stamp).toSec();
-    EXPECT_NEAR(dt, 0.1, 0.005) << i;
+    const double sensor_dt = (static_cast<double>(truth[static_cast<std::size_t>(idx[i])].ts) -
+                              truth[static_cast<std::size_t>(idx[i - 1])].ts) / 1000.0;
+    EXPECT_NEAR(dt, sensor_dt, 0.002) << i;
   }
   ASSERT_TRUE(waitFor(10.0, [&] { return diag_count_ > 0 && diagValue("scans published") > 0; }));
   std::lock_guard<std::mutex> lock(mutex_);
