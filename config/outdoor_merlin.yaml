@@ -56,7 +56,7 @@ elevation_mapper:
   interval_join_m: 0.10         # join height intervals closer than this
   overhang_margin_m: 0.03       # a gap taller than the URDF height + this is an overhang
   overhang_search_m: 0.10       # a floating cell this close to a proven overhang is one too
-  ceiling_window_m: 0.15        # a ceiling lower than the rover this close makes a cell lethal
+  ceiling_window_m: 0.15        # a low ceiling covers the floor between its samples up to 2x this apart
   max_step_m: 0.05              # climbable step (wheel radius 0.075 m)
   step_window_m: 0.15
   max_slope_rad: 0.35

@@ -26,9 +26,14 @@ def main():
             continue
         for case in cases:
             name = "%s.%s" % (case.get("classname"), case.get("name"))
-            if case.find("failure") is not None or case.find("error") is not None:
+            problem = case.find("failure")
+            if problem is None:
+                problem = case.find("error")
+            if problem is not None:
                 failed += 1
-                failures.append(name)
+                # The message says why; CI shows only this summary and the log's tail.
+                text = (problem.get("message") or problem.text or "").strip().splitlines()
+                failures.append(name + "".join("\n    " + t for t in text[:12]))
             elif case.find("skipped") is not None or case.get("status") == "notrun":
                 skipped += 1
             else:

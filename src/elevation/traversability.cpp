@@ -93,6 +93,23 @@ std::vector<float> confirmedCeilings(const ElevationMap& map, const std::vector<
   return ceiling;
 }
 
+/// Morphological closing of the ceiling cells with a (2r+1)^2 square, each closed cell carrying
+/// the lowest ceiling of its window: a table top sampled every few cells covers the floor cells
+/// between its samples, but does not grow beyond them (a dilation would: a stray wall point above
+/// the floor at a wall's foot would make the floor beside the wall lethal). Others are +infinity.
+std::vector<float> closeCeilings(const std::vector<float>& ceilings, int w, int h, int r)
+{
+  std::vector<float> dilated = detail::windowMin(ceilings, w, h, r);
+  std::vector<float> covered(dilated.size());
+  for (std::size_t i = 0; i < dilated.size(); ++i)
+    covered[i] = dilated[i] < INF ? 1.0f : 0.0f;
+  const std::vector<float> all_covered = detail::windowMin(covered, w, h, r);
+  for (std::size_t i = 0; i < dilated.size(); ++i)
+    if (all_covered[i] < 1.0f)
+      dilated[i] = INF;
+  return dilated;
+}
+
 /// Unknown cells inside the boxes placed at pose become free.
 void clearAssumedFree(const GridGeometry& g, const std::vector<float>& hgt, const std::vector<RobotBox>& boxes,
                       const RobotPose& pose, common::OccupancyGrid& grid)
@@ -190,12 +207,12 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
 
   // Lowest known height around each cell (NaN ignored).
   const std::vector<float> low = detail::windowMin(hgt, w, h, cellsFor(config.step_window_m, g.resolution_m));
-  // Lowest ceiling (a surface seen above a gap) near each cell: a floor under a table.
+  // The ceiling over each cell: a floor under a table.
   const std::vector<float> ceiling =
       map.has(layer::CEILING)
-          ? detail::windowMin(confirmedCeilings(map, cls, config.interval_join_m), w, h,
-                              cellsFor(config.ceiling_window_m, g.resolution_m))
-                              : std::vector<float>(n, INF);
+          ? closeCeilings(confirmedCeilings(map, cls, config.interval_join_m), w, h,
+                          cellsFor(config.ceiling_window_m, g.resolution_m))
+          : std::vector<float>(n, INF);
 
   // Local mean and mean square for the roughness (box of the slope window).
   const int k = cellsFor(config.slope_window_m, g.resolution_m);

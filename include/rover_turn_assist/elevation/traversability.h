@@ -10,11 +10,13 @@ namespace rover_turn_assist::elevation
 {
 /// Thresholds (YAML section elevation_mapper). A cell is lethal (100) if it is a vertical
 /// structure, rises more than max_step_m above the lowest known cell within step_window_m, or
-/// its slope or roughness over slope_window_m exceeds the limit; otherwise its cost is
-/// a ceiling (layer::CEILING) within ceiling_window_m is between max_step_m and gap_clearance_m
+/// its slope or roughness over slope_window_m exceeds the limit, if
+/// a ceiling (layer::CEILING closed with a square of radius ceiling_window_m: it covers the cells
+/// between a ceiling's samples, never beyond them) is between max_step_m and gap_clearance_m
 /// above it (under a low table), or it belongs to a plateau: a 4-connected region of
 /// non-lethal cells whose lowest cell is more than max_step_m above the lowest cell within
-/// step_window_m + slope_window_m of the region (the top of a wide box). Otherwise its cost is 99 x the largest of step/max_step, slope/max_slope, roughness/max_roughness (0 = flat).
+/// step_window_m + slope_window_m of the region (the top of a wide box). Otherwise its cost is
+/// 99 x the largest of step/max_step, slope/max_slope, roughness/max_roughness (0 = flat).
 /// A ceiling only counts where no 8-neighbour without a ceiling of its own has points across
 /// it: a wall face split between two cells leaves false gaps in each, the neighbour fills them.
 struct TraversabilityConfig
@@ -25,7 +27,7 @@ struct TraversabilityConfig
   double max_roughness_m = 0.03;   ///< RMS deviation from the local plane
   double slope_window_m = 0.05;    ///< half size of the slope/roughness window (plane fit)
   double gap_clearance_m = 0.415;  ///< headroom the rover needs (URDF height + overhang margin)
-  double ceiling_window_m = 0.10;  ///< radius in which a ceiling lower than that makes a cell lethal
+  double ceiling_window_m = 0.10;  ///< closing radius: gaps up to twice this between a ceiling's samples are covered
   double interval_join_m = 0.10;   ///< height gaps up to this are one surface (GridConfig's)
   int unknown_value = common::OccupancyGrid::UNKNOWN;  ///< what cells without data become (-1, 0..100)
 

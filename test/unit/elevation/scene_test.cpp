@@ -152,3 +152,48 @@ TEST(SceneOverhang, BarIsAFreeGapAndTheLowTableAnObstacle)
   EXPECT_GT(table_cells, 50);
   EXPECT_EQ(table_lethal, table_cells) << table_lethal << " of " << table_cells;
 }
+
+// corridor_turn from the rover's start pose, one sweep at the driver's 1 deg tilt steps: the
+// floor between the walls is free up to the slope window (0.05 m) plus the mixed cells at the
+// walls' feet (points of floor and wall) from their faces. The footprint check keeps the rover
+// off the walls; a wider lethal band would shrink the space the U-turn needs.
+TEST(SceneCorridor, FloorIsFreeUpToTheWallFaces)
+{
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(SRC + "/urdf/outdoor_merlin.urdf");
+  const auto world = sim::World::load("corridor_turn", vehicle);
+  MapperConfig config = loadMapperConfigFile(SRC + "/config/outdoor_merlin.yaml", vehicle);
+  const double face_y_m = 0.65, end_face_x_m = 3.0, band_m = 0.08;
+  for (unsigned seed = 1; seed <= 8; ++seed)
+  {
+    GridGeometry g;
+    g.resolution_m = config.grid.resolution_m;
+    g.origin_x_m = 0.0;
+    g.origin_y_m = -1.0;
+    g.width = 320;
+    g.height = 200;
+    Mapper mapper(config, FilterChain(loadFilterChainFile(SRC + "/config/elevation_filters.yaml")), g);
+    mapper.integrate(test::sceneSweep(*world, {1.0, 0.0, 0.0}, M_PI / 180.0, 0.005, seed));
+    const auto out = mapper.compute("map");
+    int floor_cells = 0, lethal = 0;
+    for (int cy = 0; cy < g.height; ++cy)
+      for (int cx = 0; cx < g.width; ++cx)
+      {
+        const double x = g.cellCenterX(cx), y = g.cellCenterY(cy);
+        const std::int8_t v = out.traversability.data[static_cast<std::size_t>(cy) * g.width + cx];
+        // In the closed end's corners both walls' feet add up in the slope window.
+        const bool corner = std::fabs(y) > face_y_m - 0.1 && x > end_face_x_m - 0.1;
+        if (v == common::OccupancyGrid::UNKNOWN || std::fabs(y) > face_y_m - band_m || x > end_face_x_m - band_m ||
+            corner)
+          continue;
+        ++floor_cells;
+        if (v == common::OccupancyGrid::LETHAL)
+        {
+          ++lethal;
+          if (lethal <= 5)
+            ADD_FAILURE() << "seed " << seed << ": floor cell (" << x << ", " << y << ") is lethal";
+        }
+      }
+    EXPECT_GT(floor_cells, 10000) << "seed " << seed;
+    EXPECT_EQ(lethal, 0) << "seed " << seed << ": " << lethal << " of " << floor_cells << " floor cells lethal";
+  }
+}

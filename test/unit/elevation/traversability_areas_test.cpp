@@ -53,11 +53,31 @@ TEST(TraversabilityCeiling, AWallFaceSplitOverTwoCellsIsNoCeiling)
   wallColumn(wall, 31, 0.45f, NAN);    // the neighbour's points fill that gap
   EXPECT_NE(computeTraversability(wall, TraversabilityConfig{}).at(22, 10), common::OccupancyGrid::LETHAL);
 
-  // A low table edge: the neighbour is table top only (no points across the gap).
+  // A low table top sampled every 6 cells (no points across its gap): the floor cells between
+  // the samples lie under it; the floor in front of its edge does not.
   ElevationMap table = floorMap(60, 20);
-  wallColumn(table, 30, 0.29f, 0.25f);
-  wallColumn(table, 31, 0.29f, 0.25f);
-  EXPECT_EQ(computeTraversability(table, TraversabilityConfig{}).at(22, 10), common::OccupancyGrid::LETHAL);
+  for (int x = 30; x <= 54; x += 6)
+    wallColumn(table, x, 0.29f, 0.25f);
+  const auto grid = computeTraversability(table, TraversabilityConfig{});
+  EXPECT_EQ(grid.at(33, 10), common::OccupancyGrid::LETHAL);
+  EXPECT_EQ(grid.at(51, 10), common::OccupancyGrid::LETHAL);
+  EXPECT_NE(grid.at(22, 10), common::OccupancyGrid::LETHAL);
+}
+
+TEST(TraversabilityCeiling, AStrayPointAtAWallsFootDoesNotInflateTheWall)
+{
+  // The foot cell beside a wall holds floor points and one wall point 0.28 m up (range noise
+  // along a grazing ray): a ceiling of one cell, under which only that cell lies.
+  ElevationMap m = floorMap(60, 20);
+  wallColumn(m, 40, 0.45f, NAN);
+  const std::size_t foot = static_cast<std::size_t>(10) * 60 + 39;
+  m.layer(layer::CLASS)[foot] = static_cast<float>(CellClass::VERTICAL);
+  m.layer(layer::MAX)[foot] = 0.28f;
+  m.layer(layer::CEILING)[foot] = 0.28f;
+  const auto grid = computeTraversability(m, TraversabilityConfig{});
+  EXPECT_EQ(grid.at(39, 10), common::OccupancyGrid::LETHAL);
+  for (int x = 20; x < 33; ++x)
+    EXPECT_NE(grid.at(x, 10), common::OccupancyGrid::LETHAL) << "x = " << x;
 }
 
 TEST(AssumedFree, FootprintAndBlindZoneFollowTheUrdf)
