@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -16,36 +17,140 @@ namespace
 {
 constexpr float INF = std::numeric_limits<float>::infinity();
 
-/// out = sum over the window of kx[i] ky[j] v(x+i, y+j), zero outside the grid (no normalisation).
-void separableSum(int w, int h, const std::vector<float>& v, const std::vector<float>& kx, const std::vector<float>& ky,
-                  std::vector<float>& out)
+/// Local least-squares plane of the known heights over a (2k+1)^2 window (cropped at the
+/// border) of every known cell: its squared gradient and the RMS of the heights about it. With
+/// offsets i, j in x, y, m = 1 for a known cell (0 unknown) and h its height (0 unknown), the
+/// window sums are n = sum m, s = sum m h, ss = sum m h^2, sx = sum i m h, nx = sum i m,
+/// sy = sum j m h, ny = sum j m. Unknown cells count as the centre height (no evidence of
+/// slope), so gx = (sx - h_c nx) / (res sum i^2 over a full window).
+///
+/// Two fused passes whose cost does not grow with k, writing only the two results: each row is
+/// summed along x from prefix sums in double into a ring of 2k+2 rows; the columns follow by
+/// running sums in double (the box adds the entering row and drops the leaving one; the ramp
+/// follows R(y) = R(y-1) + k v(y-k-1) + (k+1) v(y+k) - B(y)).
+void planeFit(const std::vector<float>& hgt, int w, int h, int k, double resolution_m, std::vector<float>& grad2,
+              std::vector<float>& rough)
 {
-  const int rx = static_cast<int>(kx.size() / 2), ry = static_cast<int>(ky.size() / 2);
-  std::vector<float> tmp(v.size(), 0.0f);
-  for (int y = 0; y < h; ++y)
-  {
-    const float* src = v.data() + static_cast<std::size_t>(y) * w;
-    float* dst = tmp.data() + static_cast<std::size_t>(y) * w;
-    for (int i = -rx; i <= rx; ++i)
+  const std::size_t W = static_cast<std::size_t>(w);
+  const int ring = 2 * k + 2;
+  // Row sums per channel: box of m, mh, mh^2, ramp of mh, ramp of m.
+  enum { BM, BMH, BMH2, RMH, RM, CH };
+  std::vector<float> rows(static_cast<std::size_t>(CH * ring) * W);
+  auto rowSums = [&](int c, int y) { return rows.data() + (static_cast<std::size_t>(y % ring) * CH + c) * W; };
+  // Row sums from prefix sums in double over the row padded with k unknown cells each side:
+  // box = P[x+2k+1] - P[x], ramp = Q[x+2k+1] - Q[x] - (x+k) box with Q the prefix of t v(t).
+  const std::size_t L = W + 2 * static_cast<std::size_t>(k) + 1;
+  std::vector<double> pm(L), ph(L), ph2(L), qm(L), qh(L);
+  auto sumRow = [&](int y) {
+    const float* src = hgt.data() + static_cast<std::size_t>(y) * W;
+    double am = 0.0, ah = 0.0, ah2 = 0.0, bm = 0.0, bh = 0.0;
+    for (std::size_t t = 0; t < L; ++t)
     {
-      const float k = kx[static_cast<std::size_t>(i + rx)];
-      for (int x = std::max(0, -i); x < std::min(w, w - i); ++x)
-        dst[x] += k * src[x + i];
-    }
-  }
-  out.assign(v.size(), 0.0f);
-  for (int y = 0; y < h; ++y)
-  {
-    float* dst = out.data() + static_cast<std::size_t>(y) * w;
-    for (int j = -ry; j <= ry; ++j)
-    {
-      const int yy = y + j;
-      if (yy < 0 || yy >= h)
+      pm[t] = am;
+      ph[t] = ah;
+      ph2[t] = ah2;
+      qm[t] = bm;
+      qh[t] = bh;
+      if (t < static_cast<std::size_t>(k) || t >= W + k)
         continue;
-      const float k = ky[static_cast<std::size_t>(j + ry)];
-      const float* src = tmp.data() + static_cast<std::size_t>(yy) * w;
-      for (int x = 0; x < w; ++x)
-        dst[x] += k * src[x];
+      const float v = src[t - k];
+      if (!(v == v))
+        continue;
+      const double d = v, u = static_cast<double>(t);
+      am += 1.0;
+      ah += d;
+      ah2 += d * d;
+      bm += u;
+      bh += u * d;
+    }
+    float* out_bm = rowSums(BM, y);
+    float* out_bmh = rowSums(BMH, y);
+    float* out_bmh2 = rowSums(BMH2, y);
+    float* out_rmh = rowSums(RMH, y);
+    float* out_rm = rowSums(RM, y);
+    const std::size_t span = 2 * static_cast<std::size_t>(k) + 1;
+    for (std::size_t x = 0; x < W; ++x)
+    {
+      const double centre = static_cast<double>(x + k);
+      const double box_m = pm[x + span] - pm[x], box_h = ph[x + span] - ph[x];
+      out_bm[x] = static_cast<float>(box_m);
+      out_bmh[x] = static_cast<float>(box_h);
+      out_bmh2[x] = static_cast<float>(ph2[x + span] - ph2[x]);
+      out_rm[x] = static_cast<float>(qm[x + span] - qm[x] - centre * box_m);
+      out_rmh[x] = static_cast<float>(qh[x + span] - qh[x] - centre * box_h);
+    }
+  };
+  // Column accumulators: box of the five row sums, and ramps of the box of m and of mh.
+  std::vector<double> acc(CH * W, 0.0), ramp_mh(W, 0.0), ramp_m(W, 0.0);
+  auto addRow = [&](int y, double sign, double ramp_weight) {
+    for (int c = 0; c < CH; ++c)
+    {
+      const float* in = rowSums(c, y);
+      double* a = acc.data() + c * W;
+      for (std::size_t x = 0; x < W; ++x)
+        a[x] += sign * in[x];
+    }
+    const float* bmh = rowSums(BMH, y);
+    const float* bm = rowSums(BM, y);
+    for (std::size_t x = 0; x < W; ++x)
+    {
+      ramp_mh[x] += ramp_weight * bmh[x];
+      ramp_m[x] += ramp_weight * bm[x];
+    }
+  };
+  const double sum_i2 = (2.0 * k + 1.0) * k * (k + 1.0) * (2.0 * k + 1.0) / 3.0;
+  const double inv_denom = 1.0 / (sum_i2 * resolution_m);
+  // Variance of a plane z = gx x + gy y over the full window, per unit gradient squared.
+  const double plane_var_per_grad2 = resolution_m * resolution_m * k * (k + 1) / 3.0;
+  grad2.resize(hgt.size());
+  rough.resize(hgt.size());
+  for (int y = 0; y <= std::min(k, h - 1); ++y)
+  {
+    sumRow(y);
+    addRow(y, 1.0, y);
+  }
+  for (int y = 0; y < h; ++y)
+  {
+    if (y > 0)
+    {
+      const int add = y + k, drop = y - k - 1;
+      // Every offset drops by one: ramp -= box(y-1); the leaving row had offset -k - 1 after
+      // that shift, the entering row has +k.
+      const double* bm = acc.data() + BM * W;
+      const double* bmh = acc.data() + BMH * W;
+      for (std::size_t x = 0; x < W; ++x)
+      {
+        ramp_mh[x] -= bmh[x];
+        ramp_m[x] -= bm[x];
+      }
+      if (drop >= 0)
+        addRow(drop, -1.0, k + 1.0);
+      if (add < h)
+      {
+        sumRow(add);
+        addRow(add, 1.0, k);
+      }
+    }
+    const float* src = hgt.data() + static_cast<std::size_t>(y) * W;
+    float* g2 = grad2.data() + static_cast<std::size_t>(y) * W;
+    float* ro = rough.data() + static_cast<std::size_t>(y) * W;
+    const double* n = acc.data() + BM * W;
+    const double* s = acc.data() + BMH * W;
+    const double* ss = acc.data() + BMH2 * W;
+    const double* sx = acc.data() + RMH * W;
+    const double* nx = acc.data() + RM * W;
+    for (std::size_t x = 0; x < W; ++x)
+    {
+      if (!(src[x] == src[x]))
+        continue;
+      const double hc = src[x];
+      const double gx = (sx[x] - hc * nx[x]) * inv_denom;
+      const double gy = (ramp_mh[x] - hc * ramp_m[x]) * inv_denom;
+      const double gg = gx * gx + gy * gy;
+      const double mean = s[x] / n[x];
+      const double var = ss[x] / n[x] - mean * mean;
+      g2[x] = static_cast<float>(gg);
+      ro[x] = static_cast<float>(std::sqrt(std::max(0.0, var - gg * plane_var_per_grad2)));
     }
   }
 }
@@ -55,17 +160,22 @@ int cellsFor(double length_m, double resolution_m)
   return std::max(1, static_cast<int>(std::lround(length_m / resolution_m)));
 }
 
-/// The ceiling layer without the false ceilings of wall faces: a VERTICAL cell's gap is not
-/// real where an 8-neighbour that is VERTICAL without any gap (no ceiling) spans it, i.e. has
-/// points from at least interval_join below the ceiling up to the ceiling.
-std::vector<float> confirmedCeilings(const ElevationMap& map, const std::vector<float>& cls, double interval_join_m)
+/// A ceiling cell: index and height.
+struct CeilingCell
 {
-  std::vector<float> ceiling = map.layer(layer::CEILING);
-  if (!map.has(layer::MIN) || !map.has(layer::MAX))
-    return ceiling;
-  const auto& mn = map.layer(layer::MIN);
-  const auto& mx = map.layer(layer::MAX);
-  const std::vector<float>& original = map.layer(layer::CEILING);
+  std::size_t index;
+  float z;
+};
+
+/// The cells of the ceiling layer without the false ceilings of wall faces: a VERTICAL cell's
+/// gap is not real where an 8-neighbour that is VERTICAL without any gap (no ceiling) spans it,
+/// i.e. has points from at least interval_join below the ceiling up to the ceiling.
+std::vector<CeilingCell> confirmedCeilings(const ElevationMap& map, const std::vector<float>& cls,
+                                           double interval_join_m)
+{
+  std::vector<CeilingCell> cells;
+  const std::vector<float>& ceiling = map.layer(layer::CEILING);
+  const bool spans = map.has(layer::MIN) && map.has(layer::MAX);
   const int w = map.geometry().width, h = map.geometry().height;
   const float vertical = static_cast<float>(CellClass::VERTICAL);
   const float join = static_cast<float>(interval_join_m);
@@ -73,41 +183,82 @@ std::vector<float> confirmedCeilings(const ElevationMap& map, const std::vector<
     for (int x = 0; x < w; ++x)
     {
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      const float c = original[i];
-      if (!std::isfinite(c) || cls[i] != vertical)
+      const float c = ceiling[i];
+      if (!std::isfinite(c))
         continue;
-      for (int dy = -1; dy <= 1 && std::isfinite(ceiling[i]); ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const int nx = x + dx, ny = y + dy;
-          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h)
-            continue;
-          const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
-          if (cls[n] == vertical && std::isnan(original[n]) && mn[n] <= c - join && mx[n] >= c)
+      bool confirmed = true;
+      if (spans && cls[i] == vertical)
+      {
+        const auto& mn = map.layer(layer::MIN);
+        const auto& mx = map.layer(layer::MAX);
+        for (int dy = -1; dy <= 1 && confirmed; ++dy)
+          for (int dx = -1; dx <= 1 && confirmed; ++dx)
           {
-            ceiling[i] = std::numeric_limits<float>::quiet_NaN();
-            break;
+            const int nx = x + dx, ny = y + dy;
+            if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h)
+              continue;
+            const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
+            confirmed = !(cls[n] == vertical && std::isnan(ceiling[n]) && mn[n] <= c - join && mx[n] >= c);
           }
-        }
+      }
+      if (confirmed)
+        cells.push_back({i, c});
     }
-  return ceiling;
+  return cells;
 }
+
+/// The ceilings over the floor in a rectangle of the grid; none outside it.
+struct CeilingPatch
+{
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  std::vector<float> z;  ///< +infinity: no ceiling
+  float at(int x, int y) const
+  {
+    x -= x0;
+    y -= y0;
+    return x >= 0 && y >= 0 && x < w && y < h ? z[static_cast<std::size_t>(y) * w + x] : INF;
+  }
+};
 
 /// Morphological closing of the ceiling cells with a (2r+1)^2 square, each closed cell carrying
 /// the lowest ceiling of its window: a table top sampled every few cells covers the floor cells
 /// between its samples, but does not grow beyond them (a dilation would: a stray wall point above
-/// the floor at a wall's foot would make the floor beside the wall lethal). Others are +infinity.
-std::vector<float> closeCeilings(const std::vector<float>& ceilings, int w, int h, int r)
+/// the floor at a wall's foot would make the floor beside the wall lethal). Ceilings are rare
+/// (walls' feet, tables), so only their bounding box grown by 2r is closed: the cells the
+/// dilation covers lie within r of a ceiling, so their whole window is inside it.
+CeilingPatch closeCeilings(const std::vector<CeilingCell>& cells, int w, int h, int r)
 {
-  std::vector<float> dilated = detail::windowMin(ceilings, w, h, r);
-  std::vector<float> covered(dilated.size());
-  for (std::size_t i = 0; i < dilated.size(); ++i)
-    covered[i] = dilated[i] < INF ? 1.0f : 0.0f;
-  const std::vector<float> all_covered = detail::windowMin(covered, w, h, r);
-  for (std::size_t i = 0; i < dilated.size(); ++i)
+  CeilingPatch patch;
+  if (cells.empty())
+    return patch;
+  int x0 = w, x1 = -1, y0 = h, y1 = -1;
+  for (const CeilingCell& c : cells)
+  {
+    const int x = static_cast<int>(c.index % w), y = static_cast<int>(c.index / w);
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  patch.x0 = std::max(0, x0 - 2 * r);
+  patch.y0 = std::max(0, y0 - 2 * r);
+  patch.w = std::min(w - 1, x1 + 2 * r) - patch.x0 + 1;
+  patch.h = std::min(h - 1, y1 + 2 * r) - patch.y0 + 1;
+  std::vector<float> sub(static_cast<std::size_t>(patch.w) * patch.h, INF);
+  for (const CeilingCell& c : cells)
+  {
+    const int x = static_cast<int>(c.index % w) - patch.x0, y = static_cast<int>(c.index / w) - patch.y0;
+    sub[static_cast<std::size_t>(y) * patch.w + x] = c.z;
+  }
+  patch.z = detail::windowMin(sub, patch.w, patch.h, r);
+  std::vector<float> covered(patch.z.size());
+  for (std::size_t i = 0; i < covered.size(); ++i)
+    covered[i] = patch.z[i] < INF ? 1.0f : 0.0f;
+  const std::vector<float> all_covered = detail::windowMin(covered, patch.w, patch.h, r);
+  for (std::size_t i = 0; i < covered.size(); ++i)
     if (all_covered[i] < 1.0f)
-      dilated[i] = INF;
-  return dilated;
+      patch.z[i] = INF;
+  return patch;
 }
 
 /// Unknown cells inside the boxes placed at pose become free.
@@ -208,22 +359,14 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   // Lowest known height around each cell (NaN ignored).
   const std::vector<float> low = detail::windowMin(hgt, w, h, cellsFor(config.step_window_m, g.resolution_m));
   // The ceiling over each cell: a floor under a table.
-  const std::vector<float> ceiling =
-      map.has(layer::CEILING)
-          ? closeCeilings(confirmedCeilings(map, cls, config.interval_join_m), w, h,
-                          cellsFor(config.ceiling_window_m, g.resolution_m))
-          : std::vector<float>(n, INF);
+  const CeilingPatch ceiling =
+      map.has(layer::CEILING) ? closeCeilings(confirmedCeilings(map, cls, config.interval_join_m), w, h,
+                                              cellsFor(config.ceiling_window_m, g.resolution_m))
+                              : CeilingPatch{};
 
-  // Local mean and mean square for the roughness (box of the slope window).
-  const int k = cellsFor(config.slope_window_m, g.resolution_m);
-  std::vector<float> sq(n), mean, mean_sq;
-  for (std::size_t i = 0; i < n; ++i)
-    sq[i] = hgt[i] * hgt[i];
-  const std::vector<float> box(static_cast<std::size_t>(2 * k + 1), 1.0f);
-  separableWeightedFilter(g, hgt, {}, box, EdgeHandling::INSIDE, mean);
-  separableWeightedFilter(g, sq, {}, box, EdgeHandling::INSIDE, mean_sq);
-  // Variance of a plane z = gx x + gy y over the full window, per unit gradient squared.
-  const double plane_var_per_grad2 = g.resolution_m * g.resolution_m * k * (k + 1) / 3.0;
+  // Local plane fit over the slope window: slope and roughness.
+  std::vector<float> grad2, rough;
+  planeFit(hgt, w, h, cellsFor(config.slope_window_m, g.resolution_m), g.resolution_m, grad2, rough);
 
   common::OccupancyGrid grid;
   grid.frame_id = map.frame_id;
@@ -234,25 +377,8 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   grid.origin_y_m = g.origin_y_m;
   grid.data.assign(n, static_cast<std::int8_t>(config.unknown_value));
 
-  // Least-squares plane gradient over the window. Unknown cells count as the centre height
-  // (no evidence of slope), so gx = (sum i*m*h - h_c * sum i*m) / (sum i^2 over a full window).
-  std::vector<float> mh(n), m(n), s_ih_x, s_i_x, s_ih_y, s_i_y;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const bool ok = std::isfinite(hgt[i]);
-    mh[i] = ok ? hgt[i] : 0.0f;
-    m[i] = ok ? 1.0f : 0.0f;
-  }
-  std::vector<float> ramp(static_cast<std::size_t>(2 * k + 1));
-  for (int i = -k; i <= k; ++i)
-    ramp[static_cast<std::size_t>(i + k)] = static_cast<float>(i);
-  separableSum(w, h, mh, ramp, box, s_ih_x);
-  separableSum(w, h, m, ramp, box, s_i_x);
-  separableSum(w, h, mh, box, ramp, s_ih_y);
-  separableSum(w, h, m, box, ramp, s_i_y);
-  const double sum_i2 = (2.0 * k + 1.0) * k * (k + 1.0) * (2.0 * k + 1.0) / 3.0;  // sum over the window of i^2
-  const double denom = sum_i2 * g.resolution_m;
-
+  // Known, non-lethal cells not yet visited by the plateau search below.
+  std::vector<std::uint8_t> open(n, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
     {
@@ -264,27 +390,23 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
         grid.data[i] = common::OccupancyGrid::LETHAL;
         continue;
       }
-      const double headroom = ceiling[i] - hgt[i];
+      const double headroom = ceiling.at(x, y) - hgt[i];
       if (headroom > config.max_step_m && headroom < config.gap_clearance_m)
       {
         grid.data[i] = common::OccupancyGrid::LETHAL;  // under something lower than the rover
         continue;
       }
       const double step = hgt[i] - low[i];
-      const double gx = (s_ih_x[i] - hgt[i] * s_i_x[i]) / denom;
-      const double gy = (s_ih_y[i] - hgt[i] * s_i_y[i]) / denom;
-      const double grad2 = gx * gx + gy * gy;
-      const double slope = std::atan(std::sqrt(grad2));
-      const double var = static_cast<double>(mean_sq[i]) - static_cast<double>(mean[i]) * mean[i];
-      const double rough = std::sqrt(std::max(0.0, var - grad2 * plane_var_per_grad2));
+      const double slope = std::atan(std::sqrt(static_cast<double>(grad2[i])));
       const double ratio =
-          std::max({step / config.max_step_m, slope / config.max_slope_rad, rough / config.max_roughness_m});
+          std::max({step / config.max_step_m, slope / config.max_slope_rad, rough[i] / config.max_roughness_m});
       if (ratio > 1.0)
       {
         grid.data[i] = common::OccupancyGrid::LETHAL;
         continue;
       }
       grid.data[i] = static_cast<std::int8_t>(std::lround(99.0 * std::max(0.0, ratio)));
+      open[i] = 1;
     }
 
   // Plateaus: the top of an obstacle wider than the step window passes the local tests, but
@@ -292,19 +414,14 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   // step above the ground just beyond the rim. Such a region is lethal as a whole.
   const std::vector<float> ground = detail::windowMin(
       hgt, w, h, cellsFor(config.step_window_m + config.slope_window_m, g.resolution_m) + 1);
-  std::vector<int> label(n, -1);
   std::vector<std::size_t> stack, members;
-  auto passable = [&](std::size_t i) {
-    return grid.data[i] != common::OccupancyGrid::LETHAL && std::isfinite(hgt[i]);
-  };
-  int next_label = 0;
   for (std::size_t start = 0; start < n; ++start)
   {
-    if (label[start] >= 0 || !passable(start))
+    if (!open[start])
       continue;
     members.clear();
     stack.assign(1, start);
-    label[start] = next_label;
+    open[start] = 0;
     float comp_min = INF, ground_min = INF;
     while (!stack.empty())
     {
@@ -317,13 +434,12 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
       const std::size_t nb[4] = {c - 1, c + 1, c - w, c + w};
       const bool ok[4] = {x > 0, x < w - 1, y > 0, y < h - 1};
       for (int k = 0; k < 4; ++k)
-        if (ok[k] && label[nb[k]] < 0 && passable(nb[k]))
+        if (ok[k] && open[nb[k]])
         {
-          label[nb[k]] = next_label;
+          open[nb[k]] = 0;
           stack.push_back(nb[k]);
         }
     }
-    ++next_label;
     const bool plateau = comp_min - ground_min > config.max_step_m;
     for (std::size_t c : members)
     {
