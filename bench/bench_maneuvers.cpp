@@ -20,6 +20,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -242,8 +243,17 @@ int main(int argc, char** argv)
       const FootprintChecker& checker = planner.checker();
       outcomes["ompl_rrt_star"].push_back(with_ompl ? runOmpl(false, checker, vehicle, q) : Outcome{});
       outcomes["ompl_bit_star"].push_back(with_ompl ? runOmpl(true, checker, vehicle, q) : Outcome{});
-      std::cerr << q.map << ": auto " << (outcomes["auto"].back().success ? "ok" : "fail") << ", BIT* "
-                << (outcomes["ompl_bit_star"].back().success ? "ok" : "fail") << "\n";
+      auto describe = [](const Outcome& o) {
+        std::ostringstream d;
+        if (o.success)
+          d << "ok, " << o.length_ratio << " x lower bound, " << o.cusps << " cusps";
+        else
+          d << "fail";
+        return d.str();
+      };
+      std::cerr << q.map << " (" << q.start.x_m << ", " << q.start.y_m << ") -> (" << q.goal.x_m << ", " << q.goal.y_m
+                << "): auto " << describe(outcomes["auto"].back()) << "; BIT* "
+                << describe(outcomes["ompl_bit_star"].back()) << "\n";
     }
   }
 
@@ -318,10 +328,13 @@ int main(int argc, char** argv)
                        {"note", "solved scenarios only"}});
   }
 
-  // Scenario by scenario against BIT*: what auto must never miss, and its cusps where both solve.
+  // Scenario by scenario against BIT*: what auto must never miss, and its cusps and length where
+  // both solve (the Reeds-Shepp lower bound ignores obstacles, so detours around blocks keep
+  // every planner well above it).
   {
     const auto& au = outcomes["auto"];
-    int missed = 0, more_cusps = 0, both = 0;
+    int missed = 0, more_cusps = 0, both = 0, longer = 0;
+    double worst_length_vs_bit = 0.0;
     for (std::size_t i = 0; i < au.size(); ++i)
     {
       missed += bit[i].success && !au[i].success;
@@ -329,6 +342,8 @@ int main(int argc, char** argv)
       {
         ++both;
         more_cusps += au[i].cusps > bit[i].cusps;
+        longer += au[i].length_ratio > bit[i].length_ratio;
+        worst_length_vs_bit = std::max(worst_length_vs_bit, au[i].length_ratio / bit[i].length_ratio);
       }
     }
     results.push_back({{"name", "auto vs BIT*: scenarios BIT* solved and auto did not"},
@@ -353,6 +368,17 @@ int main(int argc, char** argv)
                        {"ratio", both > 0 ? double(more_cusps) / both : 0.0},
                        {"target", "0"},
                        {"note", where}});
+    results.push_back({{"name", "auto vs BIT*: scenarios where auto's path is longer"},
+                       {"unit", "scenarios"},
+                       {"repeats", both},
+                       {"min", longer},
+                       {"median", longer},
+                       {"max", longer},
+                       {"anchor", "scenarios both solved"},
+                       {"anchor_median", both},
+                       {"ratio", both > 0 ? double(longer) / both : 0.0},
+                       {"target", "(none; the length target is against the Reeds-Shepp bound)"},
+                       {"note", "worst auto length / BIT* length " + std::to_string(worst_length_vs_bit)}});
   }
 
   // 8 x 8 m at 1 cm: customiser time for a U-shaped route, with and without the holonomic planner.
