@@ -557,13 +557,12 @@ struct ManeuverPlanner::Impl
   // Bounded local search for a transfer the Reeds-Shepp curves cannot make: A* over exact
   // primitives (arcs at full lock and straights, both gears) on a grid of poses, with the
   // Reeds-Shepp distance as heuristic and a Reeds-Shepp shot to qb as the last piece.
-  std::optional<Path> localSearch(const Pose2& qa, const Pose2& qb) const
+  std::optional<Path> localSearch(const Pose2& qa, const Pose2& qb, int max_expansions = 4000) const
   {
     const auto& g = checker->grid();
     const double step = std::max(0.1, 1.5 * g.resolution_m);
     const double cell = std::max(0.05, g.resolution_m);
     constexpr int HEADINGS = 72;
-    constexpr int MAX_EXPANSIONS = 4000;
     const double k = vehicle.maxCurvature1pm();
     struct Node
     {
@@ -582,7 +581,7 @@ struct ManeuverPlanner::Impl
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     open.push({reedsSheppDistance(qa, qb, vehicle.min_radius_m), 0});
-    for (int expansions = 0; !open.empty() && expansions < MAX_EXPANSIONS; ++expansions)
+    for (int expansions = 0; !open.empty() && expansions < max_expansions; ++expansions)
     {
       const int n = open.top().second;
       open.pop();
@@ -618,6 +617,36 @@ struct ManeuverPlanner::Impl
     return std::nullopt;
   }
 
+  // Costs of segments i..j-1 of path and of mid in their place (mid joins their ends), the cusps
+  // at both joins included.
+  std::pair<double, double> replacementCosts(const Path& path, std::size_t i, std::size_t j, const Path& mid) const
+  {
+    const double penalty = vehicle.limits.cusp_penalty_m;
+    const auto& segs = path.segments;
+    auto joins = [&](int first_dir, int last_dir) {
+      return (i > 0 && segs[i - 1].direction != first_dir) + (j < segs.size() && segs[j].direction != last_dir);
+    };
+    double old_cost = penalty * joins(segs[i].direction, segs[j - 1].direction);
+    for (std::size_t k = i; k < j; ++k)
+      old_cost += segs[k].length_m + (k > i && segs[k].direction != segs[k - 1].direction ? penalty : 0.0);
+    const double new_cost =
+        mid.lengthM() + penalty * (mid.cusps() + joins(mid.segments.front().direction, mid.segments.back().direction));
+    return {old_cost, new_cost};
+  }
+
+  // path with segments i..j-1 replaced by mid.
+  Path splice(const Path& path, std::size_t i, std::size_t j, const Path& mid) const
+  {
+    const auto& segs = path.segments;
+    PathBuilder b(path.startPose(), vehicle.wheelbase_m);
+    for (std::size_t k = 0; k < i; ++k)
+      b.drive(segs[k].curvature_1pm, segs[k].direction * segs[k].length_m);
+    b.append(mid);
+    for (std::size_t k = j; k < segs.size(); ++k)
+      b.drive(segs[k].curvature_1pm, segs[k].direction * segs[k].length_m);
+    return b.path();
+  }
+
   // Jiang's configurations are laid locally; afterwards a single Reeds-Shepp curve often joins two
   // of them directly. Greedily replace a stretch between segment boundaries by that curve when it
   // is collision-free and lowers length + cusp penalty.
@@ -625,7 +654,6 @@ struct ManeuverPlanner::Impl
   {
     // Looking at most this many segments ahead bounds the work at O(n) Reeds-Shepp solutions.
     constexpr std::size_t WINDOW = 16;
-    const double penalty = vehicle.limits.cusp_penalty_m;
     Path best = path;
     for (std::size_t i = 0; i + 1 < best.segments.size(); ++i)
     {
@@ -636,26 +664,56 @@ struct ManeuverPlanner::Impl
         const Path rs = reedsSheppPath(vehicle, segs[i].start, to, vehicle.min_radius_m);
         if (rs.empty())
           continue;
-        // Cost of the stretch i..j-1 and of its replacement, cusps at both joins included.
-        auto joins = [&](int first_dir, int last_dir) {
-          return (i > 0 && segs[i - 1].direction != first_dir) + (j < segs.size() && segs[j].direction != last_dir);
-        };
-        double old_cost = penalty * joins(segs[i].direction, segs[j - 1].direction);
-        for (std::size_t k = i; k < j; ++k)
-          old_cost += segs[k].length_m + (k > i && segs[k].direction != segs[k - 1].direction ? penalty : 0.0);
-        const double new_cost = rs.lengthM() + penalty * (rs.cusps() + joins(rs.segments.front().direction,
-                                                                               rs.segments.back().direction));
+        const auto [old_cost, new_cost] = replacementCosts(best, i, j, rs);
         if (new_cost >= old_cost - 1e-9 || !checker->pathFree(rs))
           continue;
-        PathBuilder b(best.startPose(), vehicle.wheelbase_m);
-        for (std::size_t k = 0; k < i; ++k)
-          b.drive(segs[k].curvature_1pm, segs[k].direction * segs[k].length_m);
-        b.append(rs);
-        for (std::size_t k = j; k < segs.size(); ++k)
-          b.drive(segs[k].curvature_1pm, segs[k].direction * segs[k].length_m);
-        best = b.path();
+        best = splice(best, i, j, rs);
         break;
       }
+    }
+    return best;
+  }
+
+  Path shortcutAll(Path path) const
+  {
+    // A shortcut leaves new segment boundaries that may be joined again: repeat while it pays.
+    for (Path next = shortcut(path); cost(next) < cost(path) - 1e-9; next = shortcut(path))
+      path = next;
+    return path;
+  }
+
+  // A reversal transfer leaves a cusp where a wider forward swing would do, which no single
+  // Reeds-Shepp curve between segment boundaries finds. Search the stretch around each cusp
+  // again (the lattice search, whose cost counts the cusp penalty) and keep what is cheaper.
+  // A path with many cusps is a multi-point turn in a tight space, where such a swing does not
+  // exist and the searches would only cost time (each is ~0.1 s at 1 cm): it is left as it is.
+  Path repairCusps(const Path& path) const
+  {
+    constexpr double REACH_M = 2.0;  // path searched again on each side of a cusp
+    constexpr int MAX_CUSPS = 3;
+    constexpr int EXPANSIONS = 1000;
+    if (path.cusps() > MAX_CUSPS)
+      return path;
+    Path best = path;
+    for (std::size_t c = 1; c < best.segments.size(); ++c)
+    {
+      const auto& segs = best.segments;
+      if (segs[c].direction == segs[c - 1].direction)
+        continue;
+      std::size_t i = c, j = c;
+      for (double back = 0.0; i > 0 && back < REACH_M;)
+        back += segs[--i].length_m;
+      for (double ahead = 0.0; j < segs.size() && ahead < REACH_M;)
+        ahead += segs[j++].length_m;
+      const Pose2 to = j == segs.size() ? best.endPose() : segs[j].start;
+      const auto local = localSearch(segs[i].start, to, EXPANSIONS);
+      if (!local || local->segments.empty())
+        continue;
+      const auto [old_cost, new_cost] = replacementCosts(best, i, j, *local);
+      if (new_cost >= old_cost - 1e-9)
+        continue;
+      best = splice(best, i, j, *local);
+      c = i;  // the stretch changed: look again from its start
     }
     return best;
   }
@@ -767,13 +825,15 @@ struct ManeuverPlanner::Impl
         return a;
       }
     }
-    // A shortcut leaves new segment boundaries that may be joined again: repeat while it pays.
-    Path best = out.path();
-    for (Path next = shortcut(best); cost(next) < cost(best) - 1e-9; next = shortcut(best))
-      best = next;
+    Path best = shortcutAll(out.path());
+    const int cusps_before = best.cusps();
+    const Path repaired = repairCusps(best);
+    if (cost(repaired) < cost(best) - 1e-9)
+      best = shortcutAll(repaired);
     a.path = best;
     a.detail = std::to_string(counts[0]) + " direct, " + std::to_string(counts[1]) + " indirect, " +
-               std::to_string(counts[2]) + " reversal transfers before the shortcut";
+               std::to_string(counts[2]) + " reversal transfers before the shortcut, " +
+               std::to_string(cusps_before - best.cusps()) + " cusps searched away";
     return a;
   }
 

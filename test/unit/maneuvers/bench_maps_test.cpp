@@ -69,3 +69,37 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMaps, BenchMaps, ::testing::Values("Berlin_0_256", "Boston_2_512"));
+
+// Boston_2_512, a drive along a street with two bends (a bench scenario): Jiang's transfers leave
+// one reversal at a bend; searching the stretch around it again finds the forward swing OMPL's
+// BIT* also finds (0 cusps), and a shorter path.
+TEST(BenchMapsCusps, ABendNeedsNoReversal)
+{
+  const std::string base = std::string(RTA_BENCH_MAPS_DIR) + "/Boston_2_512.map";
+  const auto grid = planning::loadMovingAiMap(base, 0.1);
+  const VehicleModel v = t::roverModel();
+  ManeuverPlanner planner(v, ManeuverPlannerConfig{});
+  planner.setMap(grid);
+  planning::PlannerConfig hc;
+  hc.robot_radius_m = v.footprint_half_width_m;
+  planning::CellDecompositionPlanner holonomic(hc);
+  holonomic.setMap(grid);
+  const double yaw = std::atan2(27.75 - 46.05, 9.85 - 20.55);
+  const Pose2 start{20.55, 46.05, yaw}, goal{9.85, 27.75, yaw};
+  const Point2d hs = holonomicPoint(v, start), hg = holonomicPoint(v, goal);
+  const auto h = holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, 3);
+  std::vector<Waypoints> paths;
+  for (const auto& p : h.paths)
+  {
+    Waypoints w;
+    for (const auto& q : p.waypoints)
+      w.push_back({q.x_m, q.y_m});
+    paths.push_back(toBaseLinkWaypoints(w, start, goal));
+  }
+  ASSERT_FALSE(paths.empty());
+  const auto r = planner.plan(Method::Smooth, start, goal, paths);
+  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+  EXPECT_EQ(t::pathViolation(r.path, start, goal, grid, v), "");
+  EXPECT_EQ(r.path.cusps(), 0) << r.message;
+  EXPECT_LT(r.path.lengthM(), 24.9);  // 24.93 m with the reversal
+}
