@@ -12,22 +12,60 @@ using namespace rover_turn_assist;
 using namespace rover_turn_assist::maneuvers;
 namespace t = rover_turn_assist::maneuvers::test;
 
+namespace
+{
+/// A shared benchmark map (0.1 m per cell) with the customiser and the holonomic planner on it.
+struct StreetMap
+{
+  common::OccupancyGrid grid;
+  VehicleModel v = t::roverModel();
+  ManeuverPlanner planner{v, ManeuverPlannerConfig{}};
+  planning::CellDecompositionPlanner holonomic{holonomicConfig(v)};
+
+  explicit StreetMap(const std::string& name)
+      : grid(planning::loadMovingAiMap(std::string(RTA_BENCH_MAPS_DIR) + "/" + name + ".map", 0.1))
+  {
+    planner.setMap(grid);
+    holonomic.setMap(grid);
+  }
+
+  static planning::PlannerConfig holonomicConfig(const VehicleModel& v)
+  {
+    planning::PlannerConfig hc;
+    hc.robot_radius_m = v.footprint_half_width_m;
+    return hc;
+  }
+
+  /// The holonomic paths as the customiser gets them: between the footprint centres, the ends
+  /// moved back to base_link.
+  std::vector<Waypoints> paths(const Pose2& start, const Pose2& goal, int alternatives)
+  {
+    const Point2d hs = holonomicPoint(v, start), hg = holonomicPoint(v, goal);
+    std::vector<Waypoints> out;
+    for (const auto& p : holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, alternatives).paths)
+    {
+      Waypoints w;
+      for (const auto& q : p.waypoints)
+        w.push_back({q.x_m, q.y_m});
+      out.push_back(toBaseLinkWaypoints(w, start, goal));
+    }
+    return out;
+  }
+};
+}  // namespace
+
 class BenchMaps : public ::testing::TestWithParam<const char*>
 {
 };
 
 TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
 {
-  const std::string base = std::string(RTA_BENCH_MAPS_DIR) + "/" + GetParam() + ".map";
-  const auto grid = planning::loadMovingAiMap(base, 0.1);
-  const auto scenarios = planning::loadMovingAiScenarios(base + ".scen");
-  const VehicleModel v = t::roverModel();
-  ManeuverPlanner planner(v, ManeuverPlannerConfig{});
-  planner.setMap(grid);
-  planning::PlannerConfig hc;
-  hc.robot_radius_m = v.footprint_half_width_m;
-  planning::CellDecompositionPlanner holonomic(hc);
-  holonomic.setMap(grid);
+  StreetMap map(GetParam());
+  const auto scenarios =
+      planning::loadMovingAiScenarios(std::string(RTA_BENCH_MAPS_DIR) + "/" + GetParam() + ".map.scen");
+  const auto& grid = map.grid;
+  const VehicleModel& v = map.v;
+  ManeuverPlanner& planner = map.planner;
   int checked = 0, solved = 0, auto_solved = 0;
   for (std::size_t i = 0; i < scenarios.size() && checked < 6; i += scenarios.size() / 40 + 1)
   {
@@ -39,15 +77,7 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
     if (planner.checker().collides(start) || planner.checker().collides(goal))
       continue;
     ++checked;
-    const auto h = holonomic.plan(s, g, 2);
-    std::vector<Waypoints> paths;
-    for (const auto& p : h.paths)
-    {
-      Waypoints w;
-      for (const auto& q : p.waypoints)
-        w.push_back({q.x_m, q.y_m});
-      paths.push_back(w);
-    }
+    const auto paths = map.paths(start, goal, 2);
     for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp, Method::Auto})
     {
       const auto r = planner.plan(m, start, goal, paths);
@@ -75,31 +105,14 @@ INSTANTIATE_TEST_SUITE_P(SharedMaps, BenchMaps, ::testing::Values("Berlin_0_256"
 // BIT* also finds (0 cusps), and a shorter path.
 TEST(BenchMapsCusps, ABendNeedsNoReversal)
 {
-  const std::string base = std::string(RTA_BENCH_MAPS_DIR) + "/Boston_2_512.map";
-  const auto grid = planning::loadMovingAiMap(base, 0.1);
-  const VehicleModel v = t::roverModel();
-  ManeuverPlanner planner(v, ManeuverPlannerConfig{});
-  planner.setMap(grid);
-  planning::PlannerConfig hc;
-  hc.robot_radius_m = v.footprint_half_width_m;
-  planning::CellDecompositionPlanner holonomic(hc);
-  holonomic.setMap(grid);
+  StreetMap map("Boston_2_512");
   const double yaw = std::atan2(27.75 - 46.05, 9.85 - 20.55);
   const Pose2 start{20.55, 46.05, yaw}, goal{9.85, 27.75, yaw};
-  const Point2d hs = holonomicPoint(v, start), hg = holonomicPoint(v, goal);
-  const auto h = holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, 3);
-  std::vector<Waypoints> paths;
-  for (const auto& p : h.paths)
-  {
-    Waypoints w;
-    for (const auto& q : p.waypoints)
-      w.push_back({q.x_m, q.y_m});
-    paths.push_back(toBaseLinkWaypoints(w, start, goal));
-  }
+  const auto paths = map.paths(start, goal, 3);
   ASSERT_FALSE(paths.empty());
-  const auto r = planner.plan(Method::Smooth, start, goal, paths);
+  const auto r = map.planner.plan(Method::Smooth, start, goal, paths);
   ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
-  EXPECT_EQ(t::pathViolation(r.path, start, goal, grid, v), "");
+  EXPECT_EQ(t::pathViolation(r.path, start, goal, map.grid, map.v), "");
   EXPECT_EQ(r.path.cusps(), 0) << r.message;
   EXPECT_LT(r.path.lengthM(), 24.9);  // 24.93 m with the reversal
 }
