@@ -310,7 +310,7 @@ int main(int argc, char** argv)
                        {"anchor", "OMPL BIT* length ratio (solved scenarios)"},
                        {"anchor_median", median(stats(bit, [](const Outcome& o) { return o.length_ratio; }, true))},
                        {"ratio", 0.0},
-                       {"target", name == "smooth" ? "<= 1.3 on open maps" : name == "auto" ? "<= 1.1 where the direct curve is blocked" : ""},
+                       {"target", name == "auto" ? "<= 1.1 where the direct curve is blocked" : ""},
                        {"note", "solved scenarios only"}});
     results.back()["ratio"] = results.back()["anchor_median"].get<double>() > 0
                                   ? median(ratios) / results.back()["anchor_median"].get<double>()
@@ -379,6 +379,71 @@ int main(int argc, char** argv)
                        {"ratio", both > 0 ? double(longer) / both : 0.0},
                        {"target", "(none; the length target is against the Reeds-Shepp bound)"},
                        {"note", "worst auto length / BIT* length " + std::to_string(worst_length_vs_bit)}});
+  }
+
+  // Open ground: 20 x 20 m at 0.1 m with 2 % of it in scattered 0.3 m blocks, random start and
+  // goal poses at least 5 m apart (seeded): the length against the Reeds-Shepp lower bound.
+  {
+    common::OccupancyGrid g;
+    g.frame_id = "map";
+    g.resolution_m = 0.1;
+    g.width = g.height = 200;
+    g.data.assign(200 * 200, common::OccupancyGrid::FREE);
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> cell(0, 197);
+    for (int b = 0; b < 200 * 200 * 2 / 100 / 9; ++b)
+    {
+      const int x = cell(rng), y = cell(rng);
+      for (int dy = 0; dy < 3; ++dy)
+        for (int dx = 0; dx < 3; ++dx)
+          g.at(x + dx, y + dy) = common::OccupancyGrid::LETHAL;
+    }
+    planning::PlannerConfig hconfig;
+    hconfig.robot_radius_m = vehicle.footprint_half_width_m;
+    planning::CellDecompositionPlanner holonomic(hconfig);
+    holonomic.setMap(g);
+    ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
+    planner.setMap(g);
+    std::uniform_real_distribution<double> xy(2.0, 18.0), yaw(-M_PI, M_PI);
+    std::map<Method, std::vector<double>> ratios;
+    int blocked = 0;
+    for (int n = 0; n < 16;)
+    {
+      const Pose2 start{xy(rng), xy(rng), yaw(rng)}, goal{xy(rng), xy(rng), yaw(rng)};
+      if (planner.checker().collides(start) || planner.checker().collides(goal) ||
+          std::hypot(goal.x_m - start.x_m, goal.y_m - start.y_m) < 5.0)
+        continue;
+      ++n;
+      blocked += !planner.checker().pathFree(reedsSheppPath(vehicle, start, goal, vehicle.min_radius_m));
+      const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
+      const double lower = reedsSheppDistance(start, goal, vehicle.min_radius_m);
+      for (Method m : {Method::Smooth, Method::Auto})
+      {
+        const auto r = planner.plan(m, start, goal, paths);
+        ratios[m].push_back(r.error == ManeuverError::Ok ? r.path.lengthM() / lower : 0.0);
+        std::cerr << "open ground (" << start.x_m << ", " << start.y_m << ", " << start.yaw_rad << ") -> (" << goal.x_m
+                  << ", " << goal.y_m << ", " << goal.yaw_rad << "): " << toString(m) << " " << ratios[m].back()
+                  << " x lower bound, " << r.path.cusps() << " cusps: " << r.message << "\n";
+      }
+    }
+    for (const auto& [m, v] : ratios)
+    {
+      const int solved = static_cast<int>(std::count_if(v.begin(), v.end(), [](double r) { return r > 0.0; }));
+      results.push_back({{"name", std::string(toString(m)) + ": length / Reeds-Shepp lower bound, open ground"},
+                         {"unit", "ratio"},
+                         {"repeats", v.size()},
+                         {"min", *std::min_element(v.begin(), v.end())},
+                         {"median", median(v)},
+                         {"max", *std::max_element(v.begin(), v.end())},
+                         {"anchor", "Reeds-Shepp lower bound (obstacle-free shortest path)"},
+                         {"anchor_median", 1.0},
+                         {"ratio", median(v)},
+                         {"target", m == Method::Smooth ? "<= 1.3 on open maps" : ""},
+                         {"note", "20 x 20 m at 0.1 m, 2 % in scattered 0.3 m blocks, 16 random pose pairs >= 5 m "
+                                  "apart (seed 7); solved " +
+                                      std::to_string(solved) + ", direct curve blocked in " +
+                                      std::to_string(blocked) + " (a failure counts as 0)"}});
+    }
   }
 
   // 8 x 8 m at 1 cm: customiser time for a U-shaped route, with and without the holonomic planner.
