@@ -7,22 +7,13 @@
 #include <string>
 
 #include "fuzz_file.h"
+#include "fuzz_rover.h"
 #include "rover_turn_assist/cloud/calibration_file.h"
 #include "rover_turn_assist/cloud/tilt_geometry.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 
 using namespace rover_turn_assist;
-
-namespace
-{
-const common::VehicleGeometry& geometry()
-{
-  static const common::VehicleGeometry g =
-      common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
-  return g;
-}
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -38,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!std::isfinite(c.roll_rad) || !std::isfinite(c.pitch_rad) || !std::isfinite(c.yaw_rad) ||
       !std::isfinite(c.z_offset_m))
     std::abort();
-  const common::VehicleGeometry corrected = cloud::applyMountCorrection(geometry(), c);
+  const common::VehicleGeometry corrected = cloud::applyMountCorrection(rta_fuzz::roverGeometry(), c);
   if (!corrected.laserPose(0.0).matrix().allFinite())
     std::abort();
   return 0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fuzz_file.h"
+#include "fuzz_rover.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/elevation/config.h"
@@ -18,22 +19,12 @@
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::elevation;
 
-namespace
-{
-const common::VehicleGeometry& geometry()
-{
-  static const common::VehicleGeometry g =
-      common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
-  return g;
-}
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   MapperConfig config;
   try
   {
-    config = loadMapperConfigFile(rta_fuzz::fuzzFile().write(data, size), geometry());
+    config = loadMapperConfigFile(rta_fuzz::fuzzFile().write(data, size), rta_fuzz::roverGeometry());
   }
   catch (const ConfigError&)
   {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "fuzz_rover.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/sim/laser_model.h"
@@ -12,16 +13,6 @@
 
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::sim;
-
-namespace
-{
-const common::VehicleGeometry& geometry()
-{
-  static const common::VehicleGeometry g =
-      common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
-  return g;
-}
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -38,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try
   {
-    const World world(scene, geometry());
+    const World world(scene, rta_fuzz::roverGeometry());
     const Pose2 p = scene.start_pose;
     world.footprintCollides(p);
     world.groundContact(p);
@@ -48,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (scene.boxes.size() + scene.cylinders.size() + scene.ramps.size() <= 64)
     {
       LaserModelConfig config;
-      LaserModel laser(&world, geometry(), config);
+      LaserModel laser(&world, rta_fuzz::roverGeometry(), config);
       UrgRawScan raw;
       laser.scan(p, [](double) { return -0.4; }, 0.0, raw);
       if (raw.size() != static_cast<std::size_t>(UrgGeometry::STEPS))

@@ -7,21 +7,12 @@
 #include <string>
 
 #include "fuzz_file.h"
+#include "fuzz_rover.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/vehicle_model.h"
 
 using namespace rover_turn_assist;
-
-namespace
-{
-const common::VehicleGeometry& geometry()
-{
-  static const common::VehicleGeometry g =
-      common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
-  return g;
-}
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -35,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   // Validated limits on the shipped URDF must give a model; makeVehicleModel throwing is a bug.
-  const maneuvers::VehicleModel model = maneuvers::makeVehicleModel(geometry(), limits);
+  const maneuvers::VehicleModel model = maneuvers::makeVehicleModel(rta_fuzz::roverGeometry(), limits);
   if (!std::isfinite(model.footprint_half_width_m) || !(model.min_radius_m > 0.0))
     std::abort();
   return 0;
