@@ -1,5 +1,6 @@
 #include "rover_turn_assist/elevation/gap_fill.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -40,7 +41,10 @@ void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, double ma
     const int max_steps = static_cast<int>(std::floor(max_gap_m / step_m + 1e-9));
     if (max_steps < 2)
       continue;  // no cell fits between two known cells that close
-    last_pos.assign(static_cast<std::size_t>(d.lines), std::numeric_limits<int>::min());
+    // No known cell yet on the line: far enough back that every gap from it is too long (and
+    // p - NONE cannot overflow).
+    const int NONE = -max_steps - 1 - std::max(w, h);
+    last_pos.assign(static_cast<std::size_t>(d.lines), NONE);
     last_x.assign(last_pos.size(), 0);
     last_y.assign(last_pos.size(), 0);
     for (int y = 0; y < h; ++y)
