@@ -685,14 +685,17 @@ struct ManeuverPlanner::Impl
   // A reversal transfer leaves a cusp where a wider forward swing would do, which no single
   // Reeds-Shepp curve between segment boundaries finds. Search the stretch around each cusp
   // again (the lattice search, whose cost counts the cusp penalty) and keep what is cheaper.
-  // A path with many cusps is a multi-point turn in a tight space, where such a swing does not
-  // exist and the searches would only cost time (each is ~0.1 s at 1 cm): it is left as it is.
+  // The number of cusps searched again is bounded by what the searches cost: a path with more is
+  // a multi-point turn in a tight space, where such a swing does not exist.
   Path repairCusps(const Path& path) const
   {
     constexpr double REACH_M = 2.0;  // path searched again on each side of a cusp
-    constexpr int MAX_CUSPS = 3;
     constexpr int EXPANSIONS = 1000;
-    if (path.cusps() > MAX_CUSPS)
+    // A search costs about the footprint's cell count: ~0.1 s at 1 cm (3 cusps), ~1 ms at 0.1 m
+    // (10 cusps).
+    const double cells_per_cm = checker->grid().resolution_m / 0.01;
+    const int max_cusps = static_cast<int>(std::clamp(3.0 * cells_per_cm * cells_per_cm, 3.0, 10.0));
+    if (path.cusps() > max_cusps)
       return path;
     Path best = path;
     for (std::size_t c = 1; c < best.segments.size(); ++c)
