@@ -109,6 +109,8 @@ OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh
   plan_client_ = nh_.serviceClient<rover_turn_assist::PlanManeuver>("plan_maneuver");
   sweep_client_ = nh_.serviceClient<std_srvs::Trigger>("start_sweep");
   action_client_ = std::make_unique<ActionClient>(nh_, "execute_maneuver", false);
+  // The operator (and a script) should know before confirming whether a preview can be executed.
+  executor_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { watchExecutor(); });
   markers_ = std::make_unique<interactive_markers::InteractiveMarkerServer>(nh_.resolveName("operator_console"));
 
   // The marker server calls these with its own lock held, while our other callbacks take our lock
@@ -459,6 +461,24 @@ void OperatorConsoleNode::showConsoleMarker()
   markers_->applyChanges();
 }
 
+void OperatorConsoleNode::watchExecutor()
+{
+  const bool connected = action_client_->isServerConnected();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (connected != executor_connected_)
+  {
+    executor_connected_ = connected;
+    publishStatus(connected ? "execute_maneuver connected"
+                            : "execute_maneuver lost: previews cannot be executed until it is back");
+  }
+  else if (!connected && !executor_warned_ && (ros::WallTime::now() - started_).toSec() > server_wait_s_)
+  {
+    executor_warned_ = true;
+    ROS_WARN("operator_console: execute_maneuver not available %.1f s after start: previews cannot be executed",
+             server_wait_s_);
+  }
+}
+
 void OperatorConsoleNode::publishStatus(const std::string& message, bool log_info)
 {
   nlohmann::json status;
@@ -474,6 +494,7 @@ void OperatorConsoleNode::publishStatus(const std::string& message, bool log_inf
   status["outcome_message"] = logic_.lastMessage();
   status["final_position_error_m"] = final_position_error_m_;
   status["final_heading_error_rad"] = final_heading_error_rad_;
+  status["executor_connected"] = executor_connected_;
   status["message"] = message;
   std_msgs::String msg;
   msg.data = status.dump();

@@ -84,8 +84,8 @@ public:
   {
     ASSERT_TRUE(spinUntil([&] {
       return preview_pub_.getNumSubscribers() > 0 && command_pub_.getNumSubscribers() > 0 &&
-             feedback_pub_.getNumSubscribers() > 0 && status_sub_.getNumPublishers() > 0 &&
-             !status().is_null();
+             feedback_pub_.getNumSubscribers() > 0 && status_sub_.getNumPublishers() > 0 && !status().is_null() &&
+             status()["executor_connected"] == true;
     })) << nh_.getNamespace();
   }
   nlohmann::json status()

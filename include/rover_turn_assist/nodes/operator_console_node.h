@@ -58,6 +58,7 @@ private:
   void showConsoleMarker();
   /// Publishes operator_status with message; log_info false logs it at DEBUG (progress feedback).
   void publishStatus(const std::string& message, bool log_info = true);
+  void watchExecutor();
   void publishProgressText(const std::string& text);
 
   void onActionDone(std::uint32_t id, const actionlib::SimpleClientGoalState& state,
@@ -77,6 +78,7 @@ private:
   ros::ServiceClient plan_client_;
   ros::ServiceClient sweep_client_;
   std::unique_ptr<ActionClient> action_client_;
+  ros::WallTimer executor_timer_;
   std::unique_ptr<interactive_markers::InteractiveMarkerServer> markers_;
   interactive_markers::MenuHandler preview_menu_;
   interactive_markers::MenuHandler console_menu_;
@@ -93,5 +95,8 @@ private:
   double progress_ = 0.0;
   double final_position_error_m_ = 0.0;
   double final_heading_error_rad_ = 0.0;
+  bool executor_connected_ = false;  ///< execute_maneuver's server, as last seen by watchExecutor()
+  bool executor_warned_ = false;
+  ros::WallTime started_ = ros::WallTime::now();
 };
 }  // namespace rover_turn_assist::nodes
