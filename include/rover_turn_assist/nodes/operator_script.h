@@ -73,7 +73,6 @@ private:
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher goal_pub_;
   ros::Publisher command_pub_;
-  std::vector<ros::Subscriber> subs_;
 
   mutable std::mutex mutex_;
   ros::Time last_sweep_;
@@ -83,5 +82,8 @@ private:
   std::optional<rover_turn_assist::Maneuver> last_preview_;
   nlohmann::json status_;
   ros::WallTime mission_start_;
+  // Last, so they go first: unsubscribing waits for a callback in flight, which still finds the
+  // state above (the spinner outlives the script).
+  std::vector<ros::Subscriber> subs_;
 };
 }  // namespace rover_turn_assist::nodes
