@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
@@ -30,7 +29,7 @@
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 #include "rover_turn_assist/planning/map_io.h"
 
-#include "bench_machine.h"
+#include "bench_stats.h"
 
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::maneuvers;
@@ -59,13 +58,7 @@ struct Outcome
 
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
-double median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0.0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+double median(const std::vector<double>& v) { return bench::stats(v).median; }
 
 
 // Path length with rejection-based informed sampling: OMPL's direct informed sampler treats SE2 as
@@ -258,7 +251,7 @@ int main(int argc, char** argv)
   }
 
   nlohmann::json results = nlohmann::json::array();
-  auto stats = [](const std::vector<Outcome>& v, auto field, bool only_success) {
+  auto values = [](const std::vector<Outcome>& v, auto field, bool only_success) {
     std::vector<double> x;
     for (const auto& o : v)
       if (!only_success || o.success)
@@ -266,66 +259,40 @@ int main(int argc, char** argv)
     return x;
   };
   const auto& bit = outcomes["ompl_bit_star"];
+  const double bit_solved = static_cast<double>(values(bit, [](const Outcome&) { return 1.0; }, true).size());
+  // A count as a figure: min = median = max.
+  auto count = [](int n) { return bench::Stats{double(n), double(n), double(n)}; };
   const std::string where = "Berlin_0_256 + Boston_2_512 (0.1 m per cell, " + std::to_string(SCENARIOS_PER_MAP) +
                             " Moving AI scenarios each, start and goal heading = start->goal direction) + corridor_turn "
                             "U-turn (0.05 m)";
   for (const auto& [name, v] : outcomes)
   {
-    const auto times = stats(v, [](const Outcome& o) { return o.time_ms; }, false);
-    const auto ratios = stats(v, [](const Outcome& o) { return o.length_ratio; }, true);
-    const auto cusps = stats(v, [](const Outcome& o) { return double(o.cusps); }, true);
+    const auto times = values(v, [](const Outcome& o) { return o.time_ms; }, false);
+    const auto ratios = values(v, [](const Outcome& o) { return o.length_ratio; }, true);
+    const auto cusps = values(v, [](const Outcome& o) { return double(o.cusps); }, true);
     int solved = 0;
     for (const auto& o : v)
       solved += o.success;
-    const double bit_time = median(stats(bit, [](const Outcome& o) { return o.time_ms; }, false));
+    const double bit_time = median(values(bit, [](const Outcome& o) { return o.time_ms; }, false));
     const bool is_ompl = name.rfind("ompl", 0) == 0;
-    results.push_back({{"name", name + ": planning time"},
-                       {"unit", "ms"},
-                       {"repeats", v.size()},
-                       {"min", times.empty() ? 0 : *std::min_element(times.begin(), times.end())},
-                       {"median", median(times)},
-                       {"max", times.empty() ? 0 : *std::max_element(times.begin(), times.end())},
-                       {"anchor", "OMPL BIT* (Reeds-Shepp space, same footprint check, 2 s budget), median time"},
-                       {"anchor_median", bit_time},
-                       {"ratio", bit_time > 0 ? median(times) / bit_time : 0.0},
-                       {"target", is_ompl ? "reference" : "a fraction of BIT*'s time"},
-                       {"note", where + (is_ompl ? "" : "; includes the holonomic planner")}});
-    results.push_back({{"name", name + ": solved"},
-                       {"unit", "scenarios"},
-                       {"repeats", v.size()},
-                       {"min", solved},
-                       {"median", solved},
-                       {"max", solved},
-                       {"anchor", "OMPL BIT* solved"},
-                       {"anchor_median", stats(bit, [](const Outcome&) { return 1.0; }, true).size()},
-                       {"ratio", double(solved) / std::max<std::size_t>(1, v.size())},
-                       {"target", "auto solves every scenario BIT* solves"},
-                       {"note", "success rate = ratio; collision-free under the full footprint"}});
-    results.push_back({{"name", name + ": length / Reeds-Shepp lower bound"},
-                       {"unit", "ratio"},
-                       {"repeats", ratios.size()},
-                       {"min", ratios.empty() ? 0 : *std::min_element(ratios.begin(), ratios.end())},
-                       {"median", median(ratios)},
-                       {"max", ratios.empty() ? 0 : *std::max_element(ratios.begin(), ratios.end())},
-                       {"anchor", "OMPL BIT* length ratio (solved scenarios)"},
-                       {"anchor_median", median(stats(bit, [](const Outcome& o) { return o.length_ratio; }, true))},
-                       {"ratio", 0.0},
-                       {"target", name == "auto" ? "<= 1.1 where the direct curve is blocked" : ""},
-                       {"note", "solved scenarios only"}});
-    results.back()["ratio"] = results.back()["anchor_median"].get<double>() > 0
-                                  ? median(ratios) / results.back()["anchor_median"].get<double>()
-                                  : 0.0;
-    results.push_back({{"name", name + ": cusps"},
-                       {"unit", "cusps"},
-                       {"repeats", cusps.size()},
-                       {"min", cusps.empty() ? 0 : *std::min_element(cusps.begin(), cusps.end())},
-                       {"median", median(cusps)},
-                       {"max", cusps.empty() ? 0 : *std::max_element(cusps.begin(), cusps.end())},
-                       {"anchor", "OMPL BIT* cusps (solved scenarios)"},
-                       {"anchor_median", median(stats(bit, [](const Outcome& o) { return double(o.cusps); }, true))},
-                       {"ratio", 0.0},
-                       {"target", name == "auto" ? "no more cusps than BIT*" : ""},
-                       {"note", "solved scenarios only"}});
+    results.push_back(bench::entry(name + ": planning time", "ms", times,
+                                   "OMPL BIT* (Reeds-Shepp space, same footprint check, 2 s budget), median time",
+                                   bit_time, is_ompl ? "reference" : "a fraction of BIT*'s time",
+                                   where + (is_ompl ? "" : "; includes the holonomic planner")));
+    results.push_back(bench::entry(name + ": solved", "scenarios", count(solved),
+                                   v.size(), "OMPL BIT* solved", bit_solved, "auto solves every scenario BIT* solves",
+                                   "success rate = ratio; collision-free under the full footprint"));
+    results.back()["ratio"] = double(solved) / std::max<std::size_t>(1, v.size());
+    results.push_back(bench::entry(name + ": length / Reeds-Shepp lower bound", "ratio", ratios,
+                                   "OMPL BIT* length ratio (solved scenarios)",
+                                   median(values(bit, [](const Outcome& o) { return o.length_ratio; }, true)),
+                                   name == "auto" ? "<= 1.1 where the direct curve is blocked" : "",
+                                   "solved scenarios only"));
+    // A ratio of cusp counts says nothing (0 / 2 = 0 / 13): no ratio.
+    results.push_back(bench::entry(name + ": cusps", "cusps", cusps, "OMPL BIT* cusps (solved scenarios)",
+                                   median(values(bit, [](const Outcome& o) { return double(o.cusps); }, true)),
+                                   name == "auto" ? "no more cusps than BIT*" : "", "solved scenarios only"));
+    results.back()["ratio"] = 0.0;
   }
 
   // Scenario by scenario against BIT*: what auto must never miss, and its cusps and length where
@@ -346,39 +313,15 @@ int main(int argc, char** argv)
         worst_length_vs_bit = std::max(worst_length_vs_bit, au[i].length_ratio / bit[i].length_ratio);
       }
     }
-    results.push_back({{"name", "auto vs BIT*: scenarios BIT* solved and auto did not"},
-                       {"unit", "scenarios"},
-                       {"repeats", au.size()},
-                       {"min", missed},
-                       {"median", missed},
-                       {"max", missed},
-                       {"anchor", "scenarios BIT* solved"},
-                       {"anchor_median", stats(bit, [](const Outcome&) { return 1.0; }, true).size()},
-                       {"ratio", 0.0},
-                       {"target", "0"},
-                       {"note", where}});
-    results.push_back({{"name", "auto vs BIT*: scenarios where auto has more cusps"},
-                       {"unit", "scenarios"},
-                       {"repeats", both},
-                       {"min", more_cusps},
-                       {"median", more_cusps},
-                       {"max", more_cusps},
-                       {"anchor", "scenarios both solved"},
-                       {"anchor_median", both},
-                       {"ratio", both > 0 ? double(more_cusps) / both : 0.0},
-                       {"target", "0"},
-                       {"note", where}});
-    results.push_back({{"name", "auto vs BIT*: scenarios where auto's path is longer"},
-                       {"unit", "scenarios"},
-                       {"repeats", both},
-                       {"min", longer},
-                       {"median", longer},
-                       {"max", longer},
-                       {"anchor", "scenarios both solved"},
-                       {"anchor_median", both},
-                       {"ratio", both > 0 ? double(longer) / both : 0.0},
-                       {"target", "(none; the length target is against the Reeds-Shepp bound)"},
-                       {"note", "worst auto length / BIT* length " + std::to_string(worst_length_vs_bit)}});
+    results.push_back(bench::entry("auto vs BIT*: scenarios BIT* solved and auto did not", "scenarios", count(missed),
+                                   au.size(), "scenarios BIT* solved", bit_solved, "0", where));
+    results.back()["ratio"] = 0.0;
+    results.push_back(bench::entry("auto vs BIT*: scenarios where auto has more cusps", "scenarios", count(more_cusps),
+                                   both, "scenarios both solved", both, "0", where));
+    results.push_back(bench::entry("auto vs BIT*: scenarios where auto's path is longer", "scenarios", count(longer),
+                                   both, "scenarios both solved", both,
+                                   "(none; the length target is against the Reeds-Shepp bound)",
+                                   "worst auto length / BIT* length " + std::to_string(worst_length_vs_bit)));
   }
 
   // Open ground: 20 x 20 m at 0.1 m with 2 % of it in scattered 0.3 m blocks, random start and
@@ -429,20 +372,13 @@ int main(int argc, char** argv)
     for (const auto& [m, v] : ratios)
     {
       const int solved = static_cast<int>(std::count_if(v.begin(), v.end(), [](double r) { return r > 0.0; }));
-      results.push_back({{"name", std::string(toString(m)) + ": length / Reeds-Shepp lower bound, open ground"},
-                         {"unit", "ratio"},
-                         {"repeats", v.size()},
-                         {"min", *std::min_element(v.begin(), v.end())},
-                         {"median", median(v)},
-                         {"max", *std::max_element(v.begin(), v.end())},
-                         {"anchor", "Reeds-Shepp lower bound (obstacle-free shortest path)"},
-                         {"anchor_median", 1.0},
-                         {"ratio", median(v)},
-                         {"target", m == Method::Smooth ? "<= 1.3 on open maps" : ""},
-                         {"note", "20 x 20 m at 0.1 m, 2 % in scattered 0.3 m blocks, 16 random pose pairs >= 5 m "
-                                  "apart (seed 7); solved " +
-                                      std::to_string(solved) + ", direct curve blocked in " +
-                                      std::to_string(blocked) + " (a failure counts as 0)"}});
+      results.push_back(bench::entry(std::string(toString(m)) + ": length / Reeds-Shepp lower bound, open ground",
+                                     "ratio", v, "Reeds-Shepp lower bound (obstacle-free shortest path)", 1.0,
+                                     m == Method::Smooth ? "<= 1.3 on open maps" : "",
+                                     "20 x 20 m at 0.1 m, 2 % in scattered 0.3 m blocks, 16 random pose pairs >= 5 m "
+                                     "apart (seed 7); solved " +
+                                         std::to_string(solved) + ", direct curve blocked in " +
+                                         std::to_string(blocked) + " (a failure counts as 0)"));
     }
   }
 
@@ -476,27 +412,13 @@ int main(int argc, char** argv)
         ok = ok && planner.plan(m, start, goal, paths).error == ManeuverError::Ok;
         t.push_back(ms(Clock::now() - t0));
       }
-      results.push_back({{"name", std::string(toString(m)) + ": 8 x 8 m map at 1 cm, U-turn around a wall"},
-                         {"unit", "ms"},
-                         {"repeats", t.size()},
-                         {"min", *std::min_element(t.begin(), t.end())},
-                         {"median", median(t)},
-                         {"max", *std::max_element(t.begin(), t.end())},
-                         {"anchor", "FootprintChecker construction (distance transform) on the same map"},
-                         {"anchor_median", set_map_ms},
-                         {"ratio", set_map_ms > 0 ? median(t) / set_map_ms : 0.0},
-                         {"target", "<= 50 ms"},
-                         {"note", std::string(ok ? "solved" : "NOT solved") +
-                                      "; holonomic query + customiser, map preprocessing excluded"}});
+      results.push_back(bench::entry(std::string(toString(m)) + ": 8 x 8 m map at 1 cm, U-turn around a wall", "ms", t,
+                                     "FootprintChecker construction (distance transform) on the same map", set_map_ms,
+                                     "<= 50 ms",
+                                     std::string(ok ? "solved" : "NOT solved") +
+                                         "; holonomic query + customiser, map preprocessing excluded"));
     }
   }
 
-  const nlohmann::json doc{{"area", "maneuvers"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
-  if (output.empty())
-    std::cout << doc.dump(2) << "\n";
-  else
-  {
-    std::ofstream(output) << doc.dump(2) << "\n";
-  }
-  return 0;
+  return bench::writeResults("maneuvers", results, output) ? 0 : 1;
 }

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "rover_turn_assist/common/errors.h"
-#include "rover_turn_assist/elevation/filters.h"
 #include "window_ops.h"
 
 namespace rover_turn_assist::elevation
@@ -176,6 +175,8 @@ std::vector<CeilingCell> confirmedCeilings(const ElevationMap& map, const std::v
   std::vector<CeilingCell> cells;
   const std::vector<float>& ceiling = map.layer(layer::CEILING);
   const bool spans = map.has(layer::MIN) && map.has(layer::MAX);
+  const std::vector<float>* mn = spans ? &map.layer(layer::MIN) : nullptr;
+  const std::vector<float>* mx = spans ? &map.layer(layer::MAX) : nullptr;
   const int w = map.geometry().width, h = map.geometry().height;
   const float vertical = static_cast<float>(CellClass::VERTICAL);
   const float join = static_cast<float>(interval_join_m);
@@ -189,8 +190,6 @@ std::vector<CeilingCell> confirmedCeilings(const ElevationMap& map, const std::v
       bool confirmed = true;
       if (spans && cls[i] == vertical)
       {
-        const auto& mn = map.layer(layer::MIN);
-        const auto& mx = map.layer(layer::MAX);
         for (int dy = -1; dy <= 1 && confirmed; ++dy)
           for (int dx = -1; dx <= 1 && confirmed; ++dx)
           {
@@ -198,7 +197,7 @@ std::vector<CeilingCell> confirmedCeilings(const ElevationMap& map, const std::v
             if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h)
               continue;
             const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
-            confirmed = !(cls[n] == vertical && std::isnan(ceiling[n]) && mn[n] <= c - join && mx[n] >= c);
+            confirmed = !(cls[n] == vertical && std::isnan(ceiling[n]) && (*mn)[n] <= c - join && (*mx)[n] >= c);
           }
       }
       if (confirmed)

@@ -1,11 +1,14 @@
 # elevation: the PCD reader fed arbitrary bytes, then the grid and traversability on the points.
 find_package(urdfdom REQUIRED)
+# What every elevation target runs: grid, map, filter chain and traversability on the rover's URDF.
+set(RTA_FUZZ_ELEVATION_CORE
+    ${RTA_ROOT}/src/elevation/elevation_grid.cpp ${RTA_ROOT}/src/elevation/elevation_map.cpp
+    ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ROOT}/src/elevation/filters.cpp
+    ${RTA_ROOT}/src/elevation/gap_fill.cpp ${RTA_ROOT}/src/elevation/param_map.cpp
+    ${RTA_ROOT}/src/common/vehicle_geometry.cpp)
 rta_fuzz_target(elevation_pcd_fuzz
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_pcd_fuzz.cpp ${RTA_ROOT}/src/elevation/pcd_reader.cpp
-          ${RTA_ROOT}/src/elevation/elevation_grid.cpp ${RTA_ROOT}/src/elevation/elevation_map.cpp
-          ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ROOT}/src/elevation/filters.cpp
-          ${RTA_ROOT}/src/elevation/gap_fill.cpp ${RTA_ROOT}/src/elevation/param_map.cpp
-          ${RTA_ROOT}/src/common/vehicle_geometry.cpp
+          ${RTA_FUZZ_ELEVATION_CORE}
   INCLUDES ${urdfdom_INCLUDE_DIRS}
   LIBS ${urdfdom_LIBRARIES})
 # elevation: the YAML loaders. Filter-chain files (config/elevation_filters.yaml) through the
@@ -14,17 +17,11 @@ rta_fuzz_target(elevation_pcd_fuzz
 find_package(yaml-cpp REQUIRED)
 rta_fuzz_target(elevation_filter_chain_fuzz
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_filter_chain_fuzz.cpp ${RTA_ROOT}/src/elevation/config.cpp
-          ${RTA_ROOT}/src/elevation/filters.cpp ${RTA_ROOT}/src/elevation/gap_fill.cpp
-          ${RTA_ROOT}/src/elevation/param_map.cpp ${RTA_ROOT}/src/elevation/elevation_grid.cpp
-          ${RTA_ROOT}/src/elevation/elevation_map.cpp ${RTA_ROOT}/src/elevation/traversability.cpp
-          ${RTA_ROOT}/src/common/vehicle_geometry.cpp
+          ${RTA_FUZZ_ELEVATION_CORE}
   INCLUDES ${YAML_CPP_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS}
   LIBS ${YAML_CPP_LIBRARIES} ${urdfdom_LIBRARIES})
 rta_fuzz_target(elevation_mapper_config_fuzz
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_mapper_config_fuzz.cpp ${RTA_ROOT}/src/elevation/config.cpp
-          ${RTA_ROOT}/src/elevation/param_map.cpp ${RTA_ROOT}/src/elevation/elevation_grid.cpp
-          ${RTA_ROOT}/src/elevation/elevation_map.cpp ${RTA_ROOT}/src/elevation/traversability.cpp
-          ${RTA_ROOT}/src/elevation/filters.cpp ${RTA_ROOT}/src/elevation/gap_fill.cpp
-          ${RTA_ROOT}/src/common/vehicle_geometry.cpp
+          ${RTA_FUZZ_ELEVATION_CORE}
   INCLUDES ${YAML_CPP_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS}
   LIBS ${YAML_CPP_LIBRARIES} ${urdfdom_LIBRARIES})
