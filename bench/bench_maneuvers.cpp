@@ -16,14 +16,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <map>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/maneuvers/lower_bound.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
@@ -53,10 +54,30 @@ struct Outcome
   bool success = false;
   double time_ms = 0.0;
   double length_ratio = 0.0;  // length / Reeds-Shepp lower bound
+  double length_m = 0.0;
   int cusps = 0;
 };
 
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+// What no path can beat in one scenario, and whether the Reeds-Shepp curve itself is blocked.
+struct Bound
+{
+  LengthLowerBound lower;
+  bool direct_blocked = false;
+  double time_ms = 0.0;
+};
+
+Bound boundOf(const FootprintChecker& checker, const VehicleModel& v, const Pose2& start, const Pose2& goal)
+{
+  Bound b;
+  const auto t0 = Clock::now();
+  b.lower = pathLengthLowerBound(checker, v, start, goal);
+  b.time_ms = ms(Clock::now() - t0);
+  b.direct_blocked = !checker.pathFree(reedsSheppPath(v, start, goal, v.min_radius_m));
+  return b;
+}
+
 
 double median(const std::vector<double>& v) { return bench::stats(v).median; }
 
@@ -119,7 +140,8 @@ Outcome runOmpl(bool bit_star, const FootprintChecker& checker, const VehicleMod
     b.append(reedsSheppPath(v, b.pose(), {s->getX(), s->getY(), s->getYaw()}, v.min_radius_m));
   }
   o.success = checker.pathFree(b.path());
-  o.length_ratio = b.path().lengthM() / reedsSheppDistance(q.start, q.goal, v.min_radius_m);
+  o.length_m = b.path().lengthM();
+  o.length_ratio = o.length_m / reedsSheppDistance(q.start, q.goal, v.min_radius_m);
   o.cusps = b.path().cusps();
   return o;
 }
@@ -206,6 +228,7 @@ int main(int argc, char** argv)
   const std::vector<Method> methods{Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp,
                                     Method::Auto};
   std::map<std::string, std::vector<Outcome>> outcomes;  // key: method name
+  std::vector<Bound> bounds;                               // per scenario
   for (const auto& c : cases)
   {
     planning::PlannerConfig hconfig;
@@ -220,12 +243,14 @@ int main(int argc, char** argv)
       const auto paths = holonomicPaths(holonomic, vehicle, q.start, q.goal);
       const double holonomic_ms = ms(Clock::now() - h0);
       const double lower = reedsSheppDistance(q.start, q.goal, vehicle.min_radius_m);
+      bounds.push_back(boundOf(planner.checker(), vehicle, q.start, q.goal));
       for (Method m : methods)
       {
         const auto r = planner.plan(m, q.start, q.goal, paths);
         Outcome o;
         o.success = r.error == ManeuverError::Ok;
         o.time_ms = 1e3 * r.metrics.planning_time_s + holonomic_ms;
+        o.length_m = o.success ? r.path.lengthM() : 0.0;
         o.length_ratio = o.success ? r.path.lengthM() / lower : 0.0;
         o.cusps = r.path.cusps();
         outcomes[toString(m)].push_back(o);
@@ -236,17 +261,20 @@ int main(int argc, char** argv)
       const FootprintChecker& checker = planner.checker();
       outcomes["ompl_rrt_star"].push_back(with_ompl ? runOmpl(false, checker, vehicle, q) : Outcome{});
       outcomes["ompl_bit_star"].push_back(with_ompl ? runOmpl(true, checker, vehicle, q) : Outcome{});
-      auto describe = [](const Outcome& o) {
+      const Bound& b = bounds.back();
+      auto describe = [&](const Outcome& o) {
         std::ostringstream d;
         if (o.success)
-          d << "ok, " << o.length_ratio << " x lower bound, " << o.cusps << " cusps";
+          d << "ok, " << o.length_ratio << " x Reeds-Shepp, " << o.length_m / b.lower.length_m << " x bound, "
+            << o.cusps << " cusps";
         else
           d << "fail";
         return d.str();
       };
       std::cerr << q.map << " (" << q.start.x_m << ", " << q.start.y_m << ") -> (" << q.goal.x_m << ", " << q.goal.y_m
-                << "): auto " << describe(outcomes["auto"].back()) << "; BIT* "
-                << describe(outcomes["ompl_bit_star"].back()) << "\n";
+                << "): direct curve " << (b.direct_blocked ? "blocked" : "free") << ", bound "
+                << b.lower.length_m / b.lower.reeds_shepp_m << " x Reeds-Shepp; auto " << describe(outcomes["auto"].back())
+                << "; BIT* " << describe(outcomes["ompl_bit_star"].back()) << "\n";
     }
   }
 
@@ -286,8 +314,7 @@ int main(int argc, char** argv)
     results.push_back(bench::entry(name + ": length / Reeds-Shepp lower bound", "ratio", ratios,
                                    "OMPL BIT* length ratio (solved scenarios)",
                                    median(values(bit, [](const Outcome& o) { return o.length_ratio; }, true)),
-                                   name == "auto" ? "<= 1.1 where the direct curve is blocked" : "",
-                                   "solved scenarios only"));
+                                   "", "solved scenarios only"));
     // A ratio of cusp counts says nothing (0 / 2 = 0 / 13): no ratio.
     results.push_back(bench::entry(name + ": cusps", "cusps", cusps, "OMPL BIT* cusps (solved scenarios)",
                                    median(values(bit, [](const Outcome& o) { return double(o.cusps); }, true)),
@@ -320,26 +347,66 @@ int main(int argc, char** argv)
                                    both, "scenarios both solved", both, "0", where));
     results.push_back(bench::entry("auto vs BIT*: scenarios where auto's path is longer", "scenarios", count(longer),
                                    both, "scenarios both solved", both,
-                                   "(none; the length target is against the Reeds-Shepp bound)",
+                                   "(none; the length target is against the lower bound)",
                                    "worst auto length / BIT* length " + std::to_string(worst_length_vs_bit)));
   }
 
-  // Open ground: 20 x 20 m at 0.1 m with 2 % of it in scattered 0.3 m blocks, random start and
-  // goal poses at least 5 m apart (seeded): the length against the Reeds-Shepp lower bound.
+  // Where the Reeds-Shepp curve is blocked, the detour is forced: the length against the
+  // obstacle-aware lower bound (docs/maneuvers.md, "Lower bound"), and how far that bound lies
+  // above the Reeds-Shepp distance, which no path can come within.
   {
-    common::OccupancyGrid g;
-    g.frame_id = "map";
-    g.resolution_m = 0.1;
-    g.width = g.height = 200;
-    g.data.assign(200 * 200, common::OccupancyGrid::FREE);
-    std::mt19937 rng(7);
-    std::uniform_int_distribution<int> cell(0, 197);
-    for (int b = 0; b < 200 * 200 * 2 / 100 / 9; ++b)
+    std::vector<double> auto_ratio, bit_ratio, bound_vs_rs, bound_ms;
+    int out_of_reach = 0, blocked = 0;
+    for (std::size_t i = 0; i < bounds.size(); ++i)
     {
-      const int x = cell(rng), y = cell(rng);
-      for (int dy = 0; dy < 3; ++dy)
-        for (int dx = 0; dx < 3; ++dx)
-          g.at(x + dx, y + dy) = common::OccupancyGrid::LETHAL;
+      bound_ms.push_back(bounds[i].time_ms);
+      if (!bounds[i].direct_blocked)
+        continue;
+      ++blocked;
+      const double lb = bounds[i].lower.length_m;
+      bound_vs_rs.push_back(lb / bounds[i].lower.reeds_shepp_m);
+      out_of_reach += bound_vs_rs.back() > 1.1;
+      if (outcomes["auto"][i].success)
+        auto_ratio.push_back(outcomes["auto"][i].length_m / lb);
+      if (outcomes["ompl_bit_star"][i].success)
+        bit_ratio.push_back(outcomes["ompl_bit_star"][i].length_m / lb);
+    }
+    const std::string note = std::to_string(blocked) + " of " + std::to_string(bounds.size()) +
+                             " scenarios have the direct curve blocked; " + where;
+    results.push_back(bench::entry("auto: length / obstacle-aware lower bound, direct curve blocked", "ratio",
+                                   auto_ratio, "OMPL BIT* length / the same bound (median)",
+                                   bit_ratio.empty() ? 0.0 : median(bit_ratio),
+                                   "<= 1.1 where the direct curve is blocked", note));
+    results.push_back(bench::entry("ompl_bit_star: length / obstacle-aware lower bound, direct curve blocked",
+                                   "ratio", bit_ratio, "OMPL BIT* length / the same bound (median)",
+                                   bit_ratio.empty() ? 0.0 : median(bit_ratio), "", note));
+    results.push_back(bench::entry(
+        "obstacle-aware lower bound / Reeds-Shepp distance, direct curve blocked", "ratio", bound_vs_rs,
+        "Reeds-Shepp distance", 1.0, "",
+        "in " + std::to_string(out_of_reach) +
+            " scenarios the bound exceeds 1.1 x the Reeds-Shepp distance: no path can be within 1.1 x of it there"));
+    results.push_back(bench::entry("obstacle-aware lower bound: computation time", "ms", bound_ms,
+                                   "auto: planning time (median)", median(values(outcomes["auto"],
+                                   [](const Outcome& o) { return o.time_ms; }, false)), "",
+                                   "exact shortest path of the inscribed disc (visibility graph), every scenario"));
+  }
+
+  // Open ground (test/data/maneuvers/open_ground.*, also a test): 20 x 20 m at 0.1 m with 2 % of
+  // it in scattered 0.3 m blocks, 16 seeded start / goal pose pairs at least 5 m apart.
+  {
+    const std::string data = std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/";
+    const common::OccupancyGrid g = planning::loadMapServerMap(data + "open_ground.yaml");
+    std::vector<std::pair<Pose2, Pose2>> pairs;
+    std::ifstream pairs_file(data + "open_ground_pairs.csv");
+    for (std::string line; std::getline(pairs_file, line);)
+    {
+      if (line.empty() || line[0] == '#')
+        continue;
+      std::replace(line.begin(), line.end(), ',', ' ');
+      std::istringstream in(line);
+      Pose2 start, goal;
+      if (in >> start.x_m >> start.y_m >> start.yaw_rad >> goal.x_m >> goal.y_m >> goal.yaw_rad)
+        pairs.push_back({start, goal});
     }
     planning::PlannerConfig hconfig;
     hconfig.robot_radius_m = vehicle.footprint_half_width_m;
@@ -347,23 +414,21 @@ int main(int argc, char** argv)
     holonomic.setMap(g);
     ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
     planner.setMap(g);
-    std::uniform_real_distribution<double> xy(2.0, 18.0), yaw(-M_PI, M_PI);
     std::map<Method, std::vector<double>> ratios;
+    std::vector<double> auto_vs_bound;  // direct curve blocked only
     int blocked = 0;
-    for (int n = 0; n < 16;)
+    for (const auto& [start, goal] : pairs)
     {
-      const Pose2 start{xy(rng), xy(rng), yaw(rng)}, goal{xy(rng), xy(rng), yaw(rng)};
-      if (planner.checker().collides(start) || planner.checker().collides(goal) ||
-          std::hypot(goal.x_m - start.x_m, goal.y_m - start.y_m) < 5.0)
-        continue;
-      ++n;
-      blocked += !planner.checker().pathFree(reedsSheppPath(vehicle, start, goal, vehicle.min_radius_m));
+      const Bound b = boundOf(planner.checker(), vehicle, start, goal);
+      blocked += b.direct_blocked;
       const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
       const double lower = reedsSheppDistance(start, goal, vehicle.min_radius_m);
       for (Method m : {Method::Smooth, Method::Auto})
       {
         const auto r = planner.plan(m, start, goal, paths);
         ratios[m].push_back(r.error == ManeuverError::Ok ? r.path.lengthM() / lower : 0.0);
+        if (m == Method::Auto && b.direct_blocked)
+          auto_vs_bound.push_back(r.error == ManeuverError::Ok ? r.path.lengthM() / b.lower.length_m : 0.0);
         std::cerr << "open ground (" << start.x_m << ", " << start.y_m << ", " << start.yaw_rad << ") -> (" << goal.x_m
                   << ", " << goal.y_m << ", " << goal.yaw_rad << "): " << toString(m) << " " << ratios[m].back()
                   << " x lower bound, " << r.path.cusps() << " cusps: " << r.message << "\n";
@@ -375,11 +440,16 @@ int main(int argc, char** argv)
       results.push_back(bench::entry(std::string(toString(m)) + ": length / Reeds-Shepp lower bound, open ground",
                                      "ratio", v, "Reeds-Shepp lower bound (obstacle-free shortest path)", 1.0,
                                      m == Method::Smooth ? "<= 1.3 on open maps" : "",
-                                     "20 x 20 m at 0.1 m, 2 % in scattered 0.3 m blocks, 16 random pose pairs >= 5 m "
-                                     "apart (seed 7); solved " +
+                                     "20 x 20 m at 0.1 m, 2 % in scattered 0.3 m blocks, " + std::to_string(pairs.size()) +
+                                         " random pose pairs >= 5 m apart (test/data/maneuvers/open_ground*); solved " +
                                          std::to_string(solved) + ", direct curve blocked in " +
                                          std::to_string(blocked) + " (a failure counts as 0)"));
     }
+    results.push_back(bench::entry("auto: length / obstacle-aware lower bound, open ground, direct curve blocked",
+                                   "ratio", auto_vs_bound, "obstacle-aware lower bound", 1.0,
+                                   "<= 1.1 where the direct curve is blocked",
+                                   "the " + std::to_string(blocked) + " open ground pairs whose Reeds-Shepp curve "
+                                   "is blocked (a failure counts as 0)"));
   }
 
   // 8 x 8 m at 1 cm: customiser time for a U-shaped route, with and without the holonomic planner.

@@ -109,13 +109,18 @@ bool FootprintChecker::pathFree(const Path& path) const
 {
   // Most rejected paths collide over a stretch: a coarse pass finds that cheaply. Acceptance
   // always rests on the fine pass, the contract (planning.md 6.4): every sample, <= half a cell.
-  for (const auto& sample : samplePath(path, 8.0 * sampleStepM()))
-    if (collides(sample.pose))
-      return false;
-  for (const auto& sample : samplePath(path, sampleStepM()))
-    if (collides(sample.pose))
-      return false;
-  return true;
+  // The samples are those of samplePath(), generated here so a collision stops the pass at once.
+  auto pass = [&](double max_step_m) {
+    for (const auto& s : path.segments)
+    {
+      const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / max_step_m)));
+      for (int i = 0; i <= n; ++i)
+        if (collides(integrate(s.start, s.curvature_1pm, s.direction * s.length_m * i / n)))
+          return false;
+    }
+    return true;
+  };
+  return pass(8.0 * sampleStepM()) && pass(sampleStepM());
 }
 
 double FootprintChecker::clearanceM(const Pose2& pose) const

@@ -28,6 +28,8 @@ constexpr double CONFIG_SPACING_M = 1.0;
 // seven_atomic: how far from a waypoint a turn on the spot may move, and how many places are tried.
 constexpr double TURN_SEARCH_M = 1.5;
 constexpr std::size_t MAX_TURN_POINTS = 12;
+// reeds_shepp: lattice search expansions where the direct curve is blocked, at 0.1 m per cell.
+constexpr double SEARCH_EXPANSIONS_AT_10CM = 8000.0;
 
 struct MethodName
 {
@@ -557,7 +559,9 @@ struct ManeuverPlanner::Impl
   // Bounded local search for a transfer the Reeds-Shepp curves cannot make: A* over exact
   // primitives (arcs at full lock and straights, both gears) on a grid of poses, with the
   // Reeds-Shepp distance as heuristic and a Reeds-Shepp shot to qb as the last piece.
-  std::optional<Path> localSearch(const Pose2& qa, const Pose2& qb, int max_expansions = 4000) const
+  // bound: nothing costing this much or more is wanted (A* stops there).
+  std::optional<Path> localSearch(const Pose2& qa, const Pose2& qb, int max_expansions = 4000,
+                                  double bound = std::numeric_limits<double>::infinity()) const
   {
     const auto& g = checker->grid();
     const double step = std::max(0.1, 1.5 * g.resolution_m);
@@ -570,21 +574,41 @@ struct ManeuverPlanner::Impl
       int parent;
       double curvature, distance;  // primitive from the parent
       double cost;
+      bool exact;  // queued with the Reeds-Shepp heuristic (else with the straight-line distance)
     };
-    std::vector<Node> nodes{{qa, -1, 0.0, 0.0, 0.0}};
+    std::vector<Node> nodes{{qa, -1, 0.0, 0.0, 0.0, true}};
     auto key = [&](const Pose2& p) {
       const long ix = std::lround(p.x_m / cell), iy = std::lround(p.y_m / cell);
       const long it = std::lround(wrapAngle(p.yaw_rad) / (2 * M_PI / HEADINGS)) % HEADINGS;
       return (ix * 100003L + iy) * 101L + it;
     };
+    auto heuristic = [&](const Pose2& p) { return reedsSheppDistance(p, qb, vehicle.min_radius_m); };
     std::unordered_map<long, double> best{{key(qa), 0.0}};
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    open.push({reedsSheppDistance(qa, qb, vehicle.min_radius_m), 0});
-    for (int expansions = 0; !open.empty() && expansions < max_expansions; ++expansions)
+    open.push({heuristic(qa), 0});
+    for (int expansions = 0; !open.empty() && expansions < max_expansions;)
     {
+      if (open.top().first >= bound)
+        break;
       const int n = open.top().second;
       open.pop();
+      // Children are queued with the straight-line distance, never above the Reeds-Shepp distance.
+      // The exact heuristic is computed when one reaches the top, and it queues again if that puts
+      // it behind another: most children are never expanded and never cost a Reeds-Shepp solution.
+      if (!nodes[n].exact)
+      {
+        nodes[n].exact = true;
+        const double f = nodes[n].cost + heuristic(nodes[n].pose);
+        if (f >= bound)
+          continue;
+        if (!open.empty() && f > open.top().first)
+        {
+          open.push({f, n});
+          continue;
+        }
+      }
+      ++expansions;
       const Node cur = nodes[n];
       Path shot = reedsSheppPath(vehicle, cur.pose, qb, vehicle.min_radius_m);
       if (checker->pathFree(shot))
@@ -610,8 +634,10 @@ struct ManeuverPlanner::Impl
           if ((found != best.end() && found->second <= cost) || !checker->pathFree(prim))
             continue;
           best[id] = cost;
-          nodes.push_back({end, n, curvature, gear * step, cost});
-          open.push({cost + reedsSheppDistance(end, qb, vehicle.min_radius_m), static_cast<int>(nodes.size()) - 1});
+          nodes.push_back({end, n, curvature, gear * step, cost, false});
+          const double f = cost + std::hypot(qb.x_m - end.x_m, qb.y_m - end.y_m);
+          if (f < bound)
+            open.push({f, static_cast<int>(nodes.size()) - 1});
         }
     }
     return std::nullopt;
@@ -840,7 +866,31 @@ struct ManeuverPlanner::Impl
     return a;
   }
 
-  Attempt reedsShepp(const Pose2& start, const Pose2& goal, const std::vector<Waypoints>& paths) const
+  // Where small obstacles block the direct curve, the lattice search with Reeds-Shepp shots from
+  // start to goal comes within a few percent of the direct curve's length. An expansion costs
+  // about the footprint's cell count, so the budget shrinks with the cells: 8000 expansions at
+  // 0.1 m, 80 at 1 cm. bound: the best cost so far; nothing costlier is searched for.
+  Attempt searchAround(const Pose2& start, const Pose2& goal, double bound) const
+  {
+    Attempt a;
+    const double cells_per_10cm = checker->grid().resolution_m / 0.1;
+    const int expansions =
+        static_cast<int>(std::min(SEARCH_EXPANSIONS_AT_10CM, SEARCH_EXPANSIONS_AT_10CM * cells_per_10cm * cells_per_10cm));
+    if (auto searched = localSearch(start, goal, expansions, bound))
+    {
+      a.path = shortcutAll(*searched);
+      a.detail = "lattice search with Reeds-Shepp shots";
+    }
+    else
+      a.reason = "the lattice search found no path" +
+                 std::string(std::isfinite(bound) ? " cheaper than the best so far" : "") + " in " +
+                 std::to_string(expansions) + " expansions";
+    return a;
+  }
+
+  // search: whether to run searchAround() where the direct curve is blocked (auto runs it last,
+  // bounded by the other methods' best cost).
+  Attempt reedsShepp(const Pose2& start, const Pose2& goal, const std::vector<Waypoints>& paths, bool search) const
   {
     Attempt a;
     Path direct = reedsSheppPath(vehicle, start, goal, vehicle.min_radius_m);
@@ -849,6 +899,12 @@ struct ManeuverPlanner::Impl
       a.path = direct;
       a.detail = "direct";
       return a;
+    }
+    std::string search_reason;
+    if (search)
+    {
+      a = searchAround(start, goal, std::numeric_limits<double>::infinity());
+      search_reason = a.reason;
     }
     for (const auto& wp : paths)
     {
@@ -861,16 +917,19 @@ struct ManeuverPlanner::Impl
         ok = checker->pathFree(p);
         out.append(p);
       }
-      if (ok)
+      if (!ok)
+        continue;
+      if (!a.path || cost(out.path()) < cost(*a.path))
       {
         a.path = out.path();
         a.holonomic = wp;
         a.detail = "through the waypoints";
-        return a;
       }
+      break;
     }
-    a.reason = paths.empty() ? "reeds_shepp: the direct curve collides and there is no holonomic path"
-                             : "reeds_shepp: the direct curve and every waypoint chain collide";
+    if (!a.path)
+      a.reason = "reeds_shepp: the direct curve collides, " + (search ? search_reason + ", " : std::string()) +
+                 (paths.empty() ? "there is no holonomic path" : "every waypoint chain collides");
     return a;
   }
 
@@ -904,7 +963,7 @@ struct ManeuverPlanner::Impl
   // bound: the cost of the best path found so far (auto); the atomic methods stop once their
   // partial path costs as much, since length and cusps only grow.
   Attempt run(Method method, const Pose2& start, const Pose2& goal, const std::vector<Waypoints>& paths,
-              double bound) const
+              double bound, bool for_auto) const
   {
     switch (method)
     {
@@ -919,7 +978,7 @@ struct ManeuverPlanner::Impl
       case Method::Smooth:
         return overPaths("smooth", paths, [&](const Waypoints& w) { return smooth(start, goal, w); });
       case Method::ReedsShepp:
-        return reedsShepp(start, goal, paths);
+        return reedsShepp(start, goal, paths, !for_auto);
       case Method::Auto:
         break;
     }
@@ -1013,9 +1072,7 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
     methods = {Method::Turn, Method::Shift, Method::ReedsShepp, Method::Smooth, Method::SevenAtomic, Method::SixAtomic};
   double best_cost = std::numeric_limits<double>::infinity();
   std::string reasons;
-  for (Method m : methods)
-  {
-    Attempt a = impl_->run(m, start, goal, holonomic_paths, best_cost);
+  auto consider = [&](Method m, Attempt a) {
     if (a.path)
     {
       const std::string bad = impl_->violation(*a.path, start, goal);
@@ -1028,7 +1085,7 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
     if (!a.path)
     {
       reasons += (reasons.empty() ? "" : "; ") + a.reason;
-      continue;
+      return;
     }
     const double cost = impl_->cost(*a.path);
     if (cost < best_cost)
@@ -1039,6 +1096,17 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
       r.holonomic = a.holonomic;
       r.message = std::string(toString(m)) + (a.detail.empty() ? "" : ": " + a.detail);
     }
+  };
+  for (Method m : methods)
+    consider(m, impl_->run(m, start, goal, holonomic_paths, best_cost, method == Method::Auto));
+  // reeds_shepp's lattice search last, bounded by the best cost so far (it stops there at once
+  // where the direct curve was free).
+  if (method == Method::Auto)
+  {
+    Attempt a = impl_->searchAround(start, goal, best_cost);
+    if (!a.path)
+      a.reason = "reeds_shepp: " + a.reason;
+    consider(Method::ReedsShepp, a);
   }
   if (!std::isfinite(best_cost))
     return fail(ManeuverError::NoPath, reasons);

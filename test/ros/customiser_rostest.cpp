@@ -349,7 +349,7 @@ TEST_F(CustomiserNode, BadRequestsNameTheReasonAndTheNodeKeepsRunning)
   req.goal = pose(2.45, 0.0, 0.0);
   EXPECT_EQ(call(req).error_code, PlanManeuver::Response::OK);
   req.goal = pose(2.45, 0.0, M_PI);
-  req.method = "reeds_shepp";
+  req.method = "turn";  // only changes the heading on the spot: the goal is elsewhere
   const auto blocked = call(req);
   EXPECT_EQ(blocked.error_code, PlanManeuver::Response::NO_PATH);
   EXPECT_FALSE(blocked.message.empty());

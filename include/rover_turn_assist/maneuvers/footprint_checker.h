@@ -33,6 +33,10 @@ public:
   bool collides(const Pose2& pose) const;
   /// true if every sample (spacing <= half a cell, at most 2 cm) is collision-free.
   bool pathFree(const Path& path) const;
+  /// Centre of the cell to the centre of the nearest obstacle cell (the ring outside the grid counts) [m]:
+  /// every point of the cell is within this distance of that obstacle cell's square. 0 if blocked.
+  /// Precondition: the cell is inside the grid.
+  double cellDistanceM(int cx, int cy) const { return distance_m_[static_cast<std::size_t>(cy) * grid_.width + cx]; }
   /// Distance from a point to the nearest obstacle cell (or the grid border) [m]; 0 inside an obstacle.
   double obstacleDistanceM(double x_m, double y_m) const;
   /// Approximate distance from the footprint at the pose to the nearest obstacle [m] (boundary samples).

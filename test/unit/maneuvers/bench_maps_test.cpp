@@ -2,9 +2,14 @@
 // holonomic planner supplying the waypoints.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "path_invariants.h"
+#include "rover_turn_assist/maneuvers/lower_bound.h"
+#include "rover_turn_assist/maneuvers/reeds_shepp.h"
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 #include "rover_turn_assist/planning/map_io.h"
 
@@ -14,16 +19,21 @@ namespace t = rover_turn_assist::maneuvers::test;
 
 namespace
 {
-/// A shared benchmark map (0.1 m per cell) with the customiser and the holonomic planner on it.
-struct StreetMap
+/// A benchmark map (a shared street map at 0.1 m per cell, or a given grid) with the customiser and
+/// the holonomic planner on it.
+struct BenchMap
 {
   common::OccupancyGrid grid;
   VehicleModel v = t::roverModel();
   ManeuverPlanner planner{v, ManeuverPlannerConfig{}};
   planning::CellDecompositionPlanner holonomic{holonomicConfig(v)};
 
-  explicit StreetMap(const std::string& name)
-      : grid(planning::loadMovingAiMap(std::string(RTA_BENCH_MAPS_DIR) + "/" + name + ".map", 0.1))
+  explicit BenchMap(const std::string& name)
+      : BenchMap(planning::loadMovingAiMap(std::string(RTA_BENCH_MAPS_DIR) + "/" + name + ".map", 0.1))
+  {
+  }
+
+  explicit BenchMap(common::OccupancyGrid g) : grid(std::move(g))
   {
     planner.setMap(grid);
     holonomic.setMap(grid);
@@ -60,7 +70,7 @@ class BenchMaps : public ::testing::TestWithParam<const char*>
 
 TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
 {
-  StreetMap map(GetParam());
+  BenchMap map(GetParam());
   const auto scenarios =
       planning::loadMovingAiScenarios(std::string(RTA_BENCH_MAPS_DIR) + "/" + GetParam() + ".map.scen");
   const auto& grid = map.grid;
@@ -105,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(SharedMaps, BenchMaps, ::testing::Values("Berlin_0_256"
 // BIT* also finds (0 cusps), and a shorter path.
 TEST(BenchMapsCusps, ABendNeedsNoReversal)
 {
-  StreetMap map("Boston_2_512");
+  BenchMap map("Boston_2_512");
   const double yaw = std::atan2(27.75 - 46.05, 9.85 - 20.55);
   const Pose2 start{20.55, 46.05, yaw}, goal{9.85, 27.75, yaw};
   const auto paths = map.paths(start, goal, 3);
@@ -115,4 +125,36 @@ TEST(BenchMapsCusps, ABendNeedsNoReversal)
   EXPECT_EQ(t::pathViolation(r.path, start, goal, map.grid, map.v), "");
   EXPECT_EQ(r.path.cusps(), 0) << r.message;
   EXPECT_LT(r.path.lengthM(), 24.9);  // 24.93 m with the reversal
+}
+
+// The benchmark's open ground (test/data/maneuvers/open_ground.*): where the scattered blocks cut
+// the direct Reeds-Shepp curve, auto stays within 10 % of the obstacle-aware lower bound on
+// every pair (the lattice search with Reeds-Shepp shots; smooth alone is up to 16 % above it).
+TEST(OpenGround, AutoStaysWithinTenPercentOfTheLowerBoundWhereTheDirectCurveIsBlocked)
+{
+  const std::string data = std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/";
+  BenchMap map(planning::loadMapServerMap(data + "open_ground.yaml"));
+  std::ifstream pairs(data + "open_ground_pairs.csv");
+  ASSERT_TRUE(pairs.good());
+  int checked = 0, blocked = 0;
+  for (std::string line; std::getline(pairs, line);)
+  {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream in(line);
+    Pose2 start, goal;
+    ASSERT_TRUE(in >> start.x_m >> start.y_m >> start.yaw_rad >> goal.x_m >> goal.y_m >> goal.yaw_rad) << line;
+    ++checked;
+    const auto r = map.planner.plan(Method::Auto, start, goal, map.paths(start, goal, 3));
+    ASSERT_EQ(r.error, ManeuverError::Ok) << line << ": " << r.message;
+    EXPECT_EQ(t::pathViolation(r.path, start, goal, map.grid, map.v), "") << line;
+    if (map.planner.checker().pathFree(reedsSheppPath(map.v, start, goal, map.v.min_radius_m)))
+      continue;
+    ++blocked;
+    const double bound = pathLengthLowerBound(map.planner.checker(), map.v, start, goal).length_m;
+    EXPECT_LE(r.path.lengthM(), 1.1 * bound) << line << ": " << r.message;
+  }
+  EXPECT_EQ(checked, 16);
+  EXPECT_GE(blocked, 10);
 }

@@ -7,6 +7,7 @@
 #include "path_invariants.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
+#include "rover_turn_assist/maneuvers/reeds_shepp.h"
 
 using namespace rover_turn_assist::maneuvers;
 namespace t = rover_turn_assist::maneuvers::test;
@@ -133,8 +134,8 @@ TEST(ManeuverPlanner, SevenAtomicAndSmoothReverseTheHeadingInTheCorridor)
   const Pose2 start = t::corridorStart();
   const Pose2 goal{start.x_m, start.y_m, start.yaw_rad + M_PI};
   const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
-  // The direct three-point turn needs about 2 rho of width: it must not fit.
-  EXPECT_EQ(planner.plan(Method::ReedsShepp, start, goal, {}).error, ManeuverError::NoPath);
+  // The direct Reeds-Shepp curve needs about 2 rho of width: it must not fit.
+  EXPECT_FALSE(planner.checker().pathFree(reedsSheppPath(planner.vehicle(), start, goal, planner.vehicle().min_radius_m)));
   for (Method m : {Method::SevenAtomic, Method::Smooth, Method::Auto})
   {
     const auto r = planChecked(planner, g, m, start, goal, holonomic);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/maneuvers/lower_bound.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
 
 namespace rover_turn_assist::maneuvers::test
@@ -161,6 +162,13 @@ std::string pathViolation(const Path& path, const Pose2& start, const Pose2& goa
   if (path.lengthM() < rs - 1e-6)
   {
     m << "length " << path.lengthM() << " m below the Reeds-Shepp distance " << rs << " m";
+    return m.str();
+  }
+  // The obstacle-aware bound is for the exact start and goal; the path's ends may be 1 mm off.
+  const double bound = pathLengthLowerBound(FootprintChecker(grid, v), v, start, goal).length_m;
+  if (path.lengthM() < bound - 2e-3)
+  {
+    m << "length " << path.lengthM() << " m below the obstacle-aware lower bound " << bound << " m";
     return m.str();
   }
   for (const auto& sample : samplePath(path, std::min(0.02, 0.5 * grid.resolution_m)))

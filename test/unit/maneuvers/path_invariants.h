@@ -19,7 +19,8 @@ Pose2 corridorStart();
 bool footprintTouchesObstacle(const common::OccupancyGrid& grid, const VehicleModel& v, const Pose2& pose);
 /// Empty string if the path satisfies every invariant of the contract, else the first violation:
 /// start/goal within 1 cm and 0.5 deg, |curvature| <= 1/rho, steering matches curvature,
-/// segments join, length >= Reeds-Shepp distance, footprint free at every sample (<= half a cell).
+/// segments join, length >= Reeds-Shepp distance and >= the obstacle-aware lower bound (2 mm for
+/// the ends' tolerance), footprint free at every sample (<= half a cell).
 std::string pathViolation(const Path& path, const Pose2& start, const Pose2& goal, const common::OccupancyGrid& grid,
                           const VehicleModel& v);
 }  // namespace rover_turn_assist::maneuvers::test

@@ -85,7 +85,11 @@ TEST(PlanTool, UTurnInTheCorridorWritesTheJsonAndPng)
     EXPECT_TRUE(j["success"].get<bool>());
     EXPECT_EQ(j["error"], "OK");
     EXPECT_EQ(j["method"], method);
-    EXPECT_GE(j["holonomic_waypoints"].size(), 2u);
+    // auto may pick a method that follows no holonomic path (the message names it).
+    if (std::string(method) != "auto" || j["message"].get<std::string>().rfind("reeds_shepp", 0) != 0)
+    {
+      EXPECT_GE(j["holonomic_waypoints"].size(), 2u) << j["message"];
+    }
     ASSERT_FALSE(j["segments"].empty());
     const Path p = pathFromJson(j, v.wheelbase_m);
     EXPECT_EQ(t::pathViolation(p, start, goal, grid, v), "") << method;
@@ -120,7 +124,7 @@ TEST(PlanTool, HolonomicMethodReturnsOnlyTheWaypoints)
 
 TEST(PlanTool, NoPathExitsOneWithTheJsonWritten)
 {
-  const ToolRun r = run("reeds_shepp", "1,0,3.141592653589793");
+  const ToolRun r = run("turn", "2,0,3.141592653589793");  // turn cannot move the rover
   EXPECT_EQ(r.code, EXIT_NO_PATH);
   EXPECT_FALSE(r.json["success"].get<bool>());
   EXPECT_EQ(r.json["error"], "NO_PATH");
