@@ -84,12 +84,18 @@ OperatorScript::OperatorScript(ros::NodeHandle nh, teleop::MissionOptions option
   const auto cloud = stamp(last_cloud_);
   const auto map = stamp(last_map_);
   const auto grid = stamp(last_traversability_);
-  subs_.push_back(nh_.subscribe<rover_turn_assist::SweepInfo>(
-      "sweep", 5, [sweep](const rover_turn_assist::SweepInfoConstPtr& m) { sweep(m->header.stamp); }));
-  subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>(
-      "sweep_cloud", 1, [cloud](const sensor_msgs::PointCloud2ConstPtr& m) { cloud(m->header.stamp); }));
-  subs_.push_back(nh_.subscribe<rover_turn_assist::ElevationMap>(
-      "elevation_map", 1, [map](const rover_turn_assist::ElevationMapConstPtr& m) { map(m->header.stamp); }));
+  // The sweep stages watch the cloud (about 1 MB) and the elevation map (18 MB at 1 cm) arrive.
+  // A mission without a sweep does not subscribe to them: every subscriber makes the publishers
+  // serialize and send each one, which costs the mapper a held message and the link its bandwidth.
+  if (options_.sweep || options_.second_sweep)
+  {
+    subs_.push_back(nh_.subscribe<rover_turn_assist::SweepInfo>(
+        "sweep", 5, [sweep](const rover_turn_assist::SweepInfoConstPtr& m) { sweep(m->header.stamp); }));
+    subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>(
+        "sweep_cloud", 1, [cloud](const sensor_msgs::PointCloud2ConstPtr& m) { cloud(m->header.stamp); }));
+    subs_.push_back(nh_.subscribe<rover_turn_assist::ElevationMap>(
+        "elevation_map", 1, [map](const rover_turn_assist::ElevationMapConstPtr& m) { map(m->header.stamp); }));
+  }
   subs_.push_back(nh_.subscribe<nav_msgs::OccupancyGrid>(
       "traversability", 1, [grid](const nav_msgs::OccupancyGridConstPtr& m) { grid(m->header.stamp); }));
   subs_.push_back(nh_.subscribe<rover_turn_assist::Maneuver>(
