@@ -5,7 +5,7 @@
 /// every feasible path. The free-space bound ignores the turning radius instead: a disc inscribed
 /// in the footprint must get from its start to its goal position around the obstacles, and no
 /// curve does that shorter than the exact Euclidean shortest path (docs/maneuvers.md, "Lower
-/// bound"). The larger of the two bounds any path the FootprintChecker accepts.
+/// bound"). The larger of the two is a lower bound for every path the FootprintChecker accepts.
 #include <cstdint>
 #include <vector>
 
