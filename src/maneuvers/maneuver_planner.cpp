@@ -874,8 +874,8 @@ struct ManeuverPlanner::Impl
   {
     Attempt a;
     const double cells_per_10cm = checker->grid().resolution_m / 0.1;
-    const int expansions =
-        static_cast<int>(std::min(SEARCH_EXPANSIONS_AT_10CM, SEARCH_EXPANSIONS_AT_10CM * cells_per_10cm * cells_per_10cm));
+    const int expansions = static_cast<int>(
+        std::lround(std::min(SEARCH_EXPANSIONS_AT_10CM, SEARCH_EXPANSIONS_AT_10CM * cells_per_10cm * cells_per_10cm)));
     if (auto searched = localSearch(start, goal, expansions, bound))
     {
       a.path = shortcutAll(*searched);
