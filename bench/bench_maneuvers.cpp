@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -26,6 +25,7 @@
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/lower_bound.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
+#include "rover_turn_assist/maneuvers/pose_pairs.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 #include "rover_turn_assist/planning/map_io.h"
@@ -242,8 +242,8 @@ int main(int argc, char** argv)
       const auto h0 = Clock::now();
       const auto paths = holonomicPaths(holonomic, vehicle, q.start, q.goal);
       const double holonomic_ms = ms(Clock::now() - h0);
-      const double lower = reedsSheppDistance(q.start, q.goal, vehicle.min_radius_m);
       bounds.push_back(boundOf(planner.checker(), vehicle, q.start, q.goal));
+      const double lower = bounds.back().lower.reeds_shepp_m;
       for (Method m : methods)
       {
         const auto r = planner.plan(m, q.start, q.goal, paths);
@@ -396,18 +396,7 @@ int main(int argc, char** argv)
   {
     const std::string data = std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/";
     const common::OccupancyGrid g = planning::loadMapServerMap(data + "open_ground.yaml");
-    std::vector<std::pair<Pose2, Pose2>> pairs;
-    std::ifstream pairs_file(data + "open_ground_pairs.csv");
-    for (std::string line; std::getline(pairs_file, line);)
-    {
-      if (line.empty() || line[0] == '#')
-        continue;
-      std::replace(line.begin(), line.end(), ',', ' ');
-      std::istringstream in(line);
-      Pose2 start, goal;
-      if (in >> start.x_m >> start.y_m >> start.yaw_rad >> goal.x_m >> goal.y_m >> goal.yaw_rad)
-        pairs.push_back({start, goal});
-    }
+    const auto pairs = loadPosePairs(data + "open_ground_pairs.csv");
     planning::PlannerConfig hconfig;
     hconfig.robot_radius_m = vehicle.footprint_half_width_m;
     planning::CellDecompositionPlanner holonomic(hconfig);
@@ -422,7 +411,7 @@ int main(int argc, char** argv)
       const Bound b = boundOf(planner.checker(), vehicle, start, goal);
       blocked += b.direct_blocked;
       const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
-      const double lower = reedsSheppDistance(start, goal, vehicle.min_radius_m);
+      const double lower = b.lower.reeds_shepp_m;
       for (Method m : {Method::Smooth, Method::Auto})
       {
         const auto r = planner.plan(m, start, goal, paths);

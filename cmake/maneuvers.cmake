@@ -2,7 +2,7 @@
 rta_core_library(rover_turn_assist_maneuvers
   src/maneuvers/path.cpp src/maneuvers/vehicle_model.cpp src/maneuvers/footprint_checker.cpp
   src/maneuvers/atomic_maneuvers.cpp src/maneuvers/reeds_shepp.cpp src/maneuvers/maneuver_planner.cpp
-  src/maneuvers/plan_report.cpp src/maneuvers/lower_bound.cpp)
+  src/maneuvers/plan_report.cpp src/maneuvers/lower_bound.cpp src/maneuvers/pose_pairs.cpp)
 target_include_directories(rover_turn_assist_maneuvers SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS}
                            ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(rover_turn_assist_maneuvers rover_turn_assist_common ${OMPL_LIBRARIES}

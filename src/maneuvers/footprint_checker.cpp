@@ -109,18 +109,9 @@ bool FootprintChecker::pathFree(const Path& path) const
 {
   // Most rejected paths collide over a stretch: a coarse pass finds that cheaply. Acceptance
   // always rests on the fine pass, the contract (planning.md 6.4): every sample, <= half a cell.
-  // The samples are those of samplePath(), generated here so a collision stops the pass at once.
-  auto pass = [&](double max_step_m) {
-    for (const auto& s : path.segments)
-    {
-      const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / max_step_m)));
-      for (int i = 0; i <= n; ++i)
-        if (collides(integrate(s.start, s.curvature_1pm, s.direction * s.length_m * i / n)))
-          return false;
-    }
-    return true;
-  };
-  return pass(8.0 * sampleStepM()) && pass(sampleStepM());
+  // Walking the samples rather than listing them lets a collision stop a pass at once.
+  const auto free = [this](const PathSample& s) { return !collides(s.pose); };
+  return visitSamples(path, 8.0 * sampleStepM(), free) && visitSamples(path, sampleStepM(), free);
 }
 
 double FootprintChecker::clearanceM(const Pose2& pose) const

@@ -124,6 +124,14 @@ struct ManeuverPlanner::Impl
   // What auto minimises.
   double cost(const Path& p) const { return p.lengthM() + vehicle.limits.cusp_penalty_m * p.cusps(); }
 
+  // A lattice search expansion costs about the footprint's cell count, so search budgets scale
+  // with the cell area: (resolution / reference)^2.
+  double cellAreaRelativeTo(double reference_resolution_m) const
+  {
+    const double r = checker->grid().resolution_m / reference_resolution_m;
+    return r * r;
+  }
+
   // Turning maneuver to target_yaw at the pose's position: fewest repetitions first, both gears.
   std::optional<Path> rotateTo(const Pose2& pose, double target_yaw) const
   {
@@ -719,8 +727,7 @@ struct ManeuverPlanner::Impl
     constexpr int EXPANSIONS = 1000;
     // A search costs about the footprint's cell count: ~0.1 s at 1 cm (3 cusps), ~1 ms at 0.1 m
     // (10 cusps).
-    const double cells_per_cm = checker->grid().resolution_m / 0.01;
-    const int max_cusps = static_cast<int>(std::clamp(3.0 * cells_per_cm * cells_per_cm, 3.0, 10.0));
+    const int max_cusps = static_cast<int>(std::clamp(3.0 * cellAreaRelativeTo(0.01), 3.0, 10.0));
     if (path.cusps() > max_cusps)
       return path;
     Path best = path;
@@ -873,9 +880,8 @@ struct ManeuverPlanner::Impl
   Attempt searchAround(const Pose2& start, const Pose2& goal, double bound) const
   {
     Attempt a;
-    const double cells_per_10cm = checker->grid().resolution_m / 0.1;
-    const int expansions = static_cast<int>(
-        std::lround(std::min(SEARCH_EXPANSIONS_AT_10CM, SEARCH_EXPANSIONS_AT_10CM * cells_per_10cm * cells_per_10cm)));
+    const int expansions =
+        static_cast<int>(std::lround(SEARCH_EXPANSIONS_AT_10CM * std::min(1.0, cellAreaRelativeTo(0.1))));
     if (auto searched = localSearch(start, goal, expansions, bound))
     {
       a.path = shortcutAll(*searched);
@@ -900,12 +906,8 @@ struct ManeuverPlanner::Impl
       a.detail = "direct";
       return a;
     }
-    std::string search_reason;
     if (search)
-    {
       a = searchAround(start, goal, std::numeric_limits<double>::infinity());
-      search_reason = a.reason;
-    }
     for (const auto& wp : paths)
     {
       const auto q = configurations(start, goal, legPoints(start, goal, wp));
@@ -927,8 +929,9 @@ struct ManeuverPlanner::Impl
       }
       break;
     }
+    // a.reason is the search's, if it ran and failed.
     if (!a.path)
-      a.reason = "reeds_shepp: the direct curve collides, " + (search ? search_reason + ", " : std::string()) +
+      a.reason = "reeds_shepp: the direct curve collides, " + (a.reason.empty() ? std::string() : a.reason + ", ") +
                  (paths.empty() ? "there is no holonomic path" : "every waypoint chain collides");
     return a;
   }

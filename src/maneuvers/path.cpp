@@ -99,18 +99,11 @@ PathBuilder& PathBuilder::append(const Path& path)
 
 std::vector<PathSample> samplePath(const Path& path, double max_step_m)
 {
-  if (!(max_step_m > 0.0))
-    throw std::invalid_argument("samplePath: max_step_m must be > 0");
   std::vector<PathSample> out;
-  for (const auto& s : path.segments)
-  {
-    const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / max_step_m)));
-    for (int i = 0; i <= n; ++i)
-    {
-      const double d = s.direction * s.length_m * i / n;
-      out.push_back({integrate(s.start, s.curvature_1pm, d), s.direction});
-    }
-  }
+  visitSamples(path, max_step_m, [&](const PathSample& s) {
+    out.push_back(s);
+    return true;
+  });
   return out;
 }
 }  // namespace rover_turn_assist::maneuvers

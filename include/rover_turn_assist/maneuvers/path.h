@@ -1,6 +1,9 @@
 #pragma once
 /// @file Ackermann path primitives (arcs and straights, forward or reverse) with exact end poses.
 /// Poses are of base_link (rear-axle midpoint) in the grid's frame: x, y [m], yaw [rad], REP-103.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -84,7 +87,26 @@ struct PathSample
   int direction = 1;
 };
 
-/// Samples every segment at spacing <= max_step_m, including both ends of every segment.
+/// Visits the samples of every segment at spacing <= max_step_m, both ends of every segment
+/// included, in order, until visit returns false.
+/// @return false if visit stopped the walk.
+/// @throw std::invalid_argument if max_step_m <= 0
+template <typename Visit>
+bool visitSamples(const Path& path, double max_step_m, Visit&& visit)
+{
+  if (!(max_step_m > 0.0))
+    throw std::invalid_argument("path samples: max_step_m must be > 0");
+  for (const auto& s : path.segments)
+  {
+    const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / max_step_m)));
+    for (int i = 0; i <= n; ++i)
+      if (!visit(PathSample{integrate(s.start, s.curvature_1pm, s.direction * s.length_m * i / n), s.direction}))
+        return false;
+  }
+  return true;
+}
+
+/// The samples visitSamples() visits, as a list.
 /// @throw std::invalid_argument if max_step_m <= 0
 std::vector<PathSample> samplePath(const Path& path, double max_step_m);
 }  // namespace rover_turn_assist::maneuvers

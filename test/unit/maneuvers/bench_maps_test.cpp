@@ -2,13 +2,14 @@
 // holonomic planner supplying the waypoints.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include "path_invariants.h"
+#include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/maneuvers/lower_bound.h"
+#include "rover_turn_assist/maneuvers/pose_pairs.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 #include "rover_turn_assist/planning/map_io.h"
@@ -134,17 +135,11 @@ TEST(OpenGround, AutoStaysWithinTenPercentOfTheLowerBoundWhereTheDirectCurveIsBl
 {
   const std::string data = std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/";
   BenchMap map(planning::loadMapServerMap(data + "open_ground.yaml"));
-  std::ifstream pairs(data + "open_ground_pairs.csv");
-  ASSERT_TRUE(pairs.good());
   int checked = 0, blocked = 0;
-  for (std::string line; std::getline(pairs, line);)
+  for (const auto& [start, goal] : loadPosePairs(data + "open_ground_pairs.csv"))
   {
-    if (line.empty() || line[0] == '#')
-      continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream in(line);
-    Pose2 start, goal;
-    ASSERT_TRUE(in >> start.x_m >> start.y_m >> start.yaw_rad >> goal.x_m >> goal.y_m >> goal.yaw_rad) << line;
+    const std::string line = "(" + std::to_string(start.x_m) + ", " + std::to_string(start.y_m) + ") -> (" +
+                             std::to_string(goal.x_m) + ", " + std::to_string(goal.y_m) + ")";
     ++checked;
     const auto r = map.planner.plan(Method::Auto, start, goal, map.paths(start, goal, 3));
     ASSERT_EQ(r.error, ManeuverError::Ok) << line << ": " << r.message;
@@ -157,4 +152,31 @@ TEST(OpenGround, AutoStaysWithinTenPercentOfTheLowerBoundWhereTheDirectCurveIsBl
   }
   EXPECT_EQ(checked, 16);
   EXPECT_GE(blocked, 10);
+}
+
+TEST(PosePairs, ABadLineIsNamed)
+{
+  const std::string path = ::testing::TempDir() + "pose_pairs_test.csv";
+  {
+    std::ofstream f(path);
+    f << "# comment\n1,2,0.5,3,4,-0.5\n\n1,2,3,4,5\n";
+  }
+  try
+  {
+    loadPosePairs(path);
+    ADD_FAILURE() << "a line of five numbers was accepted";
+  }
+  catch (const DataError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(path + ":4:"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream f(path);
+    f << "1,2,0.5,3,4,-0.5\n";
+  }
+  const auto pairs = loadPosePairs(path);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_DOUBLE_EQ(pairs[0].second.yaw_rad, -0.5);
+  std::remove(path.c_str());
+  EXPECT_THROW(loadPosePairs(path), DataError);
 }
