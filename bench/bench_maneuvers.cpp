@@ -68,11 +68,13 @@ struct Bound
   double time_ms = 0.0;
 };
 
-Bound boundOf(const FootprintChecker& checker, const VehicleModel& v, const Pose2& start, const Pose2& goal)
+// The mask is referenceBlockedMask(checker, v, BoundMask::Headings), made once per map.
+Bound boundOf(const BlockedMask& mask, const FootprintChecker& checker, const VehicleModel& v, const Pose2& start,
+              const Pose2& goal)
 {
   Bound b;
   const auto t0 = Clock::now();
-  b.lower = pathLengthLowerBound(checker, v, start, goal);
+  b.lower = pathLengthLowerBound(mask, checker, v, start, goal);
   b.time_ms = ms(Clock::now() - t0);
   b.direct_blocked = !checker.pathFree(reedsSheppPath(v, start, goal, v.min_radius_m));
   return b;
@@ -229,6 +231,7 @@ int main(int argc, char** argv)
                                     Method::Auto};
   std::map<std::string, std::vector<Outcome>> outcomes;  // key: method name
   std::vector<Bound> bounds;                               // per scenario
+  std::vector<double> mask_ms;                             // per map
   for (const auto& c : cases)
   {
     planning::PlannerConfig hconfig;
@@ -237,12 +240,15 @@ int main(int argc, char** argv)
     holonomic.setMap(c.grid);
     ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
     planner.setMap(c.grid);
+    const auto m0 = Clock::now();
+    const BlockedMask mask = referenceBlockedMask(planner.checker(), vehicle, BoundMask::Headings);
+    mask_ms.push_back(ms(Clock::now() - m0));
     for (const auto& q : c.queries)
     {
       const auto h0 = Clock::now();
       const auto paths = holonomicPaths(holonomic, vehicle, q.start, q.goal);
       const double holonomic_ms = ms(Clock::now() - h0);
-      bounds.push_back(boundOf(planner.checker(), vehicle, q.start, q.goal));
+      bounds.push_back(boundOf(mask, planner.checker(), vehicle, q.start, q.goal));
       const double lower = bounds.back().lower.reeds_shepp_m;
       for (Method m : methods)
       {
@@ -389,6 +395,10 @@ int main(int argc, char** argv)
                                    "auto: planning time (median)", median(values(outcomes["auto"],
                                    [](const Outcome& o) { return o.time_ms; }, false)), "",
                                    "exact shortest path of the inscribed disc (visibility graph), every scenario"));
+    results.push_back(bench::entry("obstacle-aware lower bound: heading mask, per map", "ms", mask_ms,
+                                   "auto: planning time (median)", median(values(outcomes["auto"],
+                                   [](const Outcome& o) { return o.time_ms; }, false)), "",
+                                   "cells where the rectangle fits at no heading (1 cm x 2 deg probes), once per map"));
   }
 
   // Open ground (test/data/maneuvers/open_ground.*, also a test): 20 x 20 m at 0.1 m with 2 % of
@@ -403,12 +413,13 @@ int main(int argc, char** argv)
     holonomic.setMap(g);
     ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
     planner.setMap(g);
+    const BlockedMask mask = referenceBlockedMask(planner.checker(), vehicle, BoundMask::Headings);
     std::map<Method, std::vector<double>> ratios;
     std::vector<double> auto_vs_bound;  // direct curve blocked only
     int blocked = 0;
     for (const auto& [start, goal] : pairs)
     {
-      const Bound b = boundOf(planner.checker(), vehicle, start, goal);
+      const Bound b = boundOf(mask, planner.checker(), vehicle, start, goal);
       blocked += b.direct_blocked;
       const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
       const double lower = b.lower.reeds_shepp_m;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include "rover_turn_assist/common/errors.h"
@@ -205,30 +206,146 @@ FreeSpacePath shortestFreeSpacePath(const BlockedMask& mask, double start_x_m, d
   return result;
 }
 
-LengthLowerBound pathLengthLowerBound(const FootprintChecker& checker, const VehicleModel& vehicle, const Pose2& start,
-                                      const Pose2& goal)
+namespace
 {
-  LengthLowerBound b;
-  b.reeds_shepp_m = reedsSheppDistance(start, goal, vehicle.min_radius_m);
-  const double min_x = vehicle.footprint_min_x_m, max_x = vehicle.footprint_max_x_m;
-  const double r = std::min(vehicle.footprint_half_width_m, 0.5 * (max_x - min_x));
+// The reference point: the centre of the largest inscribed disc nearest base_link, d ahead of it.
+// It travels at most `stretch` times base_link's distance.
+struct Reference
+{
+  double radius_m, ahead_m, stretch;
+};
+
+Reference referenceOf(const VehicleModel& v)
+{
+  const double min_x = v.footprint_min_x_m, max_x = v.footprint_max_x_m;
+  const double r = std::min(v.footprint_half_width_m, 0.5 * (max_x - min_x));
   const double d = std::clamp(0.0, min_x + r, max_x - r);
-  const double stretch = std::sqrt(1.0 + (d / vehicle.min_radius_m) * (d / vehicle.min_radius_m));
+  return {r, d, std::sqrt(1.0 + (d / v.min_radius_m) * (d / v.min_radius_m))};
+}
+
+// Whether the rectangle fits at no heading anywhere in a cell, for any pose of a sampled path:
+// each track pose is within half a sample step (stretched, and turned by at most that arc over
+// rho) of a checked one. A footprint shrunk by every offset a probe can have from such a pose
+// (half the probe's diagonal, half its heading bin times the reach about the reference point, the
+// sampling gap) lies inside that pose's footprint: where the shrunk one collides, no track pose is
+// within the probe's square and bin. Probes of 1 cm x 2 deg rule most of a cell out; a probe they
+// cannot is split into 0.5 cm x 1 deg ones, whose smaller shrink decides narrow gaps.
+class HeadingProbe
+{
+public:
+  HeadingProbe(const FootprintChecker& checker, const VehicleModel& v, const Reference& ref)
+    : ref_(ref), sub_(std::max(1, static_cast<int>(std::ceil(checker.grid().resolution_m / COARSE_STEP_M - 1e-9))))
+  {
+    const auto& g = checker.grid();
+    const double far_m = std::max(std::hypot(v.footprint_max_x_m - ref.ahead_m, v.footprint_half_width_m),
+                                  std::hypot(v.footprint_min_x_m - ref.ahead_m, v.footprint_half_width_m));
+    const double half_step = 0.5 * checker.sampleStepM();
+    auto shrunk = [&](double probe_m, int bins) -> std::optional<FootprintChecker> {
+      const double shrink = probe_m * M_SQRT1_2 + half_step * ref.stretch +
+                            far_m * (M_PI / bins + half_step / v.min_radius_m) + 1e-4;
+      VehicleModel m = v;
+      m.footprint_half_width_m -= shrink;
+      m.footprint_min_x_m += shrink;
+      m.footprint_max_x_m -= shrink;
+      if (m.footprint_half_width_m <= 0.0 || m.footprint_max_x_m <= m.footprint_min_x_m)
+        return std::nullopt;
+      return FootprintChecker(g, m);
+    };
+    const double probe = g.resolution_m / sub_;
+    coarse_ = shrunk(probe, BINS);
+    fine_ = shrunk(0.5 * probe, 2 * BINS);
+    // Farther than this from every obstacle, the whole rectangle is clear at any heading.
+    clear_m_ = far_m + g.resolution_m * M_SQRT2;
+  }
+
+  /// @param hint heading bin to try first (neighbouring cells mostly fit at the same heading);
+  /// set to the bin that fits.
+  bool fitsNowhere(const FootprintChecker& checker, int cx, int cy, int& hint) const
+  {
+    if (!coarse_ || !fine_ || checker.cellDistanceM(cx, cy) >= clear_m_)
+      return false;
+    const auto& g = checker.grid();
+    const double probe = g.resolution_m / sub_;
+    auto fits = [&](const FootprintChecker& shrunk, double x_m, double y_m, double yaw) {
+      return !shrunk.collides({x_m - ref_.ahead_m * std::cos(yaw), y_m - ref_.ahead_m * std::sin(yaw), yaw});
+    };
+    for (int n = 0; n < BINS; ++n)
+    {
+      const int k = (hint + n) % BINS;
+      const double bin = 2.0 * M_PI / BINS, yaw = (k + 0.5) * bin;
+      for (int j = 0; j < sub_; ++j)
+        for (int i = 0; i < sub_; ++i)
+        {
+          const double px = g.origin_x_m + cx * g.resolution_m + (i + 0.5) * probe;
+          const double py = g.origin_y_m + cy * g.resolution_m + (j + 0.5) * probe;
+          if (!fits(*coarse_, px, py, yaw))
+            continue;
+          for (int f = 0; f < 8; ++f)
+            if (fits(*fine_, px + ((f & 1) - 0.5) * 0.5 * probe, py + (((f >> 1) & 1) - 0.5) * 0.5 * probe,
+                     yaw + ((f >> 2) - 0.5) * 0.5 * bin))
+            {
+              hint = k;
+              return false;
+            }
+        }
+    }
+    return true;
+  }
+
+private:
+  static constexpr double COARSE_STEP_M = 0.01;
+  static constexpr int BINS = 180;
+  Reference ref_;
+  int sub_;
+  std::optional<FootprintChecker> coarse_, fine_;
+  double clear_m_ = 0.0;
+};
+}  // namespace
+
+BlockedMask referenceBlockedMask(const FootprintChecker& checker, const VehicleModel& vehicle, BoundMask kind)
+{
+  const Reference ref = referenceOf(vehicle);
   // The disc clears every obstacle cell at the checked samples, and between two samples its centre
   // is within half a sample step (stretched) of one; a cell wholly within that reduced radius of
   // an obstacle cell can hold no point of its track. The small margin covers float distances.
-  const double reach = r - 0.5 * checker.sampleStepM() * stretch - 1e-4;
+  const double reach = ref.radius_m - 0.5 * checker.sampleStepM() * ref.stretch - 1e-4;
   const auto& grid = checker.grid();
   BlockedMask m{grid.width, grid.height, grid.resolution_m, grid.origin_x_m, grid.origin_y_m, {}};
   m.blocked.resize(static_cast<std::size_t>(grid.width) * grid.height);
+  std::optional<HeadingProbe> probe;
+  if (kind == BoundMask::Headings)
+    probe.emplace(checker, vehicle, ref);
+  int hint = 0;
   for (int cy = 0; cy < grid.height; ++cy)
     for (int cx = 0; cx < grid.width; ++cx)
-      m.blocked[static_cast<std::size_t>(cy) * grid.width + cx] = checker.cellDistanceM(cx, cy) < reach;
-  auto point = [&](const Pose2& p) { return std::pair{p.x_m + d * std::cos(p.yaw_rad), p.y_m + d * std::sin(p.yaw_rad)}; };
+      m.blocked[static_cast<std::size_t>(cy) * grid.width + cx] =
+          checker.cellDistanceM(cx, cy) < reach || (probe && probe->fitsNowhere(checker, cx, cy, hint));
+  return m;
+}
+
+LengthLowerBound pathLengthLowerBound(const FootprintChecker& checker, const VehicleModel& vehicle, const Pose2& start,
+                                      const Pose2& goal)
+{
+  return pathLengthLowerBound(referenceBlockedMask(checker, vehicle, BoundMask::Disc), checker, vehicle, start, goal);
+}
+
+LengthLowerBound pathLengthLowerBound(const BlockedMask& mask, const FootprintChecker& checker,
+                                      const VehicleModel& vehicle, const Pose2& start, const Pose2& goal)
+{
+  const auto& grid = checker.grid();
+  if (mask.width != grid.width || mask.height != grid.height || mask.resolution_m != grid.resolution_m ||
+      mask.origin_x_m != grid.origin_x_m || mask.origin_y_m != grid.origin_y_m)
+    throw DataError("blocked mask does not match the checker's grid");
+  LengthLowerBound b;
+  b.reeds_shepp_m = reedsSheppDistance(start, goal, vehicle.min_radius_m);
+  const Reference ref = referenceOf(vehicle);
+  auto point = [&](const Pose2& p) {
+    return std::pair{p.x_m + ref.ahead_m * std::cos(p.yaw_rad), p.y_m + ref.ahead_m * std::sin(p.yaw_rad)};
+  };
   const auto [sx, sy] = point(start);
   const auto [gx, gy] = point(goal);
-  const FreeSpacePath fp = shortestFreeSpacePath(m, sx, sy, gx, gy);
-  b.free_space_m = fp.found ? fp.length_m / stretch : INF;
+  const FreeSpacePath fp = shortestFreeSpacePath(mask, sx, sy, gx, gy);
+  b.free_space_m = fp.found ? fp.length_m / ref.stretch : INF;
   b.length_m = std::max(b.reeds_shepp_m, b.free_space_m);
   return b;
 }

@@ -46,6 +46,21 @@ struct FreeSpacePath
 FreeSpacePath shortestFreeSpacePath(const BlockedMask& mask, double start_x_m, double start_y_m, double goal_x_m,
                                     double goal_y_m);
 
+/// Which cells the reference point (the inscribed disc's centre) is kept out of.
+enum class BoundMask
+{
+  /// Cells where the inscribed disc overlaps an obstacle: a distance transform, milliseconds.
+  Disc,
+  /// Also cells where the rectangle fits at no heading (a diagonal staircase the disc slips
+  /// through): probes of 1 cm x 2 deg, split to 0.5 cm x 1 deg where needed, in the cells near
+  /// obstacles; about 0.7 s per 256 x 256 street map. Made once per map, for a benchmark's bound.
+  Headings
+};
+
+/// Cells no point of the reference point's track can be in, for every path whose footprint the
+/// checker accepts at samples checker.sampleStepM() apart (docs/maneuvers.md, "Lower bound").
+BlockedMask referenceBlockedMask(const FootprintChecker& checker, const VehicleModel& vehicle, BoundMask kind);
+
 /// The two lower bounds and the larger of them [m].
 struct LengthLowerBound
 {
@@ -61,4 +76,9 @@ struct LengthLowerBound
 /// Start and goal must be collision-free poses.
 LengthLowerBound pathLengthLowerBound(const FootprintChecker& checker, const VehicleModel& vehicle, const Pose2& start,
                                       const Pose2& goal);
+
+/// The same bound with a mask referenceBlockedMask() made for this checker and vehicle.
+/// @throw DataError if the mask does not match the checker's grid.
+LengthLowerBound pathLengthLowerBound(const BlockedMask& mask, const FootprintChecker& checker,
+                                      const VehicleModel& vehicle, const Pose2& start, const Pose2& goal);
 }  // namespace rover_turn_assist::maneuvers

@@ -77,6 +77,8 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
   const auto& grid = map.grid;
   const VehicleModel& v = map.v;
   ManeuverPlanner& planner = map.planner;
+  // The path_invariants check the disc bound; this tighter one (the benchmark's) must hold too.
+  const BlockedMask headings = referenceBlockedMask(planner.checker(), v, BoundMask::Headings);
   int checked = 0, solved = 0, auto_solved = 0;
   for (std::size_t i = 0; i < scenarios.size() && checked < 6; i += scenarios.size() / 40 + 1)
   {
@@ -102,6 +104,8 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
       auto_solved += m == Method::Auto;
       EXPECT_EQ(t::pathViolation(r.path, start, goal, grid, v), "") << GetParam() << " scenario " << i << " "
                                                                      << toString(m);
+      EXPECT_GE(r.path.lengthM(), pathLengthLowerBound(headings, planner.checker(), v, start, goal).length_m - 2e-3)
+          << GetParam() << " scenario " << i << " " << toString(m);
     }
   }
   EXPECT_GE(checked, 4);
@@ -126,6 +130,26 @@ TEST(BenchMapsCusps, ABendNeedsNoReversal)
   EXPECT_EQ(t::pathViolation(r.path, start, goal, map.grid, map.v), "");
   EXPECT_EQ(r.path.cusps(), 0) << r.message;
   EXPECT_LT(r.path.lengthM(), 24.9);  // 24.93 m with the reversal
+}
+
+// Berlin_0_256, a bench scenario: the inscribed disc's shortest way leaves the start through a
+// diagonal gap between two buildings that the rectangle fits at no heading. The heading mask
+// closes it, and auto's path around is within 10 % of that bound.
+TEST(BenchMapsBound, TheHeadingMaskClosesTheDiagonalGapOnlyTheDiscFits)
+{
+  BenchMap map("Berlin_0_256");
+  const double yaw = std::atan2(21.65 - 12.75, 20.45 - 3.75);
+  const Pose2 start{3.75, 12.75, yaw}, goal{20.45, 21.65, yaw};
+  const auto& checker = map.planner.checker();
+  const double disc = pathLengthLowerBound(checker, map.v, start, goal).length_m;
+  const double headings =
+      pathLengthLowerBound(referenceBlockedMask(checker, map.v, BoundMask::Headings), checker, map.v, start, goal)
+          .length_m;
+  EXPECT_GT(headings, disc + 2.0);  // 22.5 m against 20.3 m
+  const auto r = map.planner.plan(Method::Auto, start, goal, map.paths(start, goal, 3));
+  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+  EXPECT_GE(r.path.lengthM(), headings);
+  EXPECT_LE(r.path.lengthM(), 1.1 * headings);
 }
 
 // The benchmark's open ground (test/data/maneuvers/open_ground.*): where the scattered blocks cut

@@ -256,5 +256,104 @@ TEST(PathLengthLowerBound, UnreachableGoalHasNoFiniteBound)
   const FootprintChecker checker(g, v);
   EXPECT_TRUE(std::isinf(pathLengthLowerBound(checker, v, {1.0, 1.5, 0.0}, {5.0, 1.5, 0.0}).length_m));
 }
+// Two rooms joined by a 45 deg band of `width` cells (0.1 m each): its walls are staircases whose
+// notches the inscribed disc can use and the rectangle's flat sides cannot.
+common::OccupancyGrid diagonalGap(int width)
+{
+  common::OccupancyGrid g = test::freeGrid(6.0, 6.0, 0.1);
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const bool room = (cx < 15 && cy < 15) || (cx >= 45 && cy >= 45);
+      const int across = cy - cx + width / 2;
+      const bool band = across >= 0 && across < width && cx > 3 && cx < 56;
+      if (!room && !band)
+        g.at(cx, cy) = common::OccupancyGrid::LETHAL;
+    }
+  return g;
+}
+
+TEST(ReferenceBlockedMask, HeadingsCloseADiagonalGapOnlyTheDiscFits)
+{
+  const VehicleModel v = test::roverModel();
+  const Pose2 start{0.7, 0.7, M_PI / 4}, goal{5.2, 5.2, M_PI / 4};
+  {
+    const common::OccupancyGrid g = diagonalGap(6);
+    ManeuverPlanner planner(v, ManeuverPlannerConfig{});
+    planner.setMap(g);
+    const auto& checker = planner.checker();
+    const auto disc = pathLengthLowerBound(referenceBlockedMask(checker, v, BoundMask::Disc), checker, v, start, goal);
+    EXPECT_NEAR(disc.length_m, std::hypot(4.5, 4.5), 1e-6);
+    const auto headings =
+        pathLengthLowerBound(referenceBlockedMask(checker, v, BoundMask::Headings), checker, v, start, goal);
+    EXPECT_TRUE(std::isinf(headings.length_m));
+    // Nothing gets through: a path here would prove the mask wrong.
+    const std::vector<Waypoints> holonomic{{{0.7, 0.7}, {5.2, 5.2}}};
+    EXPECT_NE(planner.plan(Method::Auto, start, goal, holonomic).error, ManeuverError::Ok);
+  }
+  {
+    // Two cells wider, the rectangle fits along the band: the same bound, and a path at least that long.
+    const common::OccupancyGrid g = diagonalGap(8);
+    ManeuverPlanner planner(v, ManeuverPlannerConfig{});
+    planner.setMap(g);
+    const auto& checker = planner.checker();
+    const auto headings =
+        pathLengthLowerBound(referenceBlockedMask(checker, v, BoundMask::Headings), checker, v, start, goal);
+    EXPECT_NEAR(headings.length_m, std::hypot(4.5, 4.5), 1e-6);
+    const std::vector<Waypoints> holonomic{{{0.7, 0.7}, {5.2, 5.2}}};
+    const auto r = planner.plan(Method::Auto, start, goal, holonomic);
+    ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+    EXPECT_EQ(test::pathViolation(r.path, start, goal, g, v), "");
+    EXPECT_GE(r.path.lengthM(), headings.length_m);
+  }
+}
+
+// No collision-free pose puts the reference point in a cell the heading mask rules out, on
+// random clutter at the resolutions the customiser meets.
+TEST(ReferenceBlockedMask, NoFreePoseHasItsReferencePointInABlockedCell)
+{
+  const VehicleModel v = test::roverModel();
+  std::mt19937 rng(5);
+  const double ahead = std::clamp(0.0, v.footprint_min_x_m + v.footprint_half_width_m,
+                                  v.footprint_max_x_m - v.footprint_half_width_m);
+  int free_poses = 0, near_blocked = 0;
+  for (double res : {0.1, 0.05, 0.02})
+  {
+    common::OccupancyGrid g = test::freeGrid(4.0, 4.0, res);
+    std::uniform_int_distribution<int> cell(0, g.width * g.height - 1);
+    for (int n = 0; n < g.width * g.height / 12; ++n)
+      g.data[static_cast<std::size_t>(cell(rng))] = common::OccupancyGrid::LETHAL;
+    const FootprintChecker checker(g, v);
+    const BlockedMask disc = referenceBlockedMask(checker, v, BoundMask::Disc);
+    const BlockedMask headings = referenceBlockedMask(checker, v, BoundMask::Headings);
+    std::uniform_real_distribution<double> xy(0.0, 4.0), yaw(-M_PI, M_PI);
+    for (int n = 0; n < 200000; ++n)
+    {
+      const Pose2 p{xy(rng), xy(rng), yaw(rng)};
+      if (checker.collides(p))
+        continue;
+      ++free_poses;
+      int cx, cy;
+      g.worldToCell(p.x_m + ahead * std::cos(p.yaw_rad), p.y_m + ahead * std::sin(p.yaw_rad), cx, cy);
+      ASSERT_FALSE(headings.blockedCell(cx, cy)) << "res " << res << " pose " << p.x_m << ", " << p.y_m << ", "
+                                                 << p.yaw_rad;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          near_blocked += headings.blockedCell(cx + dx, cy + dy) && !disc.blockedCell(cx + dx, cy + dy);
+    }
+  }
+  EXPECT_GT(free_poses, 1000);
+  EXPECT_GT(near_blocked, 0);  // the poses do reach the cells only the heading test rules out
+}
+
+TEST(ReferenceBlockedMask, AMaskOfAnotherGridIsRejected)
+{
+  const VehicleModel v = test::roverModel();
+  const FootprintChecker checker(test::freeGrid(4.0, 4.0, 0.05), v);
+  const FootprintChecker other(test::freeGrid(4.0, 3.0, 0.05), v);
+  EXPECT_THROW(pathLengthLowerBound(referenceBlockedMask(other, v, BoundMask::Disc), checker, v, {1.0, 1.0, 0.0},
+                                    {3.0, 1.0, 0.0}),
+               DataError);
+}
 }  // namespace
 }  // namespace rover_turn_assist::maneuvers
