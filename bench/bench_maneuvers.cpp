@@ -24,6 +24,7 @@
 
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/lower_bound.h"
+#include "rover_turn_assist/maneuvers/pose_space_bound.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
 #include "rover_turn_assist/maneuvers/pose_pairs.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
@@ -68,13 +69,13 @@ struct Bound
   double time_ms = 0.0;
 };
 
-// The mask is referenceBlockedMask(checker, v, BoundMask::Headings), made once per map.
-Bound boundOf(const BlockedMask& mask, const FootprintChecker& checker, const VehicleModel& v, const Pose2& start,
+// One PoseSpaceBound per map: it keeps its heading mask and the windows it has looked at.
+Bound boundOf(PoseSpaceBound& bound, const FootprintChecker& checker, const VehicleModel& v, const Pose2& start,
               const Pose2& goal)
 {
   Bound b;
   const auto t0 = Clock::now();
-  b.lower = pathLengthLowerBound(mask, checker, v, start, goal);
+  b.lower = bound.bound(start, goal);
   b.time_ms = ms(Clock::now() - t0);
   b.direct_blocked = !checker.pathFree(reedsSheppPath(v, start, goal, v.min_radius_m));
   return b;
@@ -241,14 +242,14 @@ int main(int argc, char** argv)
     ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
     planner.setMap(c.grid);
     const auto m0 = Clock::now();
-    const BlockedMask mask = referenceBlockedMask(planner.checker(), vehicle, BoundMask::Headings);
+    PoseSpaceBound bound(planner.checker(), vehicle);
     mask_ms.push_back(ms(Clock::now() - m0));
     for (const auto& q : c.queries)
     {
       const auto h0 = Clock::now();
       const auto paths = holonomicPaths(holonomic, vehicle, q.start, q.goal);
       const double holonomic_ms = ms(Clock::now() - h0);
-      bounds.push_back(boundOf(mask, planner.checker(), vehicle, q.start, q.goal));
+      bounds.push_back(boundOf(bound, planner.checker(), vehicle, q.start, q.goal));
       const double lower = bounds.back().lower.reeds_shepp_m;
       for (Method m : methods)
       {
@@ -394,11 +395,13 @@ int main(int argc, char** argv)
     results.push_back(bench::entry("obstacle-aware lower bound: computation time", "ms", bound_ms,
                                    "auto: planning time (median)", median(values(outcomes["auto"],
                                    [](const Outcome& o) { return o.time_ms; }, false)), "",
-                                   "exact shortest path of the inscribed disc (visibility graph), every scenario"));
+                                   "pose-space bound per scenario (windows flood-filled at 1 cm x 1 deg around the "
+                                   "path's bends, kept per map for later scenarios), after the map's heading mask"));
     results.push_back(bench::entry("obstacle-aware lower bound: heading mask, per map", "ms", mask_ms,
                                    "auto: planning time (median)", median(values(outcomes["auto"],
                                    [](const Outcome& o) { return o.time_ms; }, false)), "",
-                                   "cells where the rectangle fits at no heading (1 cm x 2 deg probes), once per map"));
+                                   "cells where the rectangle fits at no heading (1 cm x 2 deg probes, 0.5 cm x 1 deg "
+                                   "where needed), once per map"));
   }
 
   // Open ground (test/data/maneuvers/open_ground.*, also a test): 20 x 20 m at 0.1 m with 2 % of
@@ -413,13 +416,13 @@ int main(int argc, char** argv)
     holonomic.setMap(g);
     ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
     planner.setMap(g);
-    const BlockedMask mask = referenceBlockedMask(planner.checker(), vehicle, BoundMask::Headings);
+    PoseSpaceBound bound(planner.checker(), vehicle);
     std::map<Method, std::vector<double>> ratios;
     std::vector<double> auto_vs_bound;  // direct curve blocked only
     int blocked = 0;
     for (const auto& [start, goal] : pairs)
     {
-      const Bound b = boundOf(mask, planner.checker(), vehicle, start, goal);
+      const Bound b = boundOf(bound, planner.checker(), vehicle, start, goal);
       blocked += b.direct_blocked;
       const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
       const double lower = b.lower.reeds_shepp_m;

@@ -2,7 +2,8 @@
 rta_core_library(rover_turn_assist_maneuvers
   src/maneuvers/path.cpp src/maneuvers/vehicle_model.cpp src/maneuvers/footprint_checker.cpp
   src/maneuvers/atomic_maneuvers.cpp src/maneuvers/reeds_shepp.cpp src/maneuvers/maneuver_planner.cpp
-  src/maneuvers/plan_report.cpp src/maneuvers/lower_bound.cpp src/maneuvers/pose_pairs.cpp)
+  src/maneuvers/plan_report.cpp src/maneuvers/lower_bound.cpp src/maneuvers/pose_pairs.cpp
+  src/maneuvers/pose_space_bound.cpp)
 target_include_directories(rover_turn_assist_maneuvers SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS}
                            ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(rover_turn_assist_maneuvers rover_turn_assist_common ${OMPL_LIBRARIES}
@@ -34,7 +35,7 @@ if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(maneuvers_unit_test
     SOURCES test/unit/maneuvers/path_test.cpp test/unit/maneuvers/footprint_checker_test.cpp
             test/unit/maneuvers/atomic_maneuvers_test.cpp test/unit/maneuvers/maneuver_planner_test.cpp
-            test/unit/maneuvers/lower_bound_test.cpp
+            test/unit/maneuvers/lower_bound_test.cpp test/unit/maneuvers/pose_space_bound_test.cpp
             test/unit/maneuvers/path_invariants.cpp
     LIBS rover_turn_assist_maneuvers)
   target_compile_definitions(maneuvers_unit_test PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

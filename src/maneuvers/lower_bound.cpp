@@ -206,23 +206,29 @@ FreeSpacePath shortestFreeSpacePath(const BlockedMask& mask, double start_x_m, d
   return result;
 }
 
-namespace
-{
-// The reference point: the centre of the largest inscribed disc nearest base_link, d ahead of it.
-// It travels at most `stretch` times base_link's distance.
-struct Reference
-{
-  double radius_m, ahead_m, stretch;
-};
-
-Reference referenceOf(const VehicleModel& v)
+ReferencePoint referencePoint(const VehicleModel& v)
 {
   const double min_x = v.footprint_min_x_m, max_x = v.footprint_max_x_m;
   const double r = std::min(v.footprint_half_width_m, 0.5 * (max_x - min_x));
   const double d = std::clamp(0.0, min_x + r, max_x - r);
-  return {r, d, std::sqrt(1.0 + (d / v.min_radius_m) * (d / v.min_radius_m))};
+  const double reach = std::max(std::hypot(max_x - d, v.footprint_half_width_m), std::hypot(min_x - d, v.footprint_half_width_m));
+  return {r, d, std::sqrt(1.0 + (d / v.min_radius_m) * (d / v.min_radius_m)), reach};
 }
 
+std::optional<FootprintChecker> shrunkFootprintChecker(const common::OccupancyGrid& grid, const VehicleModel& v,
+                                                       double shrink_m)
+{
+  VehicleModel m = v;
+  m.footprint_half_width_m -= shrink_m;
+  m.footprint_min_x_m += shrink_m;
+  m.footprint_max_x_m -= shrink_m;
+  if (m.footprint_half_width_m <= 0.0 || m.footprint_max_x_m <= m.footprint_min_x_m)
+    return std::nullopt;
+  return FootprintChecker(grid, m);
+}
+
+namespace
+{
 // Whether the rectangle fits at no heading anywhere in a cell, for any pose of a sampled path:
 // each track pose is within half a sample step (stretched, and turned by at most that arc over
 // rho) of a checked one. A footprint shrunk by every offset a probe can have from such a pose
@@ -233,23 +239,15 @@ Reference referenceOf(const VehicleModel& v)
 class HeadingProbe
 {
 public:
-  HeadingProbe(const FootprintChecker& checker, const VehicleModel& v, const Reference& ref)
+  HeadingProbe(const FootprintChecker& checker, const VehicleModel& v, const ReferencePoint& ref)
     : ref_(ref), sub_(std::max(1, static_cast<int>(std::ceil(checker.grid().resolution_m / COARSE_STEP_M - 1e-9))))
   {
     const auto& g = checker.grid();
-    const double far_m = std::max(std::hypot(v.footprint_max_x_m - ref.ahead_m, v.footprint_half_width_m),
-                                  std::hypot(v.footprint_min_x_m - ref.ahead_m, v.footprint_half_width_m));
+    const double far_m = ref.reach_m;
     const double half_step = 0.5 * checker.sampleStepM();
-    auto shrunk = [&](double probe_m, int bins) -> std::optional<FootprintChecker> {
-      const double shrink = probe_m * M_SQRT1_2 + half_step * ref.stretch +
-                            far_m * (M_PI / bins + half_step / v.min_radius_m) + 1e-4;
-      VehicleModel m = v;
-      m.footprint_half_width_m -= shrink;
-      m.footprint_min_x_m += shrink;
-      m.footprint_max_x_m -= shrink;
-      if (m.footprint_half_width_m <= 0.0 || m.footprint_max_x_m <= m.footprint_min_x_m)
-        return std::nullopt;
-      return FootprintChecker(g, m);
+    auto shrunk = [&](double probe_m, int bins) {
+      return shrunkFootprintChecker(g, v, probe_m * M_SQRT1_2 + half_step * ref.stretch +
+                                              far_m * (M_PI / bins + half_step / v.min_radius_m) + 1e-4);
     };
     const double probe = g.resolution_m / sub_;
     coarse_ = shrunk(probe, BINS);
@@ -295,7 +293,7 @@ public:
 private:
   static constexpr double COARSE_STEP_M = 0.01;
   static constexpr int BINS = 180;
-  Reference ref_;
+  ReferencePoint ref_;
   int sub_;
   std::optional<FootprintChecker> coarse_, fine_;
   double clear_m_ = 0.0;
@@ -304,7 +302,7 @@ private:
 
 BlockedMask referenceBlockedMask(const FootprintChecker& checker, const VehicleModel& vehicle, BoundMask kind)
 {
-  const Reference ref = referenceOf(vehicle);
+  const ReferencePoint ref = referencePoint(vehicle);
   // The disc clears every obstacle cell at the checked samples, and between two samples its centre
   // is within half a sample step (stretched) of one; a cell wholly within that reduced radius of
   // an obstacle cell can hold no point of its track. The small margin covers float distances.
@@ -338,7 +336,7 @@ LengthLowerBound pathLengthLowerBound(const BlockedMask& mask, const FootprintCh
     throw DataError("blocked mask does not match the checker's grid");
   LengthLowerBound b;
   b.reeds_shepp_m = reedsSheppDistance(start, goal, vehicle.min_radius_m);
-  const Reference ref = referenceOf(vehicle);
+  const ReferencePoint ref = referencePoint(vehicle);
   auto point = [&](const Pose2& p) {
     return std::pair{p.x_m + ref.ahead_m * std::cos(p.yaw_rad), p.y_m + ref.ahead_m * std::sin(p.yaw_rad)};
   };

@@ -7,6 +7,7 @@
 /// curve does that shorter than the exact Euclidean shortest path (docs/maneuvers.md, "Lower
 /// bound"). The larger of the two is a lower bound for every path the FootprintChecker accepts.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "rover_turn_assist/maneuvers/footprint_checker.h"
@@ -45,6 +46,21 @@ struct FreeSpacePath
 /// @throw DataError if the mask is inconsistent (size, resolution).
 FreeSpacePath shortestFreeSpacePath(const BlockedMask& mask, double start_x_m, double start_y_m, double goal_x_m,
                                     double goal_y_m);
+
+/// The bounds' reference point: the centre of the largest disc inscribed in the footprint nearest
+/// base_link.
+struct ReferencePoint
+{
+  double radius_m = 0.0;  ///< the disc's radius
+  double ahead_m = 0.0;   ///< its centre ahead of base_link
+  double stretch = 1.0;   ///< it travels at most this times base_link's distance: sqrt(1 + (d / rho)^2)
+  double reach_m = 0.0;   ///< farthest footprint point from it
+};
+ReferencePoint referencePoint(const VehicleModel& vehicle);
+
+/// A checker for the footprint shrunk by shrink_m on every side; nullopt if nothing is left.
+std::optional<FootprintChecker> shrunkFootprintChecker(const common::OccupancyGrid& grid, const VehicleModel& vehicle,
+                                                       double shrink_m);
 
 /// Which cells the reference point (the inscribed disc's centre) is kept out of.
 enum class BoundMask

@@ -10,6 +10,7 @@
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/maneuvers/lower_bound.h"
 #include "rover_turn_assist/maneuvers/pose_pairs.h"
+#include "rover_turn_assist/maneuvers/pose_space_bound.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 #include "rover_turn_assist/planning/map_io.h"
@@ -132,24 +133,56 @@ TEST(BenchMapsCusps, ABendNeedsNoReversal)
   EXPECT_LT(r.path.lengthM(), 24.9);  // 24.93 m with the reversal
 }
 
-// Berlin_0_256, a bench scenario: the inscribed disc's shortest way leaves the start through a
-// diagonal gap between two buildings that the rectangle fits at no heading. The heading mask
-// closes it, and auto's path around is within 10 % of that bound.
+namespace
+{
+// A Berlin_0_256 bench scenario, both headings the start->goal direction.
+std::pair<Pose2, Pose2> berlinQuery(double sx, double sy, double gx, double gy)
+{
+  const double yaw = std::atan2(gy - sy, gx - sx);
+  return {{sx, sy, yaw}, {gx, gy, yaw}};
+}
+
+// auto's path is no shorter than a lower bound and within 10 % of it.
+void expectAutoWithinTenPercentOf(BenchMap& map, const Pose2& start, const Pose2& goal, double bound)
+{
+  const auto r = map.planner.plan(Method::Auto, start, goal, map.paths(start, goal, 3));
+  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+  EXPECT_GE(r.path.lengthM(), bound);
+  EXPECT_LE(r.path.lengthM(), 1.1 * bound);
+}
+
+}  // namespace
+
+// The inscribed disc's shortest way leaves the start through a diagonal gap between two buildings
+// that the rectangle fits at no heading: the heading mask closes it.
 TEST(BenchMapsBound, TheHeadingMaskClosesTheDiagonalGapOnlyTheDiscFits)
 {
   BenchMap map("Berlin_0_256");
-  const double yaw = std::atan2(21.65 - 12.75, 20.45 - 3.75);
-  const Pose2 start{3.75, 12.75, yaw}, goal{20.45, 21.65, yaw};
+  const auto [start, goal] = berlinQuery(3.75, 12.75, 20.45, 21.65);
   const auto& checker = map.planner.checker();
   const double disc = pathLengthLowerBound(checker, map.v, start, goal).length_m;
   const double headings =
       pathLengthLowerBound(referenceBlockedMask(checker, map.v, BoundMask::Headings), checker, map.v, start, goal)
           .length_m;
   EXPECT_GT(headings, disc + 2.0);  // 22.5 m against 20.3 m
-  const auto r = map.planner.plan(Method::Auto, start, goal, map.paths(start, goal, 3));
-  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
-  EXPECT_GE(r.path.lengthM(), headings);
-  EXPECT_LE(r.path.lengthM(), 1.1 * headings);
+  expectAutoWithinTenPercentOf(map, start, goal, headings);
+}
+
+// The disc's shortest way squeezes north through a gap between a building's tip and the next
+// one's corner, where a wall slants away at once. The rectangle fits there at some heading at
+// every point (the heading mask keeps it open), but no pose from either side reaches the gap's
+// middle: the pose-space bound closes it.
+TEST(BenchMapsBound, ThePoseSpaceBoundClosesAGapNoPoseReaches)
+{
+  BenchMap map("Berlin_0_256");
+  const auto [start, goal] = berlinQuery(5.55, 8.95, 14.85, 21.75);
+  const auto& checker = map.planner.checker();
+  const double headings =
+      pathLengthLowerBound(referenceBlockedMask(checker, map.v, BoundMask::Headings), checker, map.v, start, goal)
+          .length_m;
+  const double pose_space = PoseSpaceBound(checker, map.v).bound(start, goal).length_m;
+  EXPECT_GT(pose_space, headings + 3.0);  // 21.6 m against 17.7 m
+  expectAutoWithinTenPercentOf(map, start, goal, pose_space);
 }
 
 // The benchmark's open ground (test/data/maneuvers/open_ground.*): where the scattered blocks cut

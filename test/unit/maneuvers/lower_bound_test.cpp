@@ -314,8 +314,7 @@ TEST(ReferenceBlockedMask, NoFreePoseHasItsReferencePointInABlockedCell)
 {
   const VehicleModel v = test::roverModel();
   std::mt19937 rng(5);
-  const double ahead = std::clamp(0.0, v.footprint_min_x_m + v.footprint_half_width_m,
-                                  v.footprint_max_x_m - v.footprint_half_width_m);
+  const double ahead = referencePoint(v).ahead_m;
   int free_poses = 0, near_blocked = 0;
   for (double res : {0.1, 0.05, 0.02})
   {
