@@ -3,6 +3,7 @@
 #include <bitset>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
 
@@ -173,7 +174,7 @@ LengthLowerBound PoseSpaceBound::bound(const Pose2& start, const Pose2& goal)
   };
   const auto [sx, sy] = point(start);
   const auto [gx, gy] = point(goal);
-  std::map<std::pair<int, int>, bool> applied;  // this query's windows
+  std::set<std::pair<int, int>> applied;  // this query's windows
   FreeSpacePath fp = shortestFreeSpacePath(mask, sx, sy, gx, gy);
   for (int round = 0; round < MAX_ROUNDS && fp.found; ++round)
   {
@@ -182,9 +183,8 @@ LengthLowerBound PoseSpaceBound::bound(const Pose2& start, const Pose2& goal)
     {
       const std::pair<int, int> node{static_cast<int>(std::lround(v.x_m / NODE_SPACING_M)),
                                      static_cast<int>(std::lround(v.y_m / NODE_SPACING_M))};
-      if (applied.count(node))
+      if (!applied.insert(node).second)
         continue;
-      applied[node] = true;
       const double ncx = node.first * NODE_SPACING_M, ncy = node.second * NODE_SPACING_M;
       Window w{};
       g.worldToCell(ncx - WINDOW_HALF_M, ncy - WINDOW_HALF_M, w.cx0, w.cy0);
@@ -201,8 +201,8 @@ LengthLowerBound PoseSpaceBound::bound(const Pose2& start, const Pose2& goal)
       };
       const bool shared = !inside(sx, sy) && !inside(gx, gy);
       std::vector<std::pair<int, int>> cells;
-      if (shared && cache_.count(node))
-        cells = cache_[node];
+      if (const auto kept = cache_.find(node); shared && kept != cache_.end())
+        cells = kept->second;
       else
       {
         cells = unreachedCells(w, start, goal);

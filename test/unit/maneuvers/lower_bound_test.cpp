@@ -240,11 +240,9 @@ TEST(PathLengthLowerBound, CountsTheDetourAroundAWall)
   // The disc (half width) must clear the wall's top corners at y = 6 m: at least up and down again.
   EXPECT_GT(b.length_m, 2.0 * std::hypot(1.9, 5.0 + v.footprint_half_width_m) - 0.2);
   EXPECT_LT(b.length_m, 2.0 * std::hypot(2.0, 5.3) + 0.5);
-  const std::vector<Waypoints> holonomic{{{2.0, 1.0}, {2.0, 6.6}, {6.0, 6.6}, {6.0, 1.0}}};
-  const auto r = planner.plan(Method::Auto, start, goal, holonomic);
-  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
-  EXPECT_EQ(test::pathViolation(r.path, start, goal, g, v), "");
-  EXPECT_GE(r.path.lengthM(), b.length_m);
+  EXPECT_EQ(test::autoPathNoShorterThan(planner, g, start, goal, {{2.0, 1.0}, {2.0, 6.6}, {6.0, 6.6}, {6.0, 1.0}},
+                                        b.length_m),
+            "");
 }
 
 TEST(PathLengthLowerBound, UnreachableGoalHasNoFiniteBound)
@@ -300,11 +298,7 @@ TEST(ReferenceBlockedMask, HeadingsCloseADiagonalGapOnlyTheDiscFits)
     const auto headings =
         pathLengthLowerBound(referenceBlockedMask(checker, v, BoundMask::Headings), checker, v, start, goal);
     EXPECT_NEAR(headings.length_m, std::hypot(4.5, 4.5), 1e-6);
-    const std::vector<Waypoints> holonomic{{{0.7, 0.7}, {5.2, 5.2}}};
-    const auto r = planner.plan(Method::Auto, start, goal, holonomic);
-    ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
-    EXPECT_EQ(test::pathViolation(r.path, start, goal, g, v), "");
-    EXPECT_GE(r.path.lengthM(), headings.length_m);
+    EXPECT_EQ(test::autoPathNoShorterThan(planner, g, start, goal, {{0.7, 0.7}, {5.2, 5.2}}, headings.length_m), "");
   }
 }
 

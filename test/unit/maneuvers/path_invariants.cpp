@@ -179,4 +179,18 @@ std::string pathViolation(const Path& path, const Pose2& start, const Pose2& goa
     }
   return "";
 }
+
+std::string autoPathNoShorterThan(const ManeuverPlanner& planner, const common::OccupancyGrid& grid, const Pose2& start,
+                                  const Pose2& goal, const Waypoints& holonomic, double bound_m)
+{
+  const auto r = planner.plan(Method::Auto, start, goal, {holonomic});
+  if (r.error != ManeuverError::Ok)
+    return "no path: " + r.message;
+  const std::string violation = pathViolation(r.path, start, goal, grid, planner.vehicle());
+  if (!violation.empty())
+    return violation;
+  if (r.path.lengthM() < bound_m)
+    return "length " + std::to_string(r.path.lengthM()) + " m below the bound " + std::to_string(bound_m) + " m";
+  return "";
+}
 }  // namespace rover_turn_assist::maneuvers::test

@@ -23,4 +23,8 @@ bool footprintTouchesObstacle(const common::OccupancyGrid& grid, const VehicleMo
 /// the ends' tolerance), footprint free at every sample (<= half a cell).
 std::string pathViolation(const Path& path, const Pose2& start, const Pose2& goal, const common::OccupancyGrid& grid,
                           const VehicleModel& v);
+/// Empty string if auto finds a path along the holonomic waypoints that satisfies every invariant
+/// and is no shorter than bound_m, else why not.
+std::string autoPathNoShorterThan(const ManeuverPlanner& planner, const common::OccupancyGrid& grid, const Pose2& start,
+                                  const Pose2& goal, const Waypoints& holonomic, double bound_m);
 }  // namespace rover_turn_assist::maneuvers::test

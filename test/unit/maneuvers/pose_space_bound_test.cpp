@@ -87,14 +87,13 @@ TEST(PoseSpaceBound, ACorridorTheRoverDrivesStaysOpen)
   ManeuverPlanner planner(v, ManeuverPlannerConfig{});
   planner.setMap(g);
   const Pose2 start{1.2, 1.35, 0.0}, goal{5.0, 4.65, 0.0};
-  const auto r = planner.plan(Method::Auto, start, goal, {{{1.2, 1.35}, {3.35, 1.35}, {3.35, 4.65}, {5.0, 4.65}}});
-  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
-  EXPECT_EQ(test::pathViolation(r.path, start, goal, g, v), "");
   PoseSpaceBound bound(planner.checker(), v);
   const double b = bound.bound(start, goal).length_m;
   EXPECT_GT(b, 5.5);  // along the corridor, not through a wall
-  EXPECT_LE(b, r.path.lengthM());
   EXPECT_GT(bound.windowsAnalysed(), 1);
+  EXPECT_EQ(test::autoPathNoShorterThan(planner, g, start, goal, {{1.2, 1.35}, {3.35, 1.35}, {3.35, 4.65}, {5.0, 4.65}},
+                                        b),
+            "");
 }
 
 TEST(PoseSpaceBound, AWalledOffGoalHasNoFiniteBound)
