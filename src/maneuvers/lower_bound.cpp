@@ -215,6 +215,28 @@ ReferencePoint referencePoint(const VehicleModel& v)
   return {r, d, std::sqrt(1.0 + (d / v.min_radius_m) * (d / v.min_radius_m)), reach};
 }
 
+Point2d ReferencePoint::of(const Pose2& p) const
+{
+  return {p.x_m + ahead_m * std::cos(p.yaw_rad), p.y_m + ahead_m * std::sin(p.yaw_rad)};
+}
+
+Pose2 ReferencePoint::baseLinkAt(double x_m, double y_m, double yaw_rad) const
+{
+  return {x_m - ahead_m * std::cos(yaw_rad), y_m - ahead_m * std::sin(yaw_rad), yaw_rad};
+}
+
+double ReferencePoint::clearAtAnyHeadingM(double resolution_m) const
+{
+  // The reference point is within half a diagonal of the cell's centre, the obstacle within half
+  // a diagonal of its cell's centre.
+  return reach_m + resolution_m * M_SQRT2;
+}
+
+int probesPerCell(double resolution_m, double max_probe_m)
+{
+  return std::max(1, static_cast<int>(std::ceil(resolution_m / max_probe_m - 1e-9)));
+}
+
 std::optional<FootprintChecker> shrunkFootprintChecker(const common::OccupancyGrid& grid, const VehicleModel& v,
                                                        double shrink_m)
 {
@@ -240,20 +262,19 @@ class HeadingProbe
 {
 public:
   HeadingProbe(const FootprintChecker& checker, const VehicleModel& v, const ReferencePoint& ref)
-    : ref_(ref), sub_(std::max(1, static_cast<int>(std::ceil(checker.grid().resolution_m / COARSE_STEP_M - 1e-9))))
+    : ref_(ref),
+      sub_(probesPerCell(checker.grid().resolution_m, COARSE_STEP_M)),
+      probe_m_(checker.grid().resolution_m / sub_),
+      clear_m_(ref.clearAtAnyHeadingM(checker.grid().resolution_m))
   {
-    const auto& g = checker.grid();
-    const double far_m = ref.reach_m;
     const double half_step = 0.5 * checker.sampleStepM();
     auto shrunk = [&](double probe_m, int bins) {
-      return shrunkFootprintChecker(g, v, probe_m * M_SQRT1_2 + half_step * ref.stretch +
-                                              far_m * (M_PI / bins + half_step / v.min_radius_m) + 1e-4);
+      return shrunkFootprintChecker(checker.grid(), v, probe_m * M_SQRT1_2 + half_step * ref.stretch +
+                                                           ref.reach_m * (M_PI / bins + half_step / v.min_radius_m) +
+                                                           1e-4);
     };
-    const double probe = g.resolution_m / sub_;
-    coarse_ = shrunk(probe, BINS);
-    fine_ = shrunk(0.5 * probe, 2 * BINS);
-    // Farther than this from every obstacle, the whole rectangle is clear at any heading.
-    clear_m_ = far_m + g.resolution_m * M_SQRT2;
+    coarse_ = shrunk(probe_m_, BINS);
+    fine_ = shrunk(0.5 * probe_m_, 2 * BINS);
   }
 
   /// @param hint heading bin to try first (neighbouring cells mostly fit at the same heading);
@@ -263,9 +284,9 @@ public:
     if (!coarse_ || !fine_ || checker.cellDistanceM(cx, cy) >= clear_m_)
       return false;
     const auto& g = checker.grid();
-    const double probe = g.resolution_m / sub_;
+    const double probe = probe_m_;
     auto fits = [&](const FootprintChecker& shrunk, double x_m, double y_m, double yaw) {
-      return !shrunk.collides({x_m - ref_.ahead_m * std::cos(yaw), y_m - ref_.ahead_m * std::sin(yaw), yaw});
+      return !shrunk.collides(ref_.baseLinkAt(x_m, y_m, yaw));
     };
     for (int n = 0; n < BINS; ++n)
     {
@@ -295,8 +316,9 @@ private:
   static constexpr int BINS = 180;
   ReferencePoint ref_;
   int sub_;
+  double probe_m_;
+  double clear_m_;
   std::optional<FootprintChecker> coarse_, fine_;
-  double clear_m_ = 0.0;
 };
 }  // namespace
 
@@ -337,12 +359,8 @@ LengthLowerBound pathLengthLowerBound(const BlockedMask& mask, const FootprintCh
   LengthLowerBound b;
   b.reeds_shepp_m = reedsSheppDistance(start, goal, vehicle.min_radius_m);
   const ReferencePoint ref = referencePoint(vehicle);
-  auto point = [&](const Pose2& p) {
-    return std::pair{p.x_m + ref.ahead_m * std::cos(p.yaw_rad), p.y_m + ref.ahead_m * std::sin(p.yaw_rad)};
-  };
-  const auto [sx, sy] = point(start);
-  const auto [gx, gy] = point(goal);
-  const FreeSpacePath fp = shortestFreeSpacePath(mask, sx, sy, gx, gy);
+  const Point2d s = ref.of(start), g = ref.of(goal);
+  const FreeSpacePath fp = shortestFreeSpacePath(mask, s.x_m, s.y_m, g.x_m, g.y_m);
   b.free_space_m = fp.found ? fp.length_m / ref.stretch : INF;
   b.length_m = std::max(b.reeds_shepp_m, b.free_space_m);
   return b;

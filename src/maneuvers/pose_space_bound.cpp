@@ -39,47 +39,46 @@ PoseSpaceBound::PoseSpaceBound(const FootprintChecker& checker, const VehicleMod
   : checker_(checker),
     vehicle_(vehicle),
     ref_(referencePoint(vehicle)),
-    headings_(referenceBlockedMask(checker, vehicle, BoundMask::Headings))
+    headings_(referenceBlockedMask(checker, vehicle, BoundMask::Headings)),
+    sub_(probesPerCell(checker.grid().resolution_m, PROBE_STEP_M)),
+    probe_m_(checker.grid().resolution_m / sub_)
 {
   // A pose within a probe's square and bin moves the footprint by at most half the square's
   // diagonal plus half the bin times the reach: shrunk by that, the footprint at the probe's
   // centre lies inside the pose's, so where the shrunk one collides the pose does.
-  const double res = checker.grid().resolution_m;
-  const double probe = res / std::max(1, static_cast<int>(std::ceil(res / PROBE_STEP_M - 1e-9)));
-  probe_ = shrunkFootprintChecker(checker.grid(), vehicle, probe * M_SQRT1_2 + ref_.reach_m * M_PI / BINS + 1e-4);
-  block_ = shrunkFootprintChecker(checker.grid(), vehicle, probe * M_SQRT2 + ref_.reach_m * 2.0 * M_PI / BINS + 1e-4);
+  probe_ = shrunkFootprintChecker(checker.grid(), vehicle, probe_m_ * M_SQRT1_2 + ref_.reach_m * M_PI / BINS + 1e-4);
+  block_ =
+      shrunkFootprintChecker(checker.grid(), vehicle, probe_m_ * M_SQRT2 + ref_.reach_m * 2.0 * M_PI / BINS + 1e-4);
 }
 
 std::vector<std::pair<int, int>> PoseSpaceBound::unreachedCells(const Window& w, const Pose2& start,
                                                                 const Pose2& goal) const
 {
   const auto& g = checker_.grid();
-  const int sub = std::max(1, static_cast<int>(std::ceil(g.resolution_m / PROBE_STEP_M - 1e-9)));
-  const double probe = g.resolution_m / sub;
+  const int sub = sub_;
+  const double probe = probe_m_;
   const int nx = (w.cx1 - w.cx0) * sub, ny = (w.cy1 - w.cy0) * sub;
   const double x0 = g.origin_x_m + w.cx0 * g.resolution_m, y0 = g.origin_y_m + w.cy0 * g.resolution_m;
   auto at = [&](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
-  const double clear_m = ref_.reach_m + g.resolution_m * M_SQRT2;
+  const double clear_m = ref_.clearAtAnyHeadingM(g.resolution_m);
 
-  // Which heading bins may hold a free pose, per probe position. Probes near obstacles are tested
-  // in blocks of 2 x 2 positions and two bins first: most headings put the footprint deep into a
-  // wall, and one test rules the eight out.
+  // Which heading bins may hold a free pose, per probe position: none in a closed cell, all in a
+  // cell clear of every obstacle; probes in the cells between ("tight") are tested in blocks of
+  // 2 x 2 positions and two bins first: most headings put the footprint deep into a wall, and one
+  // test rules the eight out.
   std::vector<Bins> free(static_cast<std::size_t>(nx) * ny);
   auto tight = [&](int i, int j) {
     const int cx = w.cx0 + i / sub, cy = w.cy0 + j / sub;
     return !headings_.blockedCell(cx, cy) && checker_.cellDistanceM(cx, cy) < clear_m;
   };
   auto fits = [&](const FootprintChecker& shrunk, double x_m, double y_m, double yaw) {
-    return !shrunk.collides({x_m - ref_.ahead_m * std::cos(yaw), y_m - ref_.ahead_m * std::sin(yaw), yaw});
+    return !shrunk.collides(ref_.baseLinkAt(x_m, y_m, yaw));
   };
   const double bin = 2.0 * M_PI / BINS;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-    {
-      const int cx = w.cx0 + i / sub, cy = w.cy0 + j / sub;
-      if (!headings_.blockedCell(cx, cy) && !tight(i, j))
+      if (!headings_.blockedCell(w.cx0 + i / sub, w.cy0 + j / sub) && !tight(i, j))
         free[at(i, j)].set();
-    }
   for (int bj = 0; bj < ny; bj += 2)
     for (int bi = 0; bi < nx; bi += 2)
     {
@@ -122,8 +121,9 @@ std::vector<std::pair<int, int>> PoseSpaceBound::unreachedCells(const Window& w,
         seed(at(i, j), free[at(i, j)]);
   for (const Pose2* p : {&start, &goal})
   {
-    const double px = p->x_m + ref_.ahead_m * std::cos(p->yaw_rad), py = p->y_m + ref_.ahead_m * std::sin(p->yaw_rad);
-    const int i = static_cast<int>(std::floor((px - x0) / probe)), j = static_cast<int>(std::floor((py - y0) / probe));
+    const Point2d r = ref_.of(*p);
+    const int i = static_cast<int>(std::floor((r.x_m - x0) / probe));
+    const int j = static_cast<int>(std::floor((r.y_m - y0) / probe));
     if (i >= 0 && j >= 0 && i < nx && j < ny)
     {
       Bins b;
@@ -164,19 +164,14 @@ std::vector<std::pair<int, int>> PoseSpaceBound::unreachedCells(const Window& w,
 
 LengthLowerBound PoseSpaceBound::bound(const Pose2& start, const Pose2& goal)
 {
-  LengthLowerBound b = pathLengthLowerBound(headings_, checker_, vehicle_, start, goal);
-  if (!probe_ || !block_ || !std::isfinite(b.free_space_m))
-    return b;
   const auto& g = checker_.grid();
   BlockedMask mask = headings_;
-  auto point = [&](const Pose2& p) {
-    return std::pair{p.x_m + ref_.ahead_m * std::cos(p.yaw_rad), p.y_m + ref_.ahead_m * std::sin(p.yaw_rad)};
-  };
-  const auto [sx, sy] = point(start);
-  const auto [gx, gy] = point(goal);
+  const Point2d s = ref_.of(start), e = ref_.of(goal);
+  const double sx = s.x_m, sy = s.y_m, gx = e.x_m, gy = e.y_m;
   std::set<std::pair<int, int>> applied;  // this query's windows
+  // Without a shrunk footprint left (a tiny rover on a coarse grid) it is the heading mask's bound.
   FreeSpacePath fp = shortestFreeSpacePath(mask, sx, sy, gx, gy);
-  for (int round = 0; round < MAX_ROUNDS && fp.found; ++round)
+  for (int round = 0; round < MAX_ROUNDS && fp.found && probe_ && block_; ++round)
   {
     bool closed_any = false;
     for (const auto& v : fp.points)
@@ -221,6 +216,8 @@ LengthLowerBound PoseSpaceBound::bound(const Pose2& start, const Pose2& goal)
       break;
     fp = shortestFreeSpacePath(mask, sx, sy, gx, gy);
   }
+  LengthLowerBound b;
+  b.reeds_shepp_m = reedsSheppDistance(start, goal, vehicle_.min_radius_m);
   b.free_space_m = fp.found ? fp.length_m / ref_.stretch : std::numeric_limits<double>::infinity();
   b.length_m = std::max(b.reeds_shepp_m, b.free_space_m);
   return b;

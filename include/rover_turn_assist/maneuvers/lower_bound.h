@@ -55,8 +55,19 @@ struct ReferencePoint
   double ahead_m = 0.0;   ///< its centre ahead of base_link
   double stretch = 1.0;   ///< it travels at most this times base_link's distance: sqrt(1 + (d / rho)^2)
   double reach_m = 0.0;   ///< farthest footprint point from it
+
+  /// Where a base_link pose puts the reference point [m].
+  Point2d of(const Pose2& base_link) const;
+  /// The base_link pose that puts the reference point at (x_m, y_m), heading yaw_rad.
+  Pose2 baseLinkAt(double x_m, double y_m, double yaw_rad) const;
+  /// A cell whose centre is at least this far from every obstacle cell's centre holds the whole
+  /// footprint, at any heading, with the reference point anywhere in it [m].
+  double clearAtAnyHeadingM(double resolution_m) const;
 };
 ReferencePoint referencePoint(const VehicleModel& vehicle);
+
+/// Probes per cell side so that none is wider than max_probe_m (at least one).
+int probesPerCell(double resolution_m, double max_probe_m);
 
 /// A checker for the footprint shrunk by shrink_m on every side; nullopt if nothing is left.
 std::optional<FootprintChecker> shrunkFootprintChecker(const common::OccupancyGrid& grid, const VehicleModel& vehicle,

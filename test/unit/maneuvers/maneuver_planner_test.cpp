@@ -12,6 +12,7 @@
 using namespace rover_turn_assist::maneuvers;
 namespace t = rover_turn_assist::maneuvers::test;
 using rover_turn_assist::common::OccupancyGrid;
+using rover_turn_assist::maneuvers::test::fillRect;
 
 namespace
 {
@@ -43,17 +44,6 @@ ManeuverResult planChecked(const ManeuverPlanner& planner, const OccupancyGrid& 
     EXPECT_FALSE(r.message.empty());
   }
   return r;
-}
-
-void fillRect(OccupancyGrid& g, double x0, double y0, double x1, double y1)
-{
-  for (int cy = 0; cy < g.height; ++cy)
-    for (int cx = 0; cx < g.width; ++cx)
-    {
-      const double x = g.cellCenterX(cx), y = g.cellCenterY(cy);
-      if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
-        g.at(cx, cy) = OccupancyGrid::LETHAL;
-    }
 }
 }  // namespace
 

@@ -27,6 +27,17 @@ common::OccupancyGrid freeGrid(double width_m, double height_m, double resolutio
   return g;
 }
 
+void fillRect(common::OccupancyGrid& g, double x0_m, double y0_m, double x1_m, double y1_m)
+{
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const double x = g.cellCenterX(cx), y = g.cellCenterY(cy);
+      if (x >= x0_m && x <= x1_m && y >= y0_m && y <= y1_m)
+        g.at(cx, cy) = common::OccupancyGrid::LETHAL;
+    }
+}
+
 common::OccupancyGrid corridorGrid()
 {
   // config/scenes/corridor_turn.yaml: inner wall faces at y = +-0.65 m, closed end at x = 3.0 m,

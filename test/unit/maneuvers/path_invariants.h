@@ -11,6 +11,8 @@ namespace rover_turn_assist::maneuvers::test
 VehicleModel roverModel();
 /// An all-free grid [m].
 common::OccupancyGrid freeGrid(double width_m, double height_m, double resolution_m);
+/// Marks every cell whose centre lies in [x0, x1] x [y0, y1] [m] lethal.
+void fillRect(common::OccupancyGrid& g, double x0_m, double y0_m, double x1_m, double y1_m);
 /// rover_sim's corridor_turn scene as a grid (test/data/maneuvers/corridor_turn.yaml holds the same).
 common::OccupancyGrid corridorGrid();
 /// Start of corridor_turn (scene start_pose): rear axle on the corridor axis, facing the closed end.

@@ -11,17 +11,6 @@ namespace rover_turn_assist::maneuvers
 {
 namespace
 {
-void fill(common::OccupancyGrid& g, double x0, double y0, double x1, double y1)
-{
-  for (int cy = 0; cy < g.height; ++cy)
-    for (int cx = 0; cx < g.width; ++cx)
-    {
-      const double x = g.cellCenterX(cx), y = g.cellCenterY(cy);
-      if (x > x0 && x < x1 && y > y0 && y < y1)
-        g.at(cx, cy) = common::OccupancyGrid::LETHAL;
-    }
-}
-
 // Every path the planner returns is at least as long as the bound, which is at least the heading
 // mask's: seeded clutter at the customiser's resolutions, random poses.
 TEST(PoseSpaceBound, NoPlannedPathIsShorterAndItIsNoLooserThanTheHeadingMask)
@@ -36,7 +25,7 @@ TEST(PoseSpaceBound, NoPlannedPathIsShorterAndItIsNoLooserThanTheHeadingMask)
     for (int k = 0; k < 7; ++k)
     {
       const double x = pos(rng), y = pos(rng);
-      fill(g, x, y, x + size(rng), y + size(rng));
+      test::fillRect(g, x, y, x + size(rng), y + size(rng));
     }
     ManeuverPlanner planner(v, ManeuverPlannerConfig{});
     planner.setMap(g);
@@ -100,7 +89,7 @@ TEST(PoseSpaceBound, AWalledOffGoalHasNoFiniteBound)
 {
   const VehicleModel v = test::roverModel();
   common::OccupancyGrid g = test::freeGrid(6.0, 3.0, 0.05);
-  fill(g, 2.9, -1.0, 3.1, 4.0);
+  test::fillRect(g, 2.9, -1.0, 3.1, 4.0);
   const FootprintChecker checker(g, v);
   PoseSpaceBound bound(checker, v);
   EXPECT_TRUE(std::isinf(bound.bound({1.0, 1.5, 0.0}, {5.0, 1.5, 0.0}).length_m));
@@ -112,7 +101,7 @@ TEST(PoseSpaceBound, KeptWindowsGiveTheSameBound)
 {
   const VehicleModel v = test::roverModel();
   common::OccupancyGrid g = test::freeGrid(8.0, 4.0, 0.05);
-  fill(g, 3.0, 1.2, 5.0, 2.8);
+  test::fillRect(g, 3.0, 1.2, 5.0, 2.8);
   const FootprintChecker checker(g, v);
   const Pose2 start{0.8, 2.0, 0.0}, goal{7.2, 2.0, 0.0};
   PoseSpaceBound kept(checker, v);
