@@ -23,7 +23,22 @@ inline const std::string CEILING = "ceiling";             ///< [m] bottom of the
 inline const std::string ELEVATION = "elevation";         ///< [m] class-aware height: mean, max (vertical) or gap_floor (gap)
 inline const std::string FILTERED = "filtered";           ///< [m] elevation after the filter chain
 inline const std::string CLASS = "class";                 ///< CellClass as a float, NaN = no data
+inline const std::string KNOWLEDGE = "knowledge";         ///< Knowledge as a float: where a cell's height comes from
 }  // namespace layer
+
+/// Why a cell is known or unknown, stored as floats in layer::KNOWLEDGE (never NaN). The mapper
+/// publishes it as the `ground_knowledge` grid so the operator sees what the planner trusts.
+enum class Knowledge : int
+{
+  NEVER_SEEN = 0,     ///< no ray reached the cell
+  SHADOWED = 1,       ///< unknown: behind a measured surface as seen from the laser
+  BETWEEN_LINES = 2,  ///< unknown: between scan lines, too far apart to fill
+  MEASURED = 3,       ///< points of the latest sweep
+  INTERPOLATED = 4,   ///< filled between scan lines on smooth ground
+  REMEMBERED = 5,     ///< from an earlier sweep, its variance grown by the motion since
+  DRIVEN_OVER = 6,    ///< under the rover's footprint along the driven path
+  BOUNDED = 7,        ///< hidden in a shadow, traversable by the line-of-sight height bound
+};
 
 /// Extended elevation classes (Pfaff et al.), stored as floats in layer::CLASS.
 enum class CellClass : int
