@@ -39,7 +39,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace
 {
-constexpr double STREET_RESOLUTION_M = 0.1;  // shared/bench-maps/README.md
+constexpr double STREET_RESOLUTION_M = 0.1;  // test/data/bench_maps/README.md
 constexpr int SCENARIOS_PER_MAP = 8;
 constexpr double OMPL_BUDGET_S = 2.0;
 constexpr int ALTERNATIVES = 3;

@@ -19,7 +19,7 @@ if(TARGET rover_turn_assist_planning)
   target_compile_options(bench_maneuvers PRIVATE -O3)
   target_link_libraries(bench_maneuvers rover_turn_assist_maneuvers rover_turn_assist_planning)
   target_compile_definitions(bench_maneuvers PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/bench-maps")
+                             RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
 endif()
 
 add_library(rover_turn_assist_customiser_node src/nodes/ackermann_path_customiser_node.cpp)
@@ -47,6 +47,6 @@ if(CATKIN_ENABLE_TESTING)
               test/unit/maneuvers/path_invariants.cpp src/nodes/plan_tool.cpp
       LIBS rover_turn_assist_maneuvers rover_turn_assist_planning)
     target_compile_definitions(maneuvers_tool_test PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                               RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/bench-maps")
+                               RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
   endif()
 endif()

@@ -14,10 +14,7 @@ target_link_libraries(operator_console_node rover_turn_assist_teleop_ros)
 add_executable(operator_script src/nodes/operator_script_main.cpp)
 target_link_libraries(operator_script rover_turn_assist_teleop_ros)
 # Debian packages no static_transform_publisher; the launch files use this for map -> odom.
-add_executable(static_frame_publisher src/nodes/static_frame_publisher_main.cpp)
-rta_ros_target(static_frame_publisher)
-target_link_libraries(static_frame_publisher rover_turn_assist_node_params)
-install(TARGETS delay_relay_node operator_console_node operator_script static_frame_publisher RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS delay_relay_node operator_console_node operator_script RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS rover_turn_assist_teleop_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 

@@ -24,10 +24,8 @@
        of the same name. -->
   <rosparam command="load" file="$(arg vehicle_config)"/>
 
-  <node pkg="rover_turn_assist" type="static_frame_publisher" name="map_to_odom">
-    <param name="parent_frame" value="map"/>
-    <param name="child_frame" value="odom"/>
-  </node>
+  <!-- REP-105: map -> odom is the identity until a localisation source publishes it. -->
+  <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 
   <node pkg="rover_turn_assist" type="urg_tilt_scan_node" name="urg_tilt_scan" respawn="true">

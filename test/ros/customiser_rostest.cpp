@@ -117,7 +117,7 @@ protected:
     T.child_frame_id = "base_link";
     T.transform.translation.x = 1.0;  // corridor_turn's start pose
     T.transform.rotation.w = 1.0;
-    geometry_msgs::TransformStamped map_odom;  // what the launch files' static_frame_publisher sends
+    geometry_msgs::TransformStamped map_odom;  // what the launch files' static_transform_publisher sends
     map_odom.header.stamp = T.header.stamp;
     map_odom.header.frame_id = "map";
     map_odom.child_frame_id = "odom";

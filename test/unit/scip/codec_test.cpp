@@ -12,7 +12,7 @@ namespace rover_turn_assist::scip::test
 {
 std::string readCapture()
 {
-  const std::string path = std::string(RTA_SOURCE_DIR) + "/../shared/data/urg04lx_gd_capture_A.bin";
+  const std::string path = std::string(RTA_SOURCE_DIR) + "/test/data/urg04lx/urg04lx_gd_capture_A.bin";
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw DataError("cannot read " + path);
@@ -124,7 +124,7 @@ TEST(ScipCodec, DataBlocksAreCutEvery64Characters)
   EXPECT_EQ(joined, data);
 }
 
-// The real capture: shared/data/README.md's statistics.
+// The real capture: test/data/urg04lx/README.md's statistics.
 TEST(ScipCodec, RealCaptureDecodesToTheDocumentedStatistics)
 {
   const std::string bytes = test::readCapture();

@@ -113,6 +113,6 @@ private:
   double now_ = 0.0;
 };
 
-/// The golden fixture (shared/data/urg04lx_gd_capture_A.bin). @throw DataError if unreadable.
+/// The golden fixture (test/data/urg04lx/urg04lx_gd_capture_A.bin). @throw DataError if unreadable.
 std::string readCapture();
 }  // namespace rover_turn_assist::scip::test
