@@ -17,6 +17,11 @@
   <arg name="continuous_sweeps" default="false"/>
   <arg name="unknown_is_obstacle" default="true"
        doc="planner and customiser: unknown cells block paths (false lets maneuvers swing through unmapped space)"/>
+  <arg name="live" default="true"
+       doc="false: no drivers and no transform publishers, everything they send comes from a bag (launch/replay.launch)"/>
+  <arg name="record" default="false" doc="record what offline mapping and planning need (docs/replay.md)"/>
+  <arg name="bag_prefix" default="rover"
+       doc="rosbag record -o prefix; relative to ROS_HOME (~/.ros), a timestamp is appended"/>
 
   <param name="robot_description"
          command="$(find rover_turn_assist)/scripts/calibrated_urdf $(arg urdf) $(arg calibration)"/>
@@ -25,18 +30,21 @@
   <rosparam command="load" file="$(arg vehicle_config)"/>
 
   <!-- REP-105: map -> odom is the identity until a localisation source publishes it. -->
-  <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <node if="$(arg live)" pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
+  <node if="$(arg live)" pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 
-  <node pkg="rover_turn_assist" type="urg_tilt_scan_node" name="urg_tilt_scan" respawn="true">
+  <node if="$(arg live)" pkg="rover_turn_assist" type="urg_tilt_scan_node" name="urg_tilt_scan" respawn="true">
     <param name="port" value="$(arg urg_port)"/>
     <param name="tilt/enabled" value="true"/>
     <param name="sweep_on_start" value="$(arg sweep_on_start)"/>
     <param name="continuous_sweeps" value="$(arg continuous_sweeps)"/>
   </node>
-  <node pkg="rover_turn_assist" type="c167_bridge_node" name="c167_bridge" respawn="true">
+  <node if="$(arg live)" pkg="rover_turn_assist" type="c167_bridge_node" name="c167_bridge" respawn="true">
     <param name="port" value="$(arg c167_port)"/>
   </node>
+  <!-- The sensor and odometry streams, as they arrive: launch/replay.launch plays them back. -->
+  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
+        args="-o $(arg bag_prefix) scan sweep joint_states /tf /tf_static odom imu /diagnostics"/>
   <node pkg="rover_turn_assist" type="cloud_assembler_node" name="cloud_assembler"/>
   <node pkg="rover_turn_assist" type="elevation_mapper_node" name="elevation_mapper">
     <rosparam command="load" file="$(arg filters)"/>

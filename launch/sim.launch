@@ -13,6 +13,8 @@
   <arg name="sweep_on_start" default="true"/>
   <arg name="continuous_sweeps" default="false"/>
   <arg name="unknown_is_obstacle" default="true"/>
+  <arg name="record" default="false" doc="record the sensor and odometry streams (docs/replay.md)"/>
+  <arg name="bag_prefix" default="rover"/>
 
   <!-- The emulated URG-04LX carries the range error the thesis measured (3.3.2), so the range
        calibration in config/outdoor_merlin.yaml (true = 0.9867 * measured + 2.432 mm) undoes it:
@@ -29,6 +31,8 @@
     <arg name="sweep_on_start" value="$(arg sweep_on_start)"/>
     <arg name="continuous_sweeps" value="$(arg continuous_sweeps)"/>
     <arg name="unknown_is_obstacle" value="$(arg unknown_is_obstacle)"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag_prefix" value="$(arg bag_prefix)"/>
   </include>
   <include file="$(find rover_turn_assist)/launch/operator.launch">
     <arg name="rviz" value="$(arg rviz)"/>
