@@ -55,6 +55,14 @@ catkin_package(
 function(rta_core_library name)
   add_library(${name} ${ARGN})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  install(TARGETS ${name} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+          LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+endfunction()
+
+# Tests and benchmarks read the source tree (test/data, config); installed programs find their
+# files through ROS_PACKAGE_PATH (common/package_path.h), never through a compiled-in path.
+function(rta_source_dir name)
+  target_compile_definitions(${name} PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
 function(rta_ros_target name)
@@ -74,6 +82,7 @@ function(rta_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   catkin_add_gtest(${name} ${ARG_SOURCES})
   target_link_libraries(${name} ${ARG_LIBS} gtest_main pthread)
+  rta_source_dir(${name})
 endfunction()
 
 # rta_add_rostest_gtest(name TEST file.test SOURCES a.cpp ... LIBS lib ...): a gtest node run by rostest.
@@ -82,6 +91,7 @@ function(rta_add_rostest_gtest name)
   add_rostest_gtest(${name} ${ARG_TEST} ${ARG_SOURCES})
   rta_ros_target(${name})
   target_link_libraries(${name} ${ARG_LIBS} gtest_main pthread)
+  rta_source_dir(${name})
 endfunction()
 
 # RTA_AREAS restricts the build to some areas (and what they need), e.g. -DRTA_AREAS="common;scip".

@@ -18,6 +18,7 @@ target_link_libraries(mount_calibration_node rover_turn_assist_cloud_ros)
 add_executable(range_calibration_tool src/nodes/range_calibration_tool.cpp)
 target_link_libraries(range_calibration_tool rover_turn_assist_cloud)
 add_executable(bench_cloud bench/bench_cloud.cpp)
+rta_source_dir(bench_cloud)
 target_compile_options(bench_cloud PRIVATE -O3)
 target_include_directories(bench_cloud PRIVATE ${PROJECT_SOURCE_DIR}/test/unit/cloud)
 target_link_libraries(bench_cloud rover_turn_assist_cloud_ros)
@@ -25,7 +26,7 @@ install(TARGETS rover_turn_assist_cloud_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS cloud_assembler_node mount_calibration_node range_calibration_tool
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS scripts/calibrated_urdf DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/calibrated_urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(cloud_unit_test SOURCES test/unit/cloud/tilt_geometry_test.cpp

@@ -59,6 +59,7 @@ endif()
 
 # Benchmark (always optimised); it times the message conversion too, so it links the ROS layer.
 add_executable(bench_elevation bench/bench_elevation.cpp)
+rta_source_dir(bench_elevation)
 target_compile_options(bench_elevation PRIVATE -O3)
 target_link_libraries(bench_elevation rover_turn_assist_elevation_node)
 

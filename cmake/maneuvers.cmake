@@ -16,10 +16,10 @@ if(TARGET rover_turn_assist_planning)
   install(TARGETS plan_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
   add_executable(bench_maneuvers bench/bench_maneuvers.cpp)
+  rta_source_dir(bench_maneuvers)
   target_compile_options(bench_maneuvers PRIVATE -O3)
   target_link_libraries(bench_maneuvers rover_turn_assist_maneuvers rover_turn_assist_planning)
-  target_compile_definitions(bench_maneuvers PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
+  target_compile_definitions(bench_maneuvers PRIVATE RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
 endif()
 
 add_library(rover_turn_assist_customiser_node src/nodes/ackermann_path_customiser_node.cpp)
@@ -38,7 +38,6 @@ if(CATKIN_ENABLE_TESTING)
             test/unit/maneuvers/lower_bound_test.cpp test/unit/maneuvers/pose_space_bound_test.cpp
             test/unit/maneuvers/path_invariants.cpp
     LIBS rover_turn_assist_maneuvers)
-  target_compile_definitions(maneuvers_unit_test PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rta_add_rostest_gtest(customiser_rostest TEST test/ros/customiser_node.test SOURCES test/ros/customiser_rostest.cpp)
   if(TARGET rover_turn_assist_planning)
     # With the real holonomic planner: plan_tool's contract and properties on the shared bench maps.
@@ -46,7 +45,6 @@ if(CATKIN_ENABLE_TESTING)
       SOURCES test/unit/maneuvers/plan_tool_test.cpp test/unit/maneuvers/bench_maps_test.cpp
               test/unit/maneuvers/path_invariants.cpp src/nodes/plan_tool.cpp
       LIBS rover_turn_assist_maneuvers rover_turn_assist_planning)
-    target_compile_definitions(maneuvers_tool_test PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                               RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
+    target_compile_definitions(maneuvers_tool_test PRIVATE RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
   endif()
 endif()

@@ -24,8 +24,7 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/planning/cell_decomposition_planner_test.cpp test/unit/planning/completeness_test.cpp
             test/unit/planning/map_io_test.cpp
     LIBS rover_turn_assist_planning)
-  target_compile_definitions(planning_unit_test PRIVATE RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
+  target_compile_definitions(planning_unit_test PRIVATE RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
   rta_add_rostest_gtest(planner_rostest TEST test/ros/planner_service.test SOURCES test/ros/planner_rostest.cpp)
   add_rostest(test/ros/planner_bad_config.test)
 endif()

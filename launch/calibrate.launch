@@ -12,7 +12,8 @@
   <arg name="mount_yaw_deg" default="1.5" doc="rover_sim: injected mount yaw"/>
   <arg name="urg_port" default="/dev/ttyACM0" doc="real rover: URG-04LX serial port"/>
   <arg name="c167_port" default="/dev/ttyUSB0" doc="real rover: C167 serial port"/>
-  <arg name="calibration_file" default="$(find rover_turn_assist)/config/calibration.yaml"/>
+  <arg name="calibration_file" default=""
+       doc="written on success; empty: $ROS_HOME/rover_turn_assist/calibration.yaml (composed with the correction in force)"/>
   <arg name="write_file" default="true"/>
   <arg name="sim_urg" value="/tmp/$(anon calibrate_urg)"/>
   <arg name="sim_c167" value="/tmp/$(anon calibrate_c167)"/>

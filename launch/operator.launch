@@ -7,7 +7,7 @@
   <arg name="delay_s" default="0" doc="one-way delay of the simulated link [s]"/>
   <arg name="operator_ns" default="operator"/>
   <arg name="urdf" default="$(find rover_turn_assist)/urdf/outdoor_merlin.urdf"/>
-  <arg name="calibration" default="$(find rover_turn_assist)/config/calibration.yaml"/>
+  <arg name="calibration" default=""/>
   <arg name="delayed" value="$(eval float(arg('delay_s')) > 0)"/>
 
   <node if="$(eval arg('rviz') and not arg('delayed'))" pkg="rviz" type="rviz" name="operator_rviz"

@@ -5,8 +5,8 @@
   <arg name="urg_port" default="/dev/ttyACM0" doc="URG-04LX serial port (or rover_sim's pty link)"/>
   <arg name="c167_port" default="/dev/ttyS0" doc="C167 base serial port (or rover_sim's pty link)"/>
   <arg name="urdf" default="$(find rover_turn_assist)/urdf/outdoor_merlin.urdf"/>
-  <arg name="calibration" default="$(find rover_turn_assist)/config/calibration.yaml"
-       doc="laser mount correction written by launch/calibrate.launch"/>
+  <arg name="calibration" default=""
+       doc="laser mount correction; empty: the one calibrate.launch wrote to $ROS_HOME/rover_turn_assist/calibration.yaml, else config/calibration.yaml"/>
   <arg name="vehicle_config" default="$(find rover_turn_assist)/config/outdoor_merlin.yaml"/>
   <arg name="filters" default="$(find rover_turn_assist)/config/elevation_filters.yaml"/>
   <arg name="method" default="auto" doc="customiser's default maneuver method"/>

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/package_path.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/map_io.h"
@@ -41,8 +42,6 @@ int usage(const std::string& why)
 int main(int argc, char** argv)
 {
   Options o;
-  o.vehicle = std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml";
-  o.urdf = std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf";
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -83,15 +82,15 @@ int main(int argc, char** argv)
 
   try
   {
-    const common::VehicleGeometry vehicle = common::vehicleGeometryFromUrdfFile(o.urdf);
-    MapperConfig config = loadMapperConfigFile(o.vehicle, vehicle);
+    const common::VehicleGeometry vehicle = common::vehicleGeometryFromUrdfFile(o.urdf.empty() ? common::packageFile("urdf/outdoor_merlin.urdf") : o.urdf);
+    MapperConfig config = loadMapperConfigFile(o.vehicle.empty() ? common::packageFile("config/outdoor_merlin.yaml") : o.vehicle, vehicle);
     if (std::isfinite(o.resolution_m))
       config.grid.resolution_m = o.resolution_m;
     std::vector<FilterSpec> specs;
     if (!o.filter.empty())
       specs.push_back(FilterSpec{o.filter, o.filter, ParamMap()});
     else
-      specs = loadFilterChainFile(o.chain.empty() ? std::string(RTA_SOURCE_DIR) + "/config/elevation_filters.yaml" : o.chain);
+      specs = loadFilterChainFile(o.chain.empty() ? common::packageFile("config/elevation_filters.yaml") : o.chain);
     FilterChain chain(specs);
 
     const std::vector<Point3f> points = loadPcd(o.input);

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/package_path.h"
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/map_io.h"
 #include "rover_turn_assist/nodes/params.h"
@@ -286,7 +287,7 @@ ElevationMapperNode::Settings ElevationMapperNode::readSettings() const
   if (pnh_.getParam("elevation_filters", filters))
     s.filters = toFilterSpecs(filters);
   else
-    s.filters = elevation::loadFilterChainFile(std::string(RTA_SOURCE_DIR) + "/config/elevation_filters.yaml");
+    s.filters = elevation::loadFilterChainFile(common::packageFile("config/elevation_filters.yaml"));
   // Build once so that a bad chain is reported here, naming the filter.
   elevation::FilterChain check(s.filters);
   return s;

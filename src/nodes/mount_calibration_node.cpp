@@ -4,12 +4,14 @@
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <chrono>
-#include <thread>
+#include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "rover_turn_assist/cloud/calibration_file.h"
 #include "rover_turn_assist/cloud/tilt_geometry.h"
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/package_path.h"
 #include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
@@ -51,6 +53,15 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
                              "min_floor_points", "floor_band_m", "min_floor_fraction", "max_residual_rms_m",
                              "max_angle_std_rad", "max_iterations"});
   calibration_file_ = param<std::string>(pnh_, "calibration_file", "");
+  previous_file_ = calibration_file_;
+  if (calibration_file_.empty())
+  {
+    // camera_info_manager's convention: calibrations live in ROS_HOME, the package ships a default.
+    // Until one is written there, robot_description was built from the default (calibrated_urdf).
+    calibration_file_ = common::rosHomeDirectory() + "/rover_turn_assist/calibration.yaml";
+    previous_file_ = std::ifstream(calibration_file_).good() ? calibration_file_
+                                                             : common::packageFile("config/calibration.yaml");
+  }
   base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
   const bool calibrate_on_start = param(pnh_, "calibrate_on_start", false);
   const bool write_file = param(pnh_, "write_file", true);
@@ -73,8 +84,8 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
   cloud::validate(config_);
   // A malformed file is a configuration error now, not after a calibration; a missing one is a
   // first calibration (zero correction).
-  if (!calibration_file_.empty() && std::ifstream(calibration_file_).good())
-    cloud::readMountCorrection(calibration_file_);
+  if (std::ifstream(previous_file_).good())
+    cloud::readMountCorrection(previous_file_);
 
   geometry_ = vehicleFromParamServer(nh_);
 
@@ -134,11 +145,6 @@ bool MountCalibrationNode::calibrate(rover_turn_assist::CalibrateMount::Request&
 void MountCalibrationNode::run(bool write_file, rover_turn_assist::CalibrateMount::Response& response)
 {
   response.success = false;
-  if (write_file && calibration_file_.empty())
-  {
-    response.message = "write_file requested but ~calibration_file is not set";
-    return;
-  }
   // A sweep taken after the request: the one latched before may predate the rover standing still.
   sensor_msgs::PointCloud2ConstPtr cloud;
   {
@@ -176,9 +182,10 @@ void MountCalibrationNode::run(bool write_file, rover_turn_assist::CalibrateMoun
   if (write_file)
   {
     // The running robot_description already contains the file's correction: compose, not replace.
-    const auto previous = std::ifstream(calibration_file_).good() ? cloud::readMountCorrection(calibration_file_)
-                                                                   : cloud::MountCorrection{};
+    const auto previous = std::ifstream(previous_file_).good() ? cloud::readMountCorrection(previous_file_)
+                                                                : cloud::MountCorrection{};
     const auto next = cloud::composeCorrection(previous, result.correction());
+    std::filesystem::create_directories(std::filesystem::path(calibration_file_).parent_path());
     cloud::writeMountCorrection(calibration_file_, next, "mount_calibration_node: " + result.message);
     response.message += "; wrote " + calibration_file_ + " (restart robot_state_publisher's launch to apply)";
   }

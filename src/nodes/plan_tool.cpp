@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/package_path.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
 #include "rover_turn_assist/maneuvers/plan_report.h"
@@ -55,9 +56,7 @@ void writeFile(const std::string& path, const std::string& text)
 
 int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
-  std::map<std::string, std::string> opt{{"--urdf", std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf"},
-                                         {"--vehicle", std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml"},
-                                         {"--alternatives", "3"}};
+  std::map<std::string, std::string> opt{{"--alternatives", "3"}};
   const char* known[] = {"--map", "--start", "--goal", "--method", "--json", "--png", "--urdf", "--vehicle",
                          "--alternatives"};
   for (std::size_t i = 0; i < args.size(); ++i)
@@ -128,7 +127,8 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
       return finish(EXIT_BAD_INPUT, "UNKNOWN_METHOD");
     }
     const VehicleModel vehicle =
-        makeVehicleModel(common::vehicleGeometryFromUrdfFile(opt["--urdf"]), loadVehicleLimits(opt["--vehicle"]));
+        makeVehicleModel(common::vehicleGeometryFromUrdfFile(opt.count("--urdf") ? opt["--urdf"] : common::packageFile("urdf/outdoor_merlin.urdf")),
+                         loadVehicleLimits(opt.count("--vehicle") ? opt["--vehicle"] : common::packageFile("config/outdoor_merlin.yaml")));
     const common::OccupancyGrid grid = planning::loadMapServerMap(opt["--map"]);
 
     // The holonomic path is for the footprint's centre with obstacles grown by the rover's half

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/package_path.h"
 #include "rover_turn_assist/common/serial_port.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/sim/c167_emulator.h"
@@ -34,7 +35,6 @@ constexpr double POSE_HISTORY_S = 1.0;
 // unsent bytes the oldest are dropped (a real serial line loses them too).
 constexpr std::size_t MAX_PENDING_BYTES = 1 << 16;
 
-std::string urdfPath() { return std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf"; }
 
 // One emulated serial device: its pty (absent while "unplugged") and the bytes not yet written.
 struct Link
@@ -259,7 +259,7 @@ RoverSim::RoverSim(const RoverSimOptions& options) : impl_(std::make_unique<Impl
 {
   Impl& s = *impl_;
   s.options = options;
-  s.geometry = common::vehicleGeometryFromUrdfFile(urdfPath());
+  s.geometry = common::vehicleGeometryFromUrdfFile(common::packageFile("urdf/outdoor_merlin.urdf"));
   s.world = World::load(options.scene, s.geometry);
   const Pose2 start = options.has_start_pose ? options.start_pose : s.world->scene().start_pose;
   if (s.world->footprintCollides(start))

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/package_path.h"
 
 namespace rover_turn_assist::sim
 {
@@ -287,7 +288,7 @@ Scene parseRoot(const Reader& r, const YAML::Node& root, const std::string& sour
 }
 }  // namespace
 
-std::string defaultSceneDirectory() { return std::string(RTA_SOURCE_DIR) + "/config/scenes"; }
+std::string defaultSceneDirectory() { return common::packageFile("config/scenes"); }
 
 std::string resolveScenePath(const std::string& name_or_path)
 {

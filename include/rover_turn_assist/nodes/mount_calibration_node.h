@@ -1,6 +1,6 @@
 #pragma once
 /// @file mount_calibration_node: service calibrate_mount, estimating the laser mount misalignment
-/// from one sweep_cloud of a flat floor and writing config/calibration.yaml.
+/// from one sweep_cloud of a flat floor and writing the calibration file ($ROS_HOME/rover_turn_assist/calibration.yaml).
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -48,7 +48,8 @@ private:
   ros::NodeHandle pnh_;
   common::VehicleGeometry geometry_;
   cloud::MountCalibrationConfig config_;
-  std::string calibration_file_;
+  std::string calibration_file_;  ///< written on success
+  std::string previous_file_;     ///< the correction robot_description was built from
   std::string base_frame_;
   double sweep_timeout_s_ = 30.0;
   tf2_ros::Buffer tf_buffer_;  ///< long cache: a cloud is stamped at its sweep's start
