@@ -1,7 +1,8 @@
 # base_protocol: the C167 link (CRC, frames, messages, host device), the C167 emulator used by
 # rover_sim, and c167_bridge_node.
 rta_core_library(rover_turn_assist_base_protocol src/base_protocol/frame.cpp src/base_protocol/messages.cpp
-  src/base_protocol/device.cpp src/base_protocol/odometry.cpp src/base_protocol/maneuver_plan.cpp)
+  src/base_protocol/device.cpp src/base_protocol/odometry.cpp src/base_protocol/maneuver_plan.cpp
+  src/base_protocol/twist_command.cpp)
 target_link_libraries(rover_turn_assist_base_protocol rover_turn_assist_common)
 
 rta_core_library(rover_turn_assist_c167_emulator src/sim/c167_emulator.cpp)
@@ -11,6 +12,7 @@ if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(base_protocol_unit_test SOURCES test/unit/base_protocol/frame_test.cpp
     test/unit/base_protocol/messages_test.cpp test/unit/base_protocol/c167_emulator_test.cpp
     test/unit/base_protocol/device_test.cpp test/unit/base_protocol/odometry_test.cpp
+    test/unit/base_protocol/twist_command_test.cpp
     LIBS rover_turn_assist_c167_emulator rover_turn_assist_base_protocol rover_turn_assist_common)
 endif()
 
@@ -37,6 +39,9 @@ if(CATKIN_ENABLE_TESTING AND "sim" IN_LIST RTA_AREAS AND TARGET rover_turn_assis
   rta_add_rostest_gtest(c167_bridge_rostest TEST test/ros/c167_bridge.test SOURCES test/ros/c167_bridge_rostest.cpp
     LIBS rover_turn_assist_base_protocol rover_turn_assist_common)
   add_dependencies(c167_bridge_rostest c167_bridge_node rover_sim)
+  rta_add_rostest_gtest(c167_cmd_vel_rostest TEST test/ros/c167_cmd_vel.test SOURCES test/ros/c167_cmd_vel_rostest.cpp
+    LIBS rover_turn_assist_base_protocol rover_turn_assist_common)
+  add_dependencies(c167_cmd_vel_rostest c167_bridge_node rover_sim)
   rta_add_rostest_gtest(c167_watchdog_rostest TEST test/ros/c167_watchdog.test SOURCES test/ros/c167_watchdog_rostest.cpp
     LIBS rover_turn_assist_base_protocol rover_turn_assist_common)
   add_dependencies(c167_watchdog_rostest c167_bridge_node rover_sim)

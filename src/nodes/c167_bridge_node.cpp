@@ -11,7 +11,9 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <optional>
 
+#include "rover_turn_assist/base_protocol/twist_command.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/common/serial_port.h"
@@ -138,6 +140,7 @@ C167BridgeNode::C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   diag_timer_ = nh_.createTimer(ros::Duration(0.5), [this](const ros::TimerEvent&) { updater_.update(); });
 
   drive_sub_ = nh_.subscribe("cmd_drive", 10, &C167BridgeNode::onDrive, this);
+  cmd_vel_sub_ = nh_.subscribe("cmd_vel", 10, &C167BridgeNode::onCmdVel, this);
   tilt_srv_ = nh_.advertiseService("set_tilt_angle", &C167BridgeNode::onSetTilt, this);
   estop_srv_ = nh_.advertiseService("emergency_stop", &C167BridgeNode::onEmergencyStop, this);
   clear_estop_srv_ = nh_.advertiseService("clear_emergency_stop", &C167BridgeNode::onClearEmergencyStop, this);
@@ -404,7 +407,7 @@ void C167BridgeNode::serviceDrive()
       cmd.speed_mps = 0.0;
       cmd.steering_rad = drive_cmd_.steering_rad;
       send = true;
-      ROS_WARN_THROTTLE(5.0, "c167_bridge: cmd_drive older than %.2f s, stopping", config_.cmd_timeout_s);
+      ROS_WARN_THROTTLE(5.0, "c167_bridge: cmd_drive / cmd_vel older than %.2f s, stopping", config_.cmd_timeout_s);
     }
   }
   if (!send)
@@ -573,15 +576,45 @@ void C167BridgeNode::onDrive(const rover_turn_assist::DriveCommand::ConstPtr& ms
                       msg->steering_rad);
     return;
   }
-  const double speed = std::clamp(msg->speed_mps, -config_.max_reverse_speed_mps, config_.max_speed_mps);
-  const double steering = std::clamp(msg->steering_rad, -config_.max_steering_rad, config_.max_steering_rad);
-  if (speed != msg->speed_mps || steering != msg->steering_rad)
-    ROS_WARN_THROTTLE(5.0, "c167_bridge: cmd_drive clamped to the limits (%.3f m/s, %.3f rad)", speed, steering);
+  applyDrive(msg->speed_mps, msg->steering_rad, "cmd_drive");
+}
+
+void C167BridgeNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  std::optional<bp::AckermannDrive> drive;
+  try
+  {
+    drive = bp::twistToAckermann(msg->linear.x, msg->angular.z, geometry_.wheelbase_m);
+  }
+  catch (const DataError& e)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++refused_commands_;
+    ROS_WARN_THROTTLE(1.0, "c167_bridge: cmd_vel refused: %s", e.what());
+    return;
+  }
+  if (!drive)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++refused_commands_;
+    ROS_WARN_THROTTLE(1.0, "c167_bridge: cmd_vel refused: a turn in place (angular.z %.3f rad/s at standstill) "
+                      "cannot be driven by Ackermann steering; give linear.x too", msg->angular.z);
+    return;
+  }
+  applyDrive(drive->speed_mps, drive->steering_rad, "cmd_vel");
+}
+
+void C167BridgeNode::applyDrive(double speed_mps, double steering_rad, const char* source)
+{
+  const double speed = std::clamp(speed_mps, -config_.max_reverse_speed_mps, config_.max_speed_mps);
+  const double steering = std::clamp(steering_rad, -config_.max_steering_rad, config_.max_steering_rad);
+  if (speed != speed_mps || steering != steering_rad)
+    ROS_WARN_THROTTLE(5.0, "c167_bridge: %s clamped to the limits (%.3f m/s, %.3f rad)", source, speed, steering);
   std::lock_guard<std::mutex> lock(mutex_);
   if (estop_ || (run_ && speed != 0.0))
   {
     ++refused_commands_;
-    ROS_WARN_THROTTLE(1.0, "c167_bridge: cmd_drive refused: %s",
+    ROS_WARN_THROTTLE(1.0, "c167_bridge: %s refused: %s", source,
                       estop_ ? "emergency stop is active" : "a maneuver is running");
     return;
   }

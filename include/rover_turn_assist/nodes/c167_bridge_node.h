@@ -6,6 +6,7 @@
 #include <actionlib/server/simple_action_server.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <diagnostic_updater/update_functions.h>
+#include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -119,6 +120,11 @@ private:
 
   // ROS callbacks.
   void onDrive(const rover_turn_assist::DriveCommand::ConstPtr& msg);
+  /// geometry_msgs/Twist teleop (joystick, keyboard tools): the Ackermann command of the same
+  /// speed and curvature, then as cmd_drive; a turn in place is refused.
+  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  /// cmd_drive and cmd_vel: clamp to the limits, refuse during an e-stop or a maneuver, queue.
+  void applyDrive(double speed_mps, double steering_rad, const char* source);
   bool onSetTilt(rover_turn_assist::SetTilt::Request& req, rover_turn_assist::SetTilt::Response& res);
   bool onEmergencyStop(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   bool onClearEmergencyStop(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -141,6 +147,7 @@ private:
   ros::Publisher imu_pub_;
   ros::Publisher battery_pub_;
   ros::Subscriber drive_sub_;
+  ros::Subscriber cmd_vel_sub_;
   ros::ServiceServer tilt_srv_;
   ros::ServiceServer estop_srv_;
   ros::ServiceServer clear_estop_srv_;
