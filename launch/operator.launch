@@ -18,7 +18,7 @@
       <param name="delay_s" value="$(arg delay_s)"/>
       <param name="operator_ns" value="$(arg operator_ns)"/>
       <rosparam param="uplink">
-        [/move_base_simple/goal, operator_command, operator_console/feedback]
+        [move_base_simple/goal, operator_command, operator_console/feedback]
       </rosparam>
       <rosparam param="downlink">
         [sweep, sweep_cloud, elevation_map, traversability, elevation_mesh, elevation_cloud, holonomic_path, decomposition,

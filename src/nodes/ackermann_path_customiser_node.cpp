@@ -125,7 +125,7 @@ AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("maneuver_markers", 1, true);
   holonomic_client_ = nh_.serviceClient<PlanHolonomic>("plan_holonomic");
   grid_sub_ = nh_.subscribe("traversability", 1, &AckermannPathCustomiserNode::onGrid, this);
-  goal_sub_ = nh_.subscribe("/move_base_simple/goal", 1, &AckermannPathCustomiserNode::onGoal, this);
+  goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &AckermannPathCustomiserNode::onGoal, this);
   plan_srv_ = nh_.advertiseService("plan_maneuver", &AckermannPathCustomiserNode::onPlanManeuver, this);
   diagnostics_.setHardwareID("none");
   diagnostics_.add("planning", this, &AckermannPathCustomiserNode::diagnose);

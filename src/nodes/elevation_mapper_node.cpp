@@ -254,10 +254,15 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
   Settings s = readSettings();
   mapper_ = std::make_unique<elevation::Mapper>(s.mapper, elevation::FilterChain(s.filters), 0.0, 0.0);
 
-  map_pub_ = nh_.advertise<rover_turn_assist::ElevationMap>("elevation_map", 1);
+  // Latched, so an rviz or tool started after a sweep still gets the last map (the publisher keeps
+  // the one serialized copy it has anyway).
+  map_pub_ = nh_.advertise<rover_turn_assist::ElevationMap>("elevation_map", 1, true);
   trav_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
-  cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("elevation_cloud", 1);
-  mesh_pub_ = nh_.advertise<visualization_msgs::Marker>("elevation_mesh", 1);
+  const auto late_subscriber = [this](const ros::SingleSubscriberPublisher&) { publishViews(); };
+  cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("elevation_cloud", 1, late_subscriber,
+                                                       ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
+  mesh_pub_ = nh_.advertise<visualization_msgs::Marker>("elevation_mesh", 1, late_subscriber,
+                                                        ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
   save_srv_ = nh_.advertiseService("save_map", &ElevationMapperNode::saveMap, this);
   reload_srv_ = pnh_.advertiseService("reload_config", &ElevationMapperNode::reloadConfig, this);
   diagnostics_.setHardwareID("elevation_mapper");
@@ -387,13 +392,35 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   const ros::Time stamp = msg.header.stamp;
   map_pub_.publish(toMessage(out.map, map_layers_, stamp));
   trav_pub_.publish(toMessage(out.traversability, stamp));
-  const std::string height = out.map.has(elevation::layer::FILTERED) ? elevation::layer::FILTERED
-                                                                     : elevation::layer::ELEVATION;
-  if (cloud_pub_.getNumSubscribers() > 0)
-    cloud_pub_.publish(toCloud(out.map, height, stamp));
-  if (mesh_pub_.getNumSubscribers() > 0)
-    mesh_pub_.publish(toMesh(out.map, height, mesh_cell_stride_, stamp));
   last_ = std::move(out);
+  last_stamp_ = stamp;
+  cloud_current_ = mesh_current_ = false;
+  publishViews();
+}
+
+void ElevationMapperNode::publishViews()
+{
+  if (!last_)
+    return;
+  const std::string height = last_->map.has(elevation::layer::FILTERED) ? elevation::layer::FILTERED
+                                                                         : elevation::layer::ELEVATION;
+  try
+  {
+    if (!cloud_current_ && cloud_pub_.getNumSubscribers() > 0)
+    {
+      cloud_pub_.publish(toCloud(last_->map, height, last_stamp_));
+      cloud_current_ = true;
+    }
+    if (!mesh_current_ && mesh_pub_.getNumSubscribers() > 0)
+    {
+      mesh_pub_.publish(toMesh(last_->map, height, mesh_cell_stride_, last_stamp_));
+      mesh_current_ = true;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    fault(std::string("3-D view: ") + e.what());
+  }
 }
 
 bool ElevationMapperNode::saveMap(rover_turn_assist::SaveMap::Request& req, rover_turn_assist::SaveMap::Response& res)

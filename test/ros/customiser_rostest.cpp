@@ -106,7 +106,7 @@ protected:
     nh_ = new ros::NodeHandle;
     holonomic_ = nh_->advertiseService("plan_holonomic", &CustomiserNode::fakeHolonomic);
     grid_pub_ = nh_->advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
-    goal_pub_ = nh_->advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 1);
+    goal_pub_ = nh_->advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1);
     preview_sub_ = nh_->subscribe("maneuver_preview", 10, &CustomiserNode::onPreview);
     path_sub_ = nh_->subscribe("ackermann_path", 10, &CustomiserNode::onPath);
     markers_sub_ = nh_->subscribe("maneuver_markers", 10, &CustomiserNode::onMarkers);

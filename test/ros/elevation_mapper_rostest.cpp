@@ -170,6 +170,26 @@ TEST_F(ElevationMapperTest, MapsABoxKeepsRunningOnBadInputAndReloads)
   EXPECT_NE(reload_message_.find("max_step_m"), std::string::npos) << reload_message_;
 }
 
+TEST_F(ElevationMapperTest, ASubscriberThatComesAfterTheSweepGetsTheMapAndItsViews)
+{
+  ASSERT_TRUE(publishAndWait(boxCloud(0.2)));
+  // rviz opened after the sweep: no new cloud comes, the map and both 3-D views must arrive.
+  rover_turn_assist::ElevationMapConstPtr map;
+  sensor_msgs::PointCloud2ConstPtr cloud;
+  visualization_msgs::MarkerConstPtr mesh;
+  ros::NodeHandle late;
+  auto map_sub = late.subscribe<rover_turn_assist::ElevationMap>(
+      "elevation_map", 1, [&](const rover_turn_assist::ElevationMapConstPtr& m) { map = m; });
+  auto cloud_sub = late.subscribe<sensor_msgs::PointCloud2>(
+      "elevation_cloud", 1, [&](const sensor_msgs::PointCloud2ConstPtr& m) { cloud = m; });
+  auto mesh_sub = late.subscribe<visualization_msgs::Marker>(
+      "elevation_mesh", 1, [&](const visualization_msgs::MarkerConstPtr& m) { mesh = m; });
+  ASSERT_TRUE(waitFor([&] { return map && cloud && mesh; })) << "map " << !!map << " cloud " << !!cloud << " mesh " << !!mesh;
+  EXPECT_GT(cloud->width * cloud->height, 0u);
+  EXPECT_GT(mesh->points.size(), 0u);
+  EXPECT_EQ(map->header.stamp, trav_->header.stamp);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -62,6 +62,9 @@ private:
   bool reloadConfig(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void fault(const std::string& what);
+  /// The 3-D views are made only for subscribers; one that connects after a sweep gets the views
+  /// of the last map at once (latched from then on).
+  void publishViews();
 
   ros::NodeHandle nh_, pnh_;
   common::VehicleGeometry vehicle_;
@@ -72,6 +75,8 @@ private:
   std::vector<std::string> map_layers_;
   std::unique_ptr<elevation::Mapper> mapper_;
   std::optional<elevation::Mapper::Output> last_;
+  ros::Time last_stamp_;
+  bool cloud_current_ = false, mesh_current_ = false;  ///< the latched view shows last_
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber cloud_sub_;
