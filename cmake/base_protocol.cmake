@@ -40,4 +40,8 @@ if(CATKIN_ENABLE_TESTING AND "sim" IN_LIST RTA_AREAS AND TARGET rover_turn_assis
   rta_add_rostest_gtest(c167_watchdog_rostest TEST test/ros/c167_watchdog.test SOURCES test/ros/c167_watchdog_rostest.cpp
     LIBS rover_turn_assist_base_protocol rover_turn_assist_common)
   add_dependencies(c167_watchdog_rostest c167_bridge_node rover_sim)
+  rta_add_rostest_gtest(c167_outage_rostest TEST test/ros/c167_outage.test
+    SOURCES test/ros/c167_outage_rostest.cpp
+    LIBS rover_turn_assist_base_protocol rover_turn_assist_common)
+  add_dependencies(c167_outage_rostest c167_bridge_node rover_sim)
 endif()

@@ -11,6 +11,12 @@ namespace
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+// Counters wrap modulo 2^32; the signed difference of the unsigned values is wrap-safe.
+std::int32_t tickDelta(std::int32_t now, std::int32_t before)
+{
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(now) - static_cast<std::uint32_t>(before));
+}
 }  // namespace
 
 PlanarPose relativePose(const PlanarPose& a, const PlanarPose& b)
@@ -55,6 +61,24 @@ void frontWheelAngles(double steering_rad, double wheelbase_m, double track_m, d
   right_rad = std::atan(wheelbase_m * t / (wheelbase_m + 0.5 * track_m * t));
 }
 
+PoseStdDev poseStdDev(const OdometryState& state)
+{
+  const double xy = 0.01 + 0.02 * state.distance_m;
+  const double yaw = 0.01 + 0.05 * state.distance_m;
+  return {std::sqrt(xy * xy + state.outage_variance_xy_m2), std::sqrt(yaw * yaw + state.outage_variance_yaw_rad2)};
+}
+
+const char* outageJoinName(OutageJoin::Kind kind)
+{
+  switch (kind)
+  {
+    case OutageJoin::Kind::BRIDGED: return "bridged";
+    case OutageJoin::Kind::POWER_CYCLE: return "C167 power cycle";
+    case OutageJoin::Kind::IMPLAUSIBLE: return "implausible encoder jump";
+  }
+  return "?";
+}
+
 WheelOdometry::WheelOdometry(double track_m, double wheelbase_m, double ticks_per_m, double max_step_m)
   : track_m_(track_m), wheelbase_m_(wheelbase_m), ticks_per_m_(ticks_per_m), max_step_m_(max_step_m)
 {
@@ -69,46 +93,120 @@ void WheelOdometry::setTicksPerM(double ticks_per_m)
   ticks_per_m_ = ticks_per_m;
 }
 
-bool WheelOdometry::update(const Telemetry& t)
+void WheelOdometry::setOutageLimits(const OutageLimits& limits)
 {
-  if (!have_reference_)
-  {
-    last_ = t;
-    have_reference_ = true;
-    state_.speed_mps = 0.0;
-    state_.yaw_rate_rad_s = t.gyro_z_rad_s;
-    return false;
-  }
-  // Counters wrap modulo 2^32; the signed difference of the unsigned values is wrap-safe.
-  const auto delta = [](std::int32_t now, std::int32_t before) {
-    return static_cast<std::int32_t>(static_cast<std::uint32_t>(now) - static_cast<std::uint32_t>(before));
-  };
-  const double dl = delta(t.ticks_left, last_.ticks_left) / ticks_per_m_;
-  const double dr = delta(t.ticks_right, last_.ticks_right) / ticks_per_m_;
-  const double dt = static_cast<std::uint32_t>(t.time_ms - last_.time_ms) / 1000.0;
-  const double ds = 0.5 * (dl + dr);
-  if (std::abs(dl) > max_step_m_ || std::abs(dr) > max_step_m_)
-  {
-    ++glitches_;
-    last_ = t;
-    return false;
-  }
-  const double dyaw = (dr - dl) / track_m_;
-  const double mid_yaw = state_.pose.yaw_rad + 0.5 * dyaw;
-  state_.pose.x_m += ds * std::cos(mid_yaw);
-  state_.pose.y_m += ds * std::sin(mid_yaw);
-  state_.pose.yaw_rad = wrap(state_.pose.yaw_rad + dyaw);
-  state_.speed_mps = dt > 0.0 ? ds / dt : state_.speed_mps;
+  const auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!positive(limits.max_speed_mps) || !positive(limits.max_curvature_1pm) || !positive(limits.clock_tolerance_s) ||
+      !nonNegative(limits.unknown_motion_m) || !nonNegative(limits.margin_m))
+    throw ConfigError("odometry: outage limits must be positive (speed, curvature, clock tolerance) or >= 0 "
+                      "(unknown motion, margin)");
+  limits_ = limits;
+}
+
+void WheelOdometry::reference(const Telemetry& t, double host_time_s)
+{
+  last_ = t;
+  last_host_s_ = host_time_s;
+  have_reference_ = true;
+  state_.speed_mps = 0.0;
   state_.yaw_rate_rad_s = t.gyro_z_rad_s;
+}
+
+void WheelOdometry::integrate(double dl, double dr, double steering_rad)
+{
+  const double ds = 0.5 * (dl + dr);
+  const double dyaw = (dr - dl) / track_m_;
+  if (ds != 0.0)
+    state_.pose = driveArc(state_.pose, ds, dyaw / ds);
+  else
+    state_.pose.yaw_rad = wrap(state_.pose.yaw_rad + dyaw);
   state_.rear_left_m += dl;
   state_.rear_right_m += dr;
   // A front wheel turns about the same centre as the rear wheel on its side, on a longer radius.
   double fl = 0.0, fr = 0.0;
-  frontWheelAngles(t.steering_rad, wheelbase_m_, track_m_, fl, fr);
+  frontWheelAngles(steering_rad, wheelbase_m_, track_m_, fl, fr);
   state_.front_left_m += dl / std::cos(fl);
   state_.front_right_m += dr / std::cos(fr);
   state_.distance_m += std::abs(ds);
+}
+
+OutageJoin WheelOdometry::join(const Telemetry& t, double host_time_s)
+{
+  OutageJoin j;
+  const double host_dt = host_time_s - last_host_s_;
+  // The C167 clock wraps like the counters. A restarted clock runs behind the host's by the old
+  // uptime (or steps back); a continuing one only by the difference of two delivery latencies.
+  const double clock_dt = static_cast<std::int32_t>(t.time_ms - last_.time_ms) / 1000.0;
+  if (clock_dt < 0.0 || clock_dt < host_dt - limits_.clock_tolerance_s)
+  {
+    j.kind = OutageJoin::Kind::POWER_CYCLE;
+    j.duration_s = host_dt;
+  }
+  else
+  {
+    j.duration_s = clock_dt;
+    j.left_m = tickDelta(t.ticks_left, last_.ticks_left) / ticks_per_m_;
+    j.right_m = tickDelta(t.ticks_right, last_.ticks_right) / ticks_per_m_;
+    // In a turn the outer wheel runs faster than the rear-axle midpoint.
+    const double wheel_max_m =
+        limits_.max_speed_mps * (1.0 + 0.5 * track_m_ * limits_.max_curvature_1pm) * clock_dt + limits_.margin_m;
+    if (std::abs(j.left_m) > wheel_max_m || std::abs(j.right_m) > wheel_max_m)
+      j.kind = OutageJoin::Kind::IMPLAUSIBLE;
+  }
+  if (j.kind != OutageJoin::Kind::BRIDGED)
+  {
+    ++fresh_references_;
+    const double unknown = limits_.unknown_motion_m;
+    state_.outage_variance_xy_m2 += unknown * unknown;
+    state_.outage_variance_yaw_rad2 += std::pow(limits_.max_curvature_1pm * unknown, 2);
+    return j;
+  }
+  // One arc with the encoders' exact total length and heading change. Any path of length L with
+  // |curvature| <= k between the same headings ends within (k^2 - a^2) L^2 / (4 k) of it, a = the
+  // arc's curvature (docs/base_protocol.md).
+  const double ds = 0.5 * (j.left_m + j.right_m);
+  const double curvature = ds != 0.0 ? (j.right_m - j.left_m) / track_m_ / ds : 0.0;
+  const double k = limits_.max_curvature_1pm;
+  const double a = std::min(k, std::abs(curvature));
+  j.model_error_m = (k * k - a * a) * ds * ds / (4.0 * k);
+  integrate(j.left_m, j.right_m, std::atan(wheelbase_m_ * curvature));
+  state_.outage_variance_xy_m2 += j.model_error_m * j.model_error_m;
+  ++bridged_;
+  return j;
+}
+
+bool WheelOdometry::update(const Telemetry& t, double host_time_s)
+{
+  last_join_.reset();
+  if (!have_reference_)
+  {
+    new_session_ = false;
+    reference(t, host_time_s);
+    return false;
+  }
+  if (new_session_)
+  {
+    new_session_ = false;
+    last_join_ = join(t, host_time_s);
+    // The outage's mean speed is no speed of the rover now: unknown until the next step.
+    reference(t, host_time_s);
+    return last_join_->kind == OutageJoin::Kind::BRIDGED;
+  }
+  const double dl = tickDelta(t.ticks_left, last_.ticks_left) / ticks_per_m_;
+  const double dr = tickDelta(t.ticks_right, last_.ticks_right) / ticks_per_m_;
+  const double dt = static_cast<std::uint32_t>(t.time_ms - last_.time_ms) / 1000.0;
+  if (std::abs(dl) > max_step_m_ || std::abs(dr) > max_step_m_)
+  {
+    ++glitches_;
+    last_ = t;
+    last_host_s_ = host_time_s;
+    return false;
+  }
+  integrate(dl, dr, t.steering_rad);
+  state_.speed_mps = dt > 0.0 ? 0.5 * (dl + dr) / dt : state_.speed_mps;
+  state_.yaw_rate_rad_s = t.gyro_z_rad_s;
   last_ = t;
+  last_host_s_ = host_time_s;
   return true;
 }
 }  // namespace rover_turn_assist::base_protocol

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <future>
 #include <limits>
 
@@ -48,6 +49,22 @@ geometry_msgs::Quaternion toQuaternion(double roll, double pitch, double yaw)
 
 // Variances for quantities the rover does not observe: large, so fusion ignores them.
 constexpr double UNOBSERVED_VAR = 1e6;
+
+// The C167 brakes at this rate when its watchdog trips (docs/c167_protocol.md, section 5).
+constexpr double WATCHDOG_BRAKING_MPS2 = 1.0;
+
+// What the odometry may assume across a link outage: the rover is never driven faster than this
+// node commands, and without this node's frames the C167 stops it. The longest it can keep going
+// unheard: the telemetry timeout (one-way loss: heartbeats still arrive) plus the watchdog.
+bp::OutageLimits outageLimits(const C167BridgeConfig& c, const common::VehicleGeometry& g, const bp::HelloAck& info)
+{
+  bp::OutageLimits l;
+  l.max_speed_mps = std::max(c.max_speed_mps, c.max_reverse_speed_mps);
+  l.max_curvature_1pm = std::tan(c.max_steering_rad) / g.wheelbase_m;
+  l.unknown_motion_m = l.max_speed_mps * (c.telemetry_timeout_s + info.watchdog_s) +
+                       l.max_speed_mps * l.max_speed_mps / (2.0 * WATCHDOG_BRAKING_MPS2);
+  return l;
+}
 
 void accumulate(bp::LinkStats& total, const bp::LinkStats& s)
 {
@@ -249,10 +266,11 @@ void C167BridgeNode::tryConnect()
   try
   {
     odometry_.setTicksPerM(info.encoder_ticks_per_m);
+    odometry_.setOutageLimits(outageLimits(config_, geometry_, info));
   }
   catch (const ConfigError& e)
   {
-    last_error_ = std::string("C167 reports a bad encoder resolution: ") + e.what();
+    last_error_ = std::string("C167 reports a bad encoder resolution or watchdog: ") + e.what();
     ROS_ERROR_THROTTLE(5.0, "c167_bridge: %s", last_error_.c_str());
     device_.reset();
     return;
@@ -342,7 +360,9 @@ void C167BridgeNode::onTelemetry(const bp::Telemetry& t)
     latest_ = t;
     have_telemetry_ = true;
     ++telemetry_count_;
-    odometry_.update(t);
+    odometry_.update(t, last_telemetry_s_);
+    if (const auto& join = odometry_.lastJoin())
+      reportJoinLocked(*join);
 
     if (run_ && (run_->state == ManeuverRun::State::RUNNING || run_->state == ManeuverRun::State::STOPPING))
     {
@@ -383,6 +403,28 @@ void C167BridgeNode::onTelemetry(const bp::Telemetry& t)
     }
   }
   publishState(t);
+}
+
+void C167BridgeNode::reportJoinLocked(const bp::OutageJoin& join)
+{
+  last_join_ = bp::outageJoinName(join.kind);
+  if (join.kind == bp::OutageJoin::Kind::BRIDGED)
+  {
+    ROS_INFO("c167_bridge: odometry kept the motion of a %.2f s link outage: rear wheels %.4f / %.4f m (model "
+             "error <= %.4f m)",
+             join.duration_s, join.left_m, join.right_m, join.model_error_m);
+    return;
+  }
+  char why[160];
+  if (join.kind == bp::OutageJoin::Kind::POWER_CYCLE)
+    std::snprintf(why, sizeof(why), "the C167 clock restarted, so its counters were reset");
+  else
+    std::snprintf(why, sizeof(why), "rear wheels %.3f / %.3f m, more than the rover can drive in it", join.left_m,
+                  join.right_m);
+  // Not throttled: one line per reconnect at most.
+  ROS_WARN("c167_bridge: odometry starts a fresh reference after a %.2f s link outage (%s: %s); the motion "
+           "since the last sample is lost and the pose covariance grows by it",
+           join.duration_s, last_join_.c_str(), why);
 }
 
 void C167BridgeNode::serviceDrive()
@@ -500,12 +542,10 @@ void C167BridgeNode::publishState(const bp::Telemetry& t)
   o.pose.pose.position.x = odo.pose.x_m;
   o.pose.pose.position.y = odo.pose.y_m;
   o.pose.pose.orientation = toQuaternion(0.0, 0.0, odo.pose.yaw_rad);
-  // Dead reckoning: the position error grows with the distance driven (2 % of it, 1 sigma).
-  const double sigma_xy = 0.01 + 0.02 * odo.distance_m;
-  const double sigma_yaw = 0.01 + 0.05 * odo.distance_m;
-  o.pose.covariance[0] = o.pose.covariance[7] = sigma_xy * sigma_xy;
+  const bp::PoseStdDev sigma = bp::poseStdDev(odo);
+  o.pose.covariance[0] = o.pose.covariance[7] = sigma.xy_m * sigma.xy_m;
   o.pose.covariance[14] = o.pose.covariance[21] = o.pose.covariance[28] = UNOBSERVED_VAR;
-  o.pose.covariance[35] = sigma_yaw * sigma_yaw;
+  o.pose.covariance[35] = sigma.yaw_rad * sigma.yaw_rad;
   o.twist.twist.linear.x = odo.speed_mps;
   o.twist.twist.angular.z = odo.yaw_rate_rad_s;
   o.twist.covariance[0] = 1e-4;
@@ -541,7 +581,7 @@ void C167BridgeNode::publishState(const bp::Telemetry& t)
   imu.header.frame_id = config_.base_frame;
   imu.orientation = toQuaternion(t.roll_rad, t.pitch_rad, odo.pose.yaw_rad);
   imu.orientation_covariance[0] = imu.orientation_covariance[4] = 1e-4;  // inclinometer
-  imu.orientation_covariance[8] = sigma_yaw * sigma_yaw;                // yaw from odometry
+  imu.orientation_covariance[8] = sigma.yaw_rad * sigma.yaw_rad;        // yaw from odometry
   imu.angular_velocity.z = t.gyro_z_rad_s;
   imu.angular_velocity_covariance[0] = imu.angular_velocity_covariance[4] = UNOBSERVED_VAR;
   imu.angular_velocity_covariance[8] = 1e-4;
@@ -904,6 +944,9 @@ void C167BridgeNode::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s
   stat.add("NACKs", total.nacks);
   stat.add("refused commands", refused_commands_);
   stat.add("odometry glitches", odometry_.glitches());
+  stat.add("odometry outages bridged", odometry_.bridgedOutages());
+  stat.add("odometry fresh references", odometry_.freshReferences());
+  stat.add("odometry last reconnect", last_join_.empty() ? std::string("none") : last_join_);
   stat.add("maneuver running", static_cast<bool>(run_));
 }
 }  // namespace rover_turn_assist::nodes

@@ -77,7 +77,8 @@ struct C167Emulator::Impl
   std::string outbox;  // telemetry due, handed out by advance()
   std::uint8_t tx_seq = 0;
 
-  double t0_s = 0.0;
+  double t0_s = 0.0;     // start of the battery's discharge
+  double clock0_s = 0.0;  // the C167 clock's zero: its last power-on
   double t_s = 0.0;
   bool session_open = false;
   double last_valid_frame_s = 0.0;
@@ -109,7 +110,8 @@ struct C167Emulator::Impl
   ServoMove servo;
 
   Impl(const common::VehicleGeometry& g, const Terrain* terr, const C167Options& o, const Pose2& p, double now)
-    : geometry(g), terrain(terr), options(o), rng(o.seed), t0_s(now), t_s(now), last_valid_frame_s(now), pose(p)
+    : geometry(g), terrain(terr), options(o), rng(o.seed), t0_s(now), clock0_s(now), t_s(now), last_valid_frame_s(now),
+      pose(p)
   {
     servo.t_start_s = now;
     servo_prev = servo;
@@ -250,7 +252,7 @@ struct C167Emulator::Impl
   bp::Telemetry telemetry()
   {
     bp::Telemetry m;
-    m.time_ms = static_cast<std::uint32_t>(std::llround((t_s - t0_s) * 1000.0));
+    m.time_ms = static_cast<std::uint32_t>(std::llround((t_s - clock0_s) * 1000.0));
     const auto ticks = [&](double d) {
       return static_cast<std::int32_t>(static_cast<std::uint32_t>(std::llround(d * options.encoder_ticks_per_m)));
     };
@@ -477,6 +479,30 @@ void C167Emulator::linkReset()
   impl_->parser.reset();
   impl_->session_open = false;
   impl_->outbox.clear();
+}
+
+void C167Emulator::powerCycle(double now_s)
+{
+  Impl& s = *impl_;
+  s.step(now_s);
+  // Without power the motors stop at once; the RAM (session, queue, latches, ids, counters) is
+  // gone. The servo and the steering stay where they are, the battery keeps its charge.
+  s.speed_mps = 0.0;
+  s.yaw_rate_rad_s = 0.0;
+  s.mode = Mode::IDLE;
+  s.drive_speed_mps = 0.0;
+  s.queue.clear();
+  s.active.reset();
+  s.active_progress_m = 0.0;
+  s.active_rolling = false;
+  s.last_completed_id = 0;
+  s.latched_faults = 0;
+  s.stopped_by_collision = s.stopped_by_watchdog = false;
+  s.left_m = s.right_m = 0.0;
+  s.clock0_s = now_s;
+  s.tx_seq = 0;
+  s.last_valid_frame_s = now_s;
+  linkReset();
 }
 
 RoverTruth C167Emulator::truth() const

@@ -44,6 +44,7 @@ struct Link
   std::unique_ptr<common::PtyMaster> pty;
   std::string pending;
   double replug_at_s = -1.0;  // >= 0 while unplugged
+  bool powered_off = false;   // c167 only: unplugged by a power cycle, powered on at the replug
 
   void send(const std::string& bytes)
   {
@@ -159,16 +160,23 @@ struct RoverSim::Impl
       throw IoError("rover_sim: --truth-file: write failed on '" + options.truth_file + "'");
   }
 
-  void unplug(Link& link, double seconds, double t)
+  void unplug(Link& link, double seconds, double t, bool power_cycle = false)
   {
     if (!link.pty)
       return;
     link.pty.reset();  // the host's open slave now reads a hang-up; the symlink is gone
     link.pending.clear();
     link.replug_at_s = t + seconds;
+    link.powered_off = power_cycle;
     if (&link == &c167_link)
-      c167->linkReset();
-    std::cerr << "rover_sim: " << link.name << " unplugged for " << seconds << " s" << std::endl;
+    {
+      if (power_cycle)
+        c167->powerCycle(t);
+      else
+        c167->linkReset();
+    }
+    std::cerr << "rover_sim: " << link.name << (power_cycle ? " powered off" : " unplugged") << " for " << seconds
+              << " s" << std::endl;
   }
 
   void replugIfDue(Link& link, double t)
@@ -179,8 +187,11 @@ struct RoverSim::Impl
     link.replug_at_s = -1.0;
     if (&link == &urg_link)
       urg->powerCycle(t);
+    else if (link.powered_off)
+      c167->powerCycle(t);  // power on: the clock counts from here
     else
       c167->linkReset();
+    link.powered_off = false;
     std::cerr << "rover_sim: " << link.name << " plugged in again at " << link.path << std::endl;
   }
 
@@ -203,9 +214,14 @@ struct RoverSim::Impl
       unplug(device == "urg" ? urg_link : c167_link, seconds, t);
       return;
     }
+    if (verb == "powercycle" && (in >> device >> seconds) && !(in >> extra) && seconds >= 0.0 && device == "c167")
+    {
+      unplug(c167_link, seconds, t, true);
+      return;
+    }
     // A typo on the control FIFO must not kill a running test's simulator: report and go on.
     std::cerr << "rover_sim: control fifo: unknown command '" << line
-              << "' (expected 'unplug urg|c167 SECONDS' or 'quit')" << std::endl;
+              << "' (expected 'unplug urg|c167 SECONDS', 'powercycle c167 SECONDS' or 'quit')" << std::endl;
   }
 
   void readFifo(double t)

@@ -19,7 +19,6 @@
 #include "rover_turn_assist/SetTilt.h"
 
 using namespace c167_test;
-using Client = actionlib::SimpleActionClient<rover_turn_assist::ExecuteManeuverAction>;
 
 namespace
 {
@@ -41,7 +40,7 @@ class C167Bridge : public ::testing::Test
 protected:
   void SetUp() override
   {
-    client_ = std::make_unique<Client>("execute_maneuver", true);
+    client_ = std::make_unique<ManeuverClient>("execute_maneuver", true);
     ASSERT_TRUE(client_->waitForServer(ros::Duration(30.0))) << "no execute_maneuver server";
     odom_sub_ = nh_.subscribe<nav_msgs::Odometry>("odom", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -71,17 +70,11 @@ protected:
   actionlib::SimpleClientGoalState run(const rover_turn_assist::Maneuver& m, double timeout_s,
                                        rover_turn_assist::ExecuteManeuverResult* result = nullptr)
   {
-    rover_turn_assist::ExecuteManeuverGoal goal;
-    goal.maneuver = m;
-    client_->sendGoal(goal);
-    EXPECT_TRUE(client_->waitForResult(ros::Duration(timeout_s))) << "maneuver did not finish";
-    if (result && client_->getResult())
-      *result = *client_->getResult();
-    return client_->getState();
+    return runManeuver(*client_, m, timeout_s, result);
   }
 
   ros::NodeHandle nh_;
-  std::unique_ptr<Client> client_;
+  std::unique_ptr<ManeuverClient> client_;
   ros::Subscriber odom_sub_;
   std::mutex mutex_;
   std::deque<OdomSample> odom_;

@@ -2,6 +2,7 @@
 /// @file Helpers shared by the c167_bridge rostests: rover_sim's ground-truth file, maneuvers,
 /// bounded waits.
 #include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
 #include <fcntl.h>
 #include <ros/ros.h>
 #include <unistd.h>
@@ -106,6 +107,22 @@ inline bp::PlanarPose plannedEnd(const rover_turn_assist::Maneuver& m)
     specs.push_back({s.type, s.direction, s.steering_rad, s.curvature_1pm, s.length_m});
   const auto plan = bp::planManeuver(specs, limits);
   return bp::plannedPoseAt(plan, bp::planLength(plan));
+}
+
+using ManeuverClient = actionlib::SimpleActionClient<rover_turn_assist::ExecuteManeuverAction>;
+
+/// Execute a maneuver and wait up to timeout_s for its end. @return the goal's final state.
+inline actionlib::SimpleClientGoalState runManeuver(ManeuverClient& client, const rover_turn_assist::Maneuver& m,
+                                                    double timeout_s,
+                                                    rover_turn_assist::ExecuteManeuverResult* result = nullptr)
+{
+  rover_turn_assist::ExecuteManeuverGoal goal;
+  goal.maneuver = m;
+  client.sendGoal(goal);
+  EXPECT_TRUE(client.waitForResult(ros::Duration(timeout_s))) << "maneuver did not finish";
+  if (result && client.getResult())
+    *result = *client.getResult();
+  return client.getState();
 }
 
 /// Send one line to rover_sim's control FIFO. @return false if it could not be written.

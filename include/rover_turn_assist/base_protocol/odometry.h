@@ -1,6 +1,7 @@
 #pragma once
 /// @file Ackermann wheel odometry from C167 telemetry, and the planar pose algebra it needs.
 #include <cstdint>
+#include <optional>
 
 #include "rover_turn_assist/base_protocol/messages.h"
 
@@ -36,10 +37,57 @@ struct OdometryState
   double front_left_m = 0.0;
   double front_right_m = 0.0;
   double distance_m = 0.0;       ///< total path length driven (magnitude)
+  /// Variance added by link outages on top of the distance-driven model (poseStdDev): the one-arc
+  /// model's error of each bridged outage, the unknown motion before each fresh reference.
+  double outage_variance_xy_m2 = 0.0;
+  double outage_variance_yaw_rad2 = 0.0;
 };
 
+/// 1-sigma pose uncertainty of dead reckoning (x and y each, and yaw).
+struct PoseStdDev
+{
+  double xy_m = 0.0;
+  double yaw_rad = 0.0;
+};
+/// sigma_xy = 0.01 m + 2 % of the distance driven, sigma_yaw = 0.01 rad + 0.05 rad/m, each
+/// combined with the outages' variance.
+PoseStdDev poseStdDev(const OdometryState& state);
+
+/// What bridging a link outage may assume (docs/base_protocol.md, "Odometry across link outages").
+struct OutageLimits
+{
+  double max_speed_mps = 0.5;        ///< fastest the rover is ever driven (either direction)
+  double max_curvature_1pm = 1.2;    ///< tan(max steering) / wheelbase
+  /// Most the rover can move between the last sample and its watchdog stop: the position
+  /// uncertainty a fresh reference adds (the motion it forgets).
+  double unknown_motion_m = 0.3;
+  /// The C167's clock may lag the host's across an outage by this much (delivery latency) before
+  /// the lag counts as a restarted C167 clock.
+  double clock_tolerance_s = 1.0;
+  double margin_m = 0.01;            ///< added to the distance bound (encoder quantisation, sample timing)
+};
+
+/// How the first sample of a new C167 session joined the odometry.
+struct OutageJoin
+{
+  enum class Kind
+  {
+    BRIDGED,      ///< the encoder difference since the last sample before the outage is one step
+    POWER_CYCLE,  ///< the C167 clock restarted (counters reset): a fresh reference
+    IMPLAUSIBLE   ///< a wheel moved more than the rover can drive in the outage: a fresh reference
+  };
+  Kind kind = Kind::BRIDGED;
+  double duration_s = 0.0;     ///< C167 clock between the two samples (host clock for POWER_CYCLE)
+  double left_m = 0.0;         ///< encoder differences (rear wheels, signed)
+  double right_m = 0.0;
+  double model_error_m = 0.0;  ///< BRIDGED: bound of the one-arc model's position error
+};
+const char* outageJoinName(OutageJoin::Kind kind);
+
 /// Integrates rear-wheel encoder ticks: ds = (dl + dr) / 2, dyaw = (dr - dl) / track (exact for a
-/// rear axle that does not slip), position along the mean heading of the step.
+/// rear axle that does not slip), each step as the circular arc through ds and dyaw.
+/// Across a C167 link outage the counters keep counting, so the first sample of the new session
+/// is one step from the last sample before the outage (see OutageLimits, OutageJoin).
 class WheelOdometry
 {
 public:
@@ -47,23 +95,41 @@ public:
   WheelOdometry(double track_m, double wheelbase_m, double ticks_per_m, double max_step_m = 0.5);
   /// The encoder resolution reported by HELLO_ACK. @throw ConfigError if not positive.
   void setTicksPerM(double ticks_per_m);
-  /// A new C167 session: the next sample only sets the tick reference, so the pose never jumps
-  /// across a reconnect (motion during the gap is lost, the rover is stopped by its watchdog).
-  void restartSession() { have_reference_ = false; }
-  /// Integrate one telemetry sample. @return false if it was only a reference or was rejected as
-  /// a glitch (a step longer than max_step_m); a glitch resets the reference.
-  bool update(const Telemetry& t);
+  /// @throw ConfigError unless every limit is positive and finite (margin_m may be 0).
+  void setOutageLimits(const OutageLimits& limits);
+  /// A new C167 session: the next sample is joined to the last one of the previous session.
+  void restartSession() { new_session_ = true; }
+  /// Integrate one telemetry sample received at host_time_s (a monotonic clock, seconds).
+  /// @return false if it was only a reference (the very first sample, a fresh reference after an
+  /// outage) or was rejected as a glitch (an in-session step longer than max_step_m); a glitch
+  /// resets the reference.
+  bool update(const Telemetry& t, double host_time_s);
   const OdometryState& state() const { return state_; }
+  /// Set by the update() that joined a new session to the previous one, empty after any other.
+  const std::optional<OutageJoin>& lastJoin() const { return last_join_; }
   std::uint64_t glitches() const { return glitches_; }
+  std::uint64_t bridgedOutages() const { return bridged_; }
+  std::uint64_t freshReferences() const { return fresh_references_; }
 
 private:
+  void reference(const Telemetry& t, double host_time_s);
+  OutageJoin join(const Telemetry& t, double host_time_s);
+  /// One step of dl, dr [m]; front wheels at steering_rad.
+  void integrate(double dl, double dr, double steering_rad);
+
   double track_m_;
   double wheelbase_m_;
   double ticks_per_m_;
   double max_step_m_;
+  OutageLimits limits_;
   bool have_reference_ = false;
+  bool new_session_ = false;
   Telemetry last_;
+  double last_host_s_ = 0.0;
   OdometryState state_;
+  std::optional<OutageJoin> last_join_;
   std::uint64_t glitches_ = 0;
+  std::uint64_t bridged_ = 0;
+  std::uint64_t fresh_references_ = 0;
 };
 }  // namespace rover_turn_assist::base_protocol

@@ -115,6 +115,8 @@ private:
   void serviceDrive();
   void serviceManeuver();
   void publishState(const base_protocol::Telemetry& t);
+  /// Log how the odometry joined a new session (caller holds mutex_).
+  void reportJoinLocked(const base_protocol::OutageJoin& join);
   void post(Command command, bool urgent = false);
 
   // ROS callbacks.
@@ -173,6 +175,7 @@ private:
   std::uint64_t connects_ = 0;
   std::uint64_t link_losses_ = 0;
   std::uint64_t refused_commands_ = 0;
+  std::string last_join_;  ///< how the odometry joined the latest reconnect (outageJoinName)
   std::string last_error_;
   bool drive_pending_ = false;
   base_protocol::Drive drive_cmd_;

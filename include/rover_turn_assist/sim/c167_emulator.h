@@ -61,6 +61,9 @@ public:
   std::string advance(double now_s);
   /// The serial link went away (unplug): the watchdog keeps running, parser state is reset.
   void linkReset();
+  /// Power off and on at now_s: the rover stops at once; session, segment queue, latched faults,
+  /// segment ids, the clock and the encoder counters restart from 0 (the link is reset too).
+  void powerCycle(double now_s);
   RoverTruth truth() const;
   /// Servo angle at host time t_s (t_s within the last advance step; for the laser ray caster).
   double tiltAt(double t_s) const;

@@ -429,6 +429,33 @@ TEST(C167Emulator, LinkResetEndsTheSessionButTheWatchdogStillStopsTheRover)
   EXPECT_GT(after.back().ticks_left, 0);
 }
 
+TEST(C167Emulator, PowerCycleStopsTheRoverAndRestartsClockAndCounters)
+{
+  Bench b;
+  b.hello();
+  b.send(segment(5, 1.0, 0.2));
+  b.send(segment(6, 1.0, 0.0));
+  const auto before = b.run(2.0);
+  ASSERT_FALSE(before.empty());
+  ASSERT_GT(before.back().ticks_left, 0);
+  ASSERT_NE(b.emu().truth().speed_mps, 0.0);
+  const Pose2 at_power_off = b.emu().truth().pose;
+  b.emu().powerCycle(b.now());
+  EXPECT_EQ(b.emu().truth().speed_mps, 0.0);
+  EXPECT_TRUE(b.run(0.5, false).empty());  // no session: silent
+  EXPECT_EQ(b.emu().truth().pose.x_m, at_power_off.x_m);  // stopped at once, nothing queued
+  b.emu().powerCycle(b.now());  // power on (rover_sim calls it again at the replug)
+  b.hello();
+  const auto after = b.run(0.2);
+  ASSERT_FALSE(after.empty());
+  EXPECT_LE(after.front().time_ms, 20u);
+  EXPECT_EQ(after.back().ticks_left, 0);
+  EXPECT_EQ(after.back().ticks_right, 0);
+  EXPECT_EQ(after.back().faults & ~bp::fault::LOW_BATTERY, 0u);  // no latch survives
+  EXPECT_EQ(after.back().active_segment_id, 0u);
+  EXPECT_EQ(after.back().last_completed_segment_id, 0u);
+}
+
 TEST(C167Emulator, InvalidOptionsAreAConfigError)
 {
   C167Options o;
