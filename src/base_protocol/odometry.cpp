@@ -1,6 +1,8 @@
 #include "rover_turn_assist/base_protocol/odometry.h"
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "rover_turn_assist/common/errors.h"
 
@@ -79,6 +81,56 @@ const char* outageJoinName(OutageJoin::Kind kind)
   return "?";
 }
 
+std::vector<double> encodeCheckpoint(const OdometryCheckpoint& c)
+{
+  const OdometryState& s = c.state;
+  return {s.pose.x_m,
+          s.pose.y_m,
+          s.pose.yaw_rad,
+          s.distance_m,
+          s.outage_variance_xy_m2,
+          s.outage_variance_yaw_rad2,
+          s.rear_left_m,
+          s.rear_right_m,
+          s.front_left_m,
+          s.front_right_m,
+          static_cast<double>(c.ticks_left),
+          static_cast<double>(c.ticks_right),
+          static_cast<double>(c.time_ms),
+          c.host_time_s};
+}
+
+OdometryCheckpoint decodeCheckpoint(const std::vector<double>& v)
+{
+  if (v.size() != 14)
+    throw DataError("odometry checkpoint: 14 numbers expected, got " + std::to_string(v.size()));
+  for (double x : v)
+    if (!std::isfinite(x))
+      throw DataError("odometry checkpoint: a value is not finite");
+  const auto integer = [](double x, double lo, double hi, const char* what) {
+    if (x != std::floor(x) || x < lo || x > hi)
+      throw DataError(std::string("odometry checkpoint: ") + what + " " + std::to_string(x) + " is not a wire value");
+    return x;
+  };
+  OdometryCheckpoint c;
+  OdometryState& s = c.state;
+  s.pose = {v[0], v[1], wrap(v[2])};
+  s.distance_m = v[3];
+  s.outage_variance_xy_m2 = v[4];
+  s.outage_variance_yaw_rad2 = v[5];
+  if (s.distance_m < 0.0 || s.outage_variance_xy_m2 < 0.0 || s.outage_variance_yaw_rad2 < 0.0)
+    throw DataError("odometry checkpoint: distance and variances must not be negative");
+  s.rear_left_m = v[6];
+  s.rear_right_m = v[7];
+  s.front_left_m = v[8];
+  s.front_right_m = v[9];
+  c.ticks_left = static_cast<std::int32_t>(integer(v[10], INT32_MIN, INT32_MAX, "ticks left"));
+  c.ticks_right = static_cast<std::int32_t>(integer(v[11], INT32_MIN, INT32_MAX, "ticks right"));
+  c.time_ms = static_cast<std::uint32_t>(integer(v[12], 0.0, UINT32_MAX, "C167 time"));
+  c.host_time_s = v[13];
+  return c;
+}
+
 WheelOdometry::WheelOdometry(double track_m, double wheelbase_m, double ticks_per_m, double max_step_m)
   : track_m_(track_m), wheelbase_m_(wheelbase_m), ticks_per_m_(ticks_per_m), max_step_m_(max_step_m)
 {
@@ -101,6 +153,32 @@ void WheelOdometry::setOutageLimits(const OutageLimits& limits)
     throw ConfigError("odometry: outage limits must be positive (speed, curvature, clock tolerance) or >= 0 "
                       "(unknown motion, margin)");
   limits_ = limits;
+}
+
+std::optional<OdometryCheckpoint> WheelOdometry::checkpoint() const
+{
+  if (!have_reference_)
+    return std::nullopt;
+  OdometryCheckpoint c;
+  c.state = state_;
+  c.ticks_left = last_.ticks_left;
+  c.ticks_right = last_.ticks_right;
+  c.time_ms = last_.time_ms;
+  c.host_time_s = last_host_s_;
+  return c;
+}
+
+void WheelOdometry::resume(const OdometryCheckpoint& c)
+{
+  state_ = c.state;
+  state_.speed_mps = state_.yaw_rate_rad_s = 0.0;
+  last_ = Telemetry{};
+  last_.ticks_left = c.ticks_left;
+  last_.ticks_right = c.ticks_right;
+  last_.time_ms = c.time_ms;
+  last_host_s_ = c.host_time_s;
+  have_reference_ = true;
+  new_session_ = true;
 }
 
 void WheelOdometry::reference(const Telemetry& t, double host_time_s)
@@ -137,7 +215,8 @@ OutageJoin WheelOdometry::join(const Telemetry& t, double host_time_s)
   // The C167 clock wraps like the counters. A restarted clock runs behind the host's by the old
   // uptime (or steps back); a continuing one only by the difference of two delivery latencies.
   const double clock_dt = static_cast<std::int32_t>(t.time_ms - last_.time_ms) / 1000.0;
-  if (clock_dt < 0.0 || clock_dt < host_dt - limits_.clock_tolerance_s)
+  // A host clock that went back (a checkpoint of another boot) cannot tell either: fresh as well.
+  if (host_dt < 0.0 || clock_dt < 0.0 || clock_dt < host_dt - limits_.clock_tolerance_s)
   {
     j.kind = OutageJoin::Kind::POWER_CYCLE;
     j.duration_s = host_dt;

@@ -50,6 +50,11 @@ geometry_msgs::Quaternion toQuaternion(double roll, double pitch, double yaw)
 // Variances for quantities the rover does not observe: large, so fusion ignores them.
 constexpr double UNOBSERVED_VAR = 1e6;
 
+// Where this node leaves its odometry for a restarted process (same ROS master, same C167 power
+// cycle), and how often: the encoders cover the motion after the last write.
+constexpr const char* CHECKPOINT_PARAM = "odometry_checkpoint";
+constexpr double CHECKPOINT_PERIOD_S = 0.25;
+
 // The C167 brakes at this rate when its watchdog trips (docs/c167_protocol.md, section 5).
 constexpr double WATCHDOG_BRAKING_MPS2 = 1.0;
 
@@ -85,7 +90,9 @@ C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::
   rejectUnknownParams(pnh, {"port", "baud", "max_speed_mps", "max_reverse_speed_mps", "max_steering_rad",
                             "maneuver_speed_mps", "cmd_timeout_s", "heartbeat_period_s", "telemetry_timeout_s",
                             "reconnect_period_s", "handshake_timeout_s", "command_timeout_s", "tilt_tolerance_rad",
-                            "tilt_timeout_s", "odom_frame", "base_frame", "publish_tf"});
+                            "tilt_timeout_s", "odom_frame", "base_frame", "publish_tf",
+                            // Not a setting: written by this node for its successor (restoreOdometry).
+                            CHECKPOINT_PARAM});
   readParam(pnh, "port", c.port);
   readParam(pnh, "baud", c.baud);
   readParam(pnh, "max_speed_mps", c.max_speed_mps);
@@ -154,6 +161,10 @@ C167BridgeNode::C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   updater_.add(*telemetry_freq_);
   diag_timer_ = nh_.createTimer(ros::Duration(0.5), [this](const ros::TimerEvent&) { updater_.update(); });
 
+  restoreOdometry();
+  checkpoint_timer_ = nh_.createWallTimer(ros::WallDuration(CHECKPOINT_PERIOD_S),
+                                          [this](const ros::WallTimerEvent&) { saveOdometry(); });
+
   drive_sub_ = nh_.subscribe("cmd_drive", 10, &C167BridgeNode::onDrive, this);
   tilt_srv_ = nh_.advertiseService("set_tilt_angle", &C167BridgeNode::onSetTilt, this);
   estop_srv_ = nh_.advertiseService("emergency_stop", &C167BridgeNode::onEmergencyStop, this);
@@ -171,6 +182,38 @@ C167BridgeNode::~C167BridgeNode()
   if (io_thread_.joinable())
     io_thread_.join();
   action_server_->shutdown();
+}
+
+void C167BridgeNode::restoreOdometry()
+{
+  std::vector<double> saved;
+  if (!pnh_.getParam(CHECKPOINT_PARAM, saved))
+    return;
+  try
+  {
+    const bp::OdometryCheckpoint c = bp::decodeCheckpoint(saved);
+    odometry_.resume(c);
+    ROS_INFO("c167_bridge: continuing the odometry of the previous process from (%.3f, %.3f, %.3f rad)",
+             c.state.pose.x_m, c.state.pose.y_m, c.state.pose.yaw_rad);
+  }
+  catch (const DataError& e)
+  {
+    ROS_WARN("c167_bridge: ignoring ~%s (odometry starts at 0): %s", CHECKPOINT_PARAM, e.what());
+  }
+}
+
+void C167BridgeNode::saveOdometry()
+{
+  std::optional<bp::OdometryCheckpoint> c;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    c = odometry_.checkpoint();
+  }
+  if (c && c->host_time_s != saved_checkpoint_s_)
+  {
+    pnh_.setParam(CHECKPOINT_PARAM, bp::encodeCheckpoint(*c));
+    saved_checkpoint_s_ = c->host_time_s;
+  }
 }
 
 void C167BridgeNode::spin()

@@ -1,10 +1,13 @@
 // Odometry across C167 link outages (test/ros/c167_outage.test): an unplug while a maneuver runs
 // keeps the motion made without the link, so a goal driven afterwards ends on its ground-truth
-// pose; a power cycle starts a fresh reference with a warning.
+// pose; a power cycle starts a fresh reference with a warning; a bridge killed while driving and
+// started again continues the odometry.
 #include <gtest/gtest.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Log.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <iostream>
 #include <map>
@@ -17,8 +20,9 @@ using namespace c167_test;
 namespace
 {
 // Odometry against ground truth after a drive of about half a metre, fault-free or across an
-// outage: the emulated floor does not slip, so what remains is encoder quantisation (0.5 mm) and
-// the step model. Stated bound of docs/base_protocol.md.
+// outage: the emulated floor does not slip, so what remains is encoder quantisation (0.5 mm ticks:
+// 1.4 mrad of heading per tick over the track, at most two ticks between two readings) and the
+// step model. Stated bound of docs/base_protocol.md.
 constexpr double ODOM_BOUND_M = 0.003;
 constexpr double ODOM_BOUND_RAD = 0.2 * M_PI / 180.0;
 // The goal after the outage (issue 22).
@@ -30,6 +34,20 @@ std::string param(const std::string& name)
   std::string p;
   ros::NodeHandle("~").getParam(name, p);
   return p;
+}
+
+pid_t g_bridge = -1;
+
+void startTheBridge()
+{
+  g_bridge = startBridge("c167_bridge", {"_port:=" + param("c167_link"), "_maneuver_speed_mps:=0.3"});
+}
+
+void stopTheBridge(int signal)
+{
+  ::kill(g_bridge, signal);
+  ::waitpid(g_bridge, nullptr, 0);
+  g_bridge = -1;
 }
 
 struct Error
@@ -64,8 +82,7 @@ class C167Outage : public ::testing::Test
 protected:
   void SetUp() override
   {
-    client_ = std::make_unique<ManeuverClient>("execute_maneuver", true);
-    ASSERT_TRUE(client_->waitForServer(ros::Duration(30.0))) << "no execute_maneuver server";
+    connect();
     odom_sub_ = nh_.subscribe<nav_msgs::Odometry>("odom", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto& q = m->pose.pose.orientation;
@@ -88,6 +105,12 @@ protected:
         warnings_.push_back(m->msg);
     });
     ASSERT_TRUE(waitFor([this] { return received() > ros::WallTime(0); }, 30.0)) << "no odometry";
+  }
+
+  void connect()
+  {
+    client_ = std::make_unique<ManeuverClient>("execute_maneuver", true);
+    ASSERT_TRUE(client_->waitForServer(ros::Duration(30.0))) << "no execute_maneuver server";
   }
 
   ros::WallTime received()
@@ -237,11 +260,43 @@ TEST_F(C167Outage, PowerCycleStartsAFreshReferenceWithAWarning)
   EXPECT_LE(after.heading_rad, ODOM_BOUND_RAD);
 }
 
+TEST_F(C167Outage, BridgeKilledWhileDrivingAndStartedAgainContinuesTheOdometry)
+{
+  ASSERT_TRUE(waitFor([this] { return standing(); }, 10.0));
+  const bp::PlanarPose odom0 = odom();
+  const Truth truth0 = lastTruth(truth_);
+  rover_turn_assist::ExecuteManeuverGoal goal;
+  goal.maneuver = maneuver({{{1, -0.3, 1.0}}}, 5);
+  client_->sendGoal(goal);
+  ASSERT_TRUE(waitFor([&] { return error(odom0, odom()).position_m >= 0.3; }, 30.0));
+  // No ABORT, no last checkpoint: the C167 watchdog stops the rover.
+  stopTheBridge(SIGKILL);
+  const ros::WallTime killed = ros::WallTime::now();
+  ASSERT_TRUE(waitFor([this] { return lastTruth(truth_).speed_mps == 0.0; }, 10.0));
+  startTheBridge();
+  connect();
+  ASSERT_TRUE(waitFor([&] { return received() > killed && standing(); }, 30.0)) << "no odometry from the new bridge";
+  const Error restart = odomError(odom0, truth0);
+  const double driven = error(truth0.pose, lastTruth(truth_).pose).position_m;
+  std::cout << "across the restart (" << driven << " m driven): odometry - truth " << restart.position_m << " m, "
+            << restart.heading_rad << " rad\n";
+  EXPECT_GT(driven, 0.35);
+  EXPECT_LE(restart.position_m, ODOM_BOUND_M);
+  EXPECT_LE(restart.heading_rad, ODOM_BOUND_RAD);
+  ASSERT_TRUE(waitFor([this] { return diag("odometry last reconnect") == "bridged"; }, 5.0))
+      << diag("odometry last reconnect");
+  EXPECT_EQ(diag("odometry fresh references"), "0");  // counters of the new process
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "c167_outage_rostest");
   ros::AsyncSpinner spinner(2);
   spinner.start();
-  return RUN_ALL_TESTS();
+  startTheBridge();
+  const int result = RUN_ALL_TESTS();
+  if (g_bridge > 0)
+    stopTheBridge(SIGINT);
+  return result;
 }

@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -123,6 +124,29 @@ inline actionlib::SimpleClientGoalState runManeuver(ManeuverClient& client, cons
   if (result && client.getResult())
     *result = *client.getResult();
   return client.getState();
+}
+
+/// Start c167_bridge_node (next to this test executable in the devel space) as a child process
+/// named `name`, with command-line arguments such as "_port:=/tmp/x". @return its pid.
+inline pid_t startBridge(const std::string& name, const std::vector<std::string>& args)
+{
+  const pid_t pid = ::fork();
+  if (pid == 0)
+  {
+    char self[PATH_MAX] = {0};
+    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+    const std::string dir = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string();
+    const std::string exe = dir.substr(0, dir.rfind('/')) + "/c167_bridge_node";
+    std::vector<std::string> all{exe, "__name:=" + name};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 /// Send one line to rover_sim's control FIFO. @return false if it could not be written.

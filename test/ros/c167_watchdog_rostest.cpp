@@ -6,7 +6,6 @@
 #include <sys/wait.h>
 
 #include <atomic>
-#include <climits>
 #include <iostream>
 #include <thread>
 
@@ -15,38 +14,13 @@
 
 using namespace c167_test;
 
-namespace
-{
-// The bridge executable sits next to this test executable in the devel space.
-std::string bridgePath()
-{
-  char self[PATH_MAX] = {0};
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
-  std::string dir = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string();
-  return dir.substr(0, dir.rfind('/')) + "/c167_bridge_node";
-}
-
-pid_t startBridge(const std::string& port)
-{
-  const pid_t pid = ::fork();
-  if (pid == 0)
-  {
-    const std::string exe = bridgePath();
-    const std::string port_arg = "_port:=" + port;
-    ::execl(exe.c_str(), exe.c_str(), "__name:=c167_bridge_victim", port_arg.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
-}
-}  // namespace
-
 TEST(C167Watchdog, KillingTheBridgeStopsTheRover)
 {
   ros::NodeHandle nh, pnh("~");
   std::string truth, link;
   ASSERT_TRUE(pnh.getParam("truth_file", truth));
   ASSERT_TRUE(pnh.getParam("c167_link", link));
-  const pid_t bridge = startBridge(link);
+  const pid_t bridge = startBridge("c167_bridge_victim", {"_port:=" + link});
   ASSERT_GT(bridge, 0);
 
   std::atomic<int> odom_count{0};

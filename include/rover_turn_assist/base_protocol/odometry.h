@@ -2,6 +2,7 @@
 /// @file Ackermann wheel odometry from C167 telemetry, and the planar pose algebra it needs.
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "rover_turn_assist/base_protocol/messages.h"
 
@@ -84,6 +85,23 @@ struct OutageJoin
 };
 const char* outageJoinName(OutageJoin::Kind kind);
 
+/// What a restarted process needs to continue the odometry within the same C167 power cycle: the
+/// state and the last sample's counters, C167 clock and host time.
+struct OdometryCheckpoint
+{
+  OdometryState state;
+  std::int32_t ticks_left = 0;
+  std::int32_t ticks_right = 0;
+  std::uint32_t time_ms = 0;
+  double host_time_s = 0.0;
+};
+/// As 14 numbers (a parameter-server list): x, y, yaw, distance, the two outage variances, the
+/// four wheel paths, ticks left, ticks right, C167 time [ms], host time [s].
+std::vector<double> encodeCheckpoint(const OdometryCheckpoint& c);
+/// @throw DataError on another length, a non-finite value, a negative distance or variance, or
+/// counters / clock that are not integers of their wire range.
+OdometryCheckpoint decodeCheckpoint(const std::vector<double>& v);
+
 /// Integrates rear-wheel encoder ticks: ds = (dl + dr) / 2, dyaw = (dr - dl) / track (exact for a
 /// rear axle that does not slip), each step as the circular arc through ds and dyaw.
 /// Across a C167 link outage the counters keep counting, so the first sample of the new session
@@ -105,6 +123,11 @@ public:
   /// resets the reference.
   bool update(const Telemetry& t, double host_time_s);
   const OdometryState& state() const { return state_; }
+  /// The last sample's state; empty before the first sample.
+  std::optional<OdometryCheckpoint> checkpoint() const;
+  /// Continue from an earlier process's checkpoint: the next sample is joined to it as after a
+  /// link outage (a C167 power cycle in between starts a fresh reference, see OutageJoin).
+  void resume(const OdometryCheckpoint& c);
   /// Set by the update() that joined a new session to the previous one, empty after any other.
   const std::optional<OutageJoin>& lastJoin() const { return last_join_; }
   std::uint64_t glitches() const { return glitches_; }

@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -115,6 +116,11 @@ private:
   void serviceDrive();
   void serviceManeuver();
   void publishState(const base_protocol::Telemetry& t);
+  /// Continue the odometry from ~odometry_checkpoint if an earlier process left one.
+  void restoreOdometry();
+  /// Leave the odometry's checkpoint in ~odometry_checkpoint (timer, not the I/O thread: the
+  /// parameter server may be slow to answer).
+  void saveOdometry();
   /// Log how the odometry joined a new session (caller holds mutex_).
   void reportJoinLocked(const base_protocol::OutageJoin& join);
   void post(Command command, bool urgent = false);
@@ -152,6 +158,8 @@ private:
   double telemetry_rate_max_hz_ = 55.0;
   std::unique_ptr<diagnostic_updater::FrequencyStatus> telemetry_freq_;
   ros::Timer diag_timer_;
+  ros::WallTimer checkpoint_timer_;
+  double saved_checkpoint_s_ = -1.0;  ///< host time of the sample last saved (timer thread only)
 
   // Owned by the I/O thread only.
   std::unique_ptr<base_protocol::C167Device> device_;

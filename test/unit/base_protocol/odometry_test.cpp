@@ -303,6 +303,69 @@ TEST(WheelOdometry, CounterAndClockWrapAcrossAnOutageAreBridged)
   EXPECT_NEAR(odo.state().pose.x_m, 0.050, 1e-12);
 }
 
+TEST(WheelOdometry, ARestartedProcessContinuesFromTheCheckpoint)
+{
+  ScriptedDrive d;
+  EXPECT_FALSE(WheelOdometry(0.36, 0.4, 1e5).checkpoint());  // nothing before the first sample
+  d.arc(0.4, -0.6);
+  const auto checkpoint = d.odo.checkpoint();
+  ASSERT_TRUE(checkpoint);
+  // The process dies; the rover goes on 10 cm, stands; 3 s later a new process starts.
+  d.arc(0.1, -0.6, false);
+  d.time_ms += 3000;
+  WheelOdometry restarted(0.36, 0.4, 1e5);
+  restarted.setOutageLimits(limits());
+  restarted.resume(decodeCheckpoint(encodeCheckpoint(*checkpoint)));
+  restarted.restartSession();  // the new process's first connect
+  EXPECT_TRUE(restarted.update(d.now(), d.time_ms / 1000.0 + 0.004));
+  ASSERT_TRUE(restarted.lastJoin());
+  EXPECT_EQ(restarted.lastJoin()->kind, OutageJoin::Kind::BRIDGED);
+  EXPECT_LT(distance(restarted.state().pose, d.truth), 1e-5);
+  EXPECT_NEAR(restarted.state().distance_m, 0.5, 1e-4);
+  EXPECT_NEAR(restarted.state().rear_left_m, d.left_m, 1e-4);
+
+  // A checkpoint from before a C167 power cycle: a fresh reference at the checkpoint's pose.
+  WheelOdometry after_power_cycle(0.36, 0.4, 1e5);
+  after_power_cycle.setOutageLimits(limits());
+  after_power_cycle.resume(*checkpoint);
+  EXPECT_FALSE(after_power_cycle.update(sample(300, 0.0, 0.0, 1e5), d.time_ms / 1000.0));
+  EXPECT_EQ(after_power_cycle.lastJoin()->kind, OutageJoin::Kind::POWER_CYCLE);
+  EXPECT_EQ(after_power_cycle.state().pose.x_m, checkpoint->state.pose.x_m);
+}
+
+TEST(OdometryCheckpoint, RoundTripAndBadInputs)
+{
+  OdometryCheckpoint c;
+  c.state.pose = {1.5, -2.25, 3.0};
+  c.state.distance_m = 7.0;
+  c.state.outage_variance_xy_m2 = 1e-4;
+  c.state.front_right_m = -0.5;
+  c.ticks_left = -2147483647 - 1;
+  c.ticks_right = 2147483647;
+  c.time_ms = 4294967295u;
+  c.host_time_s = 12345.678;
+  const OdometryCheckpoint back = decodeCheckpoint(encodeCheckpoint(c));
+  EXPECT_EQ(back.state.pose.y_m, -2.25);
+  EXPECT_EQ(back.state.pose.yaw_rad, 3.0);
+  EXPECT_EQ(back.state.distance_m, 7.0);
+  EXPECT_EQ(back.state.outage_variance_xy_m2, 1e-4);
+  EXPECT_EQ(back.state.front_right_m, -0.5);
+  EXPECT_EQ(back.ticks_left, c.ticks_left);
+  EXPECT_EQ(back.ticks_right, c.ticks_right);
+  EXPECT_EQ(back.time_ms, c.time_ms);
+  EXPECT_EQ(back.host_time_s, c.host_time_s);
+
+  std::vector<double> v = encodeCheckpoint(c);
+  EXPECT_THROW(decodeCheckpoint(std::vector<double>(v.begin(), v.end() - 1)), rover_turn_assist::DataError);
+  for (const auto& [index, bad] : std::vector<std::pair<std::size_t, double>>{
+           {0, std::nan("")}, {3, -1.0}, {4, -1e-9}, {10, 0.5}, {11, 2147483648.0}, {12, -1.0}})
+  {
+    std::vector<double> w = v;
+    w[index] = bad;
+    EXPECT_THROW(decodeCheckpoint(w), rover_turn_assist::DataError) << index;
+  }
+}
+
 TEST(WheelOdometry, InvalidConfigurationIsRefused)
 {
   EXPECT_THROW(WheelOdometry(0.0, 0.4, 1000.0), rover_turn_assist::ConfigError);
