@@ -65,7 +65,7 @@ struct OutageLimits
   /// The C167's clock may lag the host's across an outage by this much (delivery latency) before
   /// the lag counts as a restarted C167 clock.
   double clock_tolerance_s = 1.0;
-  double margin_m = 0.01;            ///< added to the distance bound (encoder quantisation, sample timing)
+  double margin_m = 0.01;  ///< added to the distance bound (encoder quantisation, sample timing)
 };
 
 /// How the first sample of a new C167 session joined the odometry.
@@ -74,7 +74,7 @@ struct OutageJoin
   enum class Kind
   {
     BRIDGED,      ///< the encoder difference since the last sample before the outage is one step
-    POWER_CYCLE,  ///< the C167 clock restarted (counters reset): a fresh reference
+    POWER_CYCLE,  ///< the C167 clock restarted (counters reset), or the host clock went back: fresh
     IMPLAUSIBLE   ///< a wheel moved more than the rover can drive in the outage: a fresh reference
   };
   Kind kind = Kind::BRIDGED;
@@ -104,8 +104,9 @@ OdometryCheckpoint decodeCheckpoint(const std::vector<double>& v);
 
 /// Integrates rear-wheel encoder ticks: ds = (dl + dr) / 2, dyaw = (dr - dl) / track (exact for a
 /// rear axle that does not slip), each step as the circular arc through ds and dyaw.
-/// Across a C167 link outage the counters keep counting, so the first sample of the new session
-/// is one step from the last sample before the outage (see OutageLimits, OutageJoin).
+/// Across a C167 link outage or a restart of the process (checkpoint, resume) the counters keep
+/// counting, so the first sample of the new session is one step from the last sample before (see
+/// OutageLimits, OutageJoin).
 class WheelOdometry
 {
 public:
@@ -113,7 +114,8 @@ public:
   WheelOdometry(double track_m, double wheelbase_m, double ticks_per_m, double max_step_m = 0.5);
   /// The encoder resolution reported by HELLO_ACK. @throw ConfigError if not positive.
   void setTicksPerM(double ticks_per_m);
-  /// @throw ConfigError unless every limit is positive and finite (margin_m may be 0).
+  /// @throw ConfigError unless speed, curvature and clock tolerance are positive and finite and
+  /// unknown motion and margin finite and >= 0.
   void setOutageLimits(const OutageLimits& limits);
   /// A new C167 session: the next sample is joined to the last one of the previous session.
   void restartSession() { new_session_ = true; }
