@@ -178,6 +178,38 @@ TEST_F(RoverSimTest, UnplugHangsUpAndReplugsAtTheSamePath)
   EXPECT_EQ(urg.parameters().amax, 725);
 }
 
+TEST_F(RoverSimTest, PowerCycleOfTheC167RestartsItsClockButAnUnplugDoesNot)
+{
+  start();
+  // The C167 clock of the first telemetry sample of a new session on the link.
+  const auto firstClockMs = [this] {
+    for (int i = 0; i < 200 && !exists(options_.c167_link); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    base_protocol::C167Device c167(std::make_unique<common::SerialPort>(options_.c167_link, 115200), 2.0);
+    for (int i = 0; i < 50; ++i)
+      for (const auto& t : c167.poll(0.02).telemetry)
+        return t.time_ms;
+    ADD_FAILURE() << "no telemetry";
+    return 0u;
+  };
+  const auto waitUntilGone = [this] {
+    for (int i = 0; i < 200 && exists(options_.c167_link); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  };
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::uint32_t before = firstClockMs();
+  ASSERT_GE(before, 500u);  // the clock counts from the start of the simulator, before the sleep
+  control("unplug c167 0.1");
+  waitUntilGone();
+  EXPECT_GT(firstClockMs(), before);
+  // The clock restarts at the power-on, after the command: it cannot show more than the time since.
+  const double commanded_s = steadyNow();
+  control("powercycle c167 0.1");
+  waitUntilGone();
+  const std::uint32_t after = firstClockMs();
+  EXPECT_LE(after, (steadyNow() - commanded_s) * 1000.0 + 1.0);  // a continuing clock shows >= 500 ms more
+}
+
 TEST_F(RoverSimTest, QuitEndsTheRunAndRemovesLinks)
 {
   start();
