@@ -2,10 +2,12 @@
 /// @file Helpers shared by the c167_bridge rostests: rover_sim's ground-truth file, maneuvers,
 /// bounded waits.
 #include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
 #include <fcntl.h>
 #include <ros/ros.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -106,6 +108,45 @@ inline bp::PlanarPose plannedEnd(const rover_turn_assist::Maneuver& m)
     specs.push_back({s.type, s.direction, s.steering_rad, s.curvature_1pm, s.length_m});
   const auto plan = bp::planManeuver(specs, limits);
   return bp::plannedPoseAt(plan, bp::planLength(plan));
+}
+
+using ManeuverClient = actionlib::SimpleActionClient<rover_turn_assist::ExecuteManeuverAction>;
+
+/// Execute a maneuver and wait up to timeout_s for its end. @return the goal's final state.
+inline actionlib::SimpleClientGoalState runManeuver(ManeuverClient& client, const rover_turn_assist::Maneuver& m,
+                                                    double timeout_s,
+                                                    rover_turn_assist::ExecuteManeuverResult* result = nullptr)
+{
+  rover_turn_assist::ExecuteManeuverGoal goal;
+  goal.maneuver = m;
+  client.sendGoal(goal);
+  EXPECT_TRUE(client.waitForResult(ros::Duration(timeout_s))) << "maneuver did not finish";
+  if (result && client.getResult())
+    *result = *client.getResult();
+  return client.getState();
+}
+
+/// Start c167_bridge_node (next to this test executable in the devel space) as a child process
+/// named `name`, with command-line arguments such as "_port:=/tmp/x". @return its pid.
+inline pid_t startBridge(const std::string& name, const std::vector<std::string>& args)
+{
+  const pid_t pid = ::fork();
+  if (pid == 0)
+  {
+    char self[PATH_MAX] = {0};
+    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+    const std::string dir = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string();
+    const std::string exe = dir.substr(0, dir.rfind('/')) + "/c167_bridge_node";
+    std::vector<std::string> all{exe, "__name:=" + name};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 /// Send one line to rover_sim's control FIFO. @return false if it could not be written.

@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -116,6 +117,13 @@ private:
   void serviceDrive();
   void serviceManeuver();
   void publishState(const base_protocol::Telemetry& t);
+  /// Continue the odometry from ~odometry_checkpoint if an earlier process left one.
+  void restoreOdometry();
+  /// Leave the odometry's checkpoint in ~odometry_checkpoint (timer, not the I/O thread: the
+  /// parameter server may be slow to answer).
+  void saveOdometry();
+  /// Log how the odometry joined a new session (caller holds mutex_).
+  void reportJoinLocked(const base_protocol::OutageJoin& join);
   void post(Command command, bool urgent = false);
 
   // ROS callbacks.
@@ -157,6 +165,8 @@ private:
   double telemetry_rate_max_hz_ = 55.0;
   std::unique_ptr<diagnostic_updater::FrequencyStatus> telemetry_freq_;
   ros::Timer diag_timer_;
+  ros::WallTimer checkpoint_timer_;
+  double saved_checkpoint_s_ = -1.0;  ///< host time of the sample last saved (timer thread only)
 
   // Owned by the I/O thread only.
   std::unique_ptr<base_protocol::C167Device> device_;
@@ -180,6 +190,7 @@ private:
   std::uint64_t connects_ = 0;
   std::uint64_t link_losses_ = 0;
   std::uint64_t refused_commands_ = 0;
+  std::string last_join_;  ///< how the odometry joined the latest reconnect (outageJoinName)
   std::string last_error_;
   bool drive_pending_ = false;
   base_protocol::Drive drive_cmd_;
