@@ -3,7 +3,7 @@
        assembly, elevation map, traversability, planner, customiser and console run on simulated
        time; no drivers, no transform publishers (the bag carries tf and tf_static). See
        docs/replay.md. -->
-  <arg name="bag" doc="the bag file to play"/>
+  <arg name="bag" default="" doc="the bag file to play (required; rosbag play refuses an empty one)"/>
   <arg name="rate" default="1" doc="playback speed factor"/>
   <arg name="start_delay_s" default="2" doc="wait before playing, so every node is subscribed"/>
   <arg name="rviz" default="false" doc="also open the operator's rviz"/>

@@ -89,8 +89,8 @@ TEST(RosHome, RosHomeFirstThenHomeDotRos)
   ::setenv("ROS_HOME", "/var/rover", 1);
   EXPECT_EQ(rosHomeDirectory(), "/var/rover");
   ::unsetenv("ROS_HOME");
-  ::setenv("HOME", "/home/rover", 1);
-  EXPECT_EQ(rosHomeDirectory(), "/home/rover/.ros");
+  ::setenv("HOME", "/tmp/rover_user", 1);
+  EXPECT_EQ(rosHomeDirectory(), "/tmp/rover_user/.ros");
   if (!ros_home.empty())
     ::setenv("ROS_HOME", ros_home.c_str(), 1);
 }
