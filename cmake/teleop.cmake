@@ -1,6 +1,8 @@
 # teleop: delay relay, operator console, scripted operator, launch files, rviz configuration.
 rta_core_library(rover_turn_assist_teleop src/teleop/relay_rules.cpp src/teleop/console_logic.cpp
-  src/teleop/mission_options.cpp)
+  src/teleop/mission_options.cpp src/teleop/execution_view.cpp)
+# The execution view samples maneuvers with the customiser's path geometry (area maneuvers).
+target_link_libraries(rover_turn_assist_teleop rover_turn_assist_maneuvers)
 
 add_library(rover_turn_assist_teleop_ros src/nodes/delay_relay_node.cpp src/nodes/operator_console_node.cpp
   src/nodes/operator_script.cpp)
@@ -23,14 +25,22 @@ install(TARGETS rover_turn_assist_teleop_ros
 
 if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(teleop_unit_test SOURCES test/unit/teleop/delay_queue_test.cpp test/unit/teleop/relay_rules_test.cpp
-    test/unit/teleop/console_logic_test.cpp test/unit/teleop/mission_options_test.cpp LIBS rover_turn_assist_teleop)
+    test/unit/teleop/console_logic_test.cpp test/unit/teleop/mission_options_test.cpp
+    test/unit/teleop/execution_view_test.cpp LIBS rover_turn_assist_teleop)
   rta_add_rostest_gtest(teleop_delay_relay_rostest TEST test/ros/teleop_delay_relay.test
     SOURCES test/ros/teleop_delay_relay_rostest.cpp LIBS rover_turn_assist_teleop_ros)
   rta_add_rostest_gtest(teleop_operator_console_rostest TEST test/ros/teleop_operator_console.test
-    SOURCES test/ros/teleop_operator_console_rostest.cpp)
+    SOURCES test/ros/teleop_operator_console_rostest.cpp LIBS rover_turn_assist_teleop_ros)
   rta_add_rostest_gtest(rviz_goal_rostest TEST test/ros/rviz_goal.test SOURCES test/ros/rviz_goal_rostest.cpp)
+  # The refusal test reads its screenshots' pixels.
+  target_include_directories(rviz_goal_rostest SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(rviz_goal_rostest opencv_core opencv_imgcodecs)
   if(TARGET ackermann_path_customiser_node AND TARGET cell_decomposition_planner_node)
     add_rostest(test/ros/rviz_goal_preview.test DEPENDENCIES rviz_goal_rostest)
+    add_rostest(test/ros/rviz_goal_refusal.test DEPENDENCIES rviz_goal_rostest)
+    # Every goal answered: refusals with their codes, directly and behind the 5 s delay relay.
+    add_rostest(test/ros/maneuver_refusal.test DEPENDENCIES operator_script)
+    add_rostest(test/ros/maneuver_refusal_delay.test DEPENDENCIES operator_script delay_relay_node)
   endif()
 endif()
 

@@ -21,9 +21,10 @@
         [/move_base_simple/goal, operator_command, operator_console/feedback]
       </rosparam>
       <rosparam param="downlink">
-        [sweep, sweep_cloud, elevation_map, traversability, elevation_mesh, elevation_cloud, holonomic_path, decomposition,
-         ackermann_path, maneuver_markers, maneuver_preview, operator_status,
-         operator_console/update, operator_console/update_full, operator_console/progress]
+        [sweep, sweep_cloud, elevation_map, traversability, ground_knowledge, elevation_mesh, elevation_cloud, holonomic_path, decomposition,
+         ackermann_path, maneuver_markers, maneuver_preview, maneuver_refusal, operator_status,
+         operator_console/update, operator_console/update_full, operator_console/progress,
+         operator_console/execution]
       </rosparam>
     </node>
     <group ns="$(arg operator_ns)">

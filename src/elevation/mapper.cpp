@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include "rover_turn_assist/elevation/knowledge.h"
 #include "rover_turn_assist/elevation/traversability.h"
 
 namespace rover_turn_assist::elevation
@@ -51,9 +52,12 @@ Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<
   Output out;
   out.map = grid_.toMap();
   out.map.frame_id = frame_id;
+  // Here a sweep becomes the map: every later step that fills or keeps a cell says so in this layer.
+  markMeasured(out.map);
   chain_.apply(out.map);
   out.traversability = robot ? computeTraversability(out.map, config_.traversability, config_.assumed_free, *robot)
                              : computeTraversability(out.map, config_.traversability);
+  out.knowledge = knowledgeGrid(out.map);
   return out;
 }
 }  // namespace rover_turn_assist::elevation

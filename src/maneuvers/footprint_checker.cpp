@@ -54,20 +54,13 @@ double FootprintChecker::obstacleDistanceM(double x_m, double y_m) const
   return std::max(0.0, d);
 }
 
-bool FootprintChecker::collides(const Pose2& pose) const
+template <typename Predicate>
+bool FootprintChecker::overlapsCell(const Pose2& pose, Predicate is) const
 {
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   const double px = pose.x_m + centre_offset_m_ * c;
   const double py = pose.y_m + centre_offset_m_ * s;
   const double res = grid_.resolution_m;
-  int pcx, pcy;
-  grid_.worldToCell(px, py, pcx, pcy);
-  if (blocked(pcx, pcy))
-    return true;
-  // Every obstacle cell the rectangle touches has its centre within circle + half a cell diagonal
-  // of the rectangle centre, which itself lies within half a diagonal of its cell's centre.
-  if (distance_m_[static_cast<std::size_t>(pcy) * grid_.width + pcx] > circle_radius_m_ + res * M_SQRT2 + 1e-9)
-    return false;
 
   const double hl = half_length_m_, hw = half_width_m_, r = 0.5 * res;
   const double ex = hl * std::abs(c) + hw * std::abs(s);
@@ -85,7 +78,7 @@ bool FootprintChecker::collides(const Pose2& pose) const
       continue;
     for (int cx = x0; cx <= x1; ++cx)
     {
-      if (!blocked(cx, cy))
+      if (!is(cx, cy))
         continue;
       const double qx = grid_.cellCenterX(cx) - px;
       if (std::abs(qx) >= ex + r - EPS)
@@ -98,6 +91,32 @@ bool FootprintChecker::collides(const Pose2& pose) const
     }
   }
   return false;
+}
+
+bool FootprintChecker::collides(const Pose2& pose) const
+{
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  int pcx, pcy;
+  grid_.worldToCell(pose.x_m + centre_offset_m_ * c, pose.y_m + centre_offset_m_ * s, pcx, pcy);
+  if (blocked(pcx, pcy))
+    return true;
+  // Every obstacle cell the rectangle touches has its centre within circle + half a cell diagonal
+  // of the rectangle centre, which itself lies within half a diagonal of its cell's centre.
+  if (distance_m_[static_cast<std::size_t>(pcy) * grid_.width + pcx] >
+      circle_radius_m_ + grid_.resolution_m * M_SQRT2 + 1e-9)
+    return false;
+  return overlapsCell(pose, [this](int cx, int cy) { return blocked(cx, cy); });
+}
+
+FootprintContact FootprintChecker::contact(const Pose2& pose) const
+{
+  const auto value = [this](int cx, int cy) { return grid_.data[static_cast<std::size_t>(cy) * grid_.width + cx]; };
+  FootprintContact out;
+  out.outside = overlapsCell(pose, [this](int cx, int cy) { return !grid_.inside(cx, cy); });
+  out.unknown = overlapsCell(pose, [&](int cx, int cy) { return grid_.inside(cx, cy) && value(cx, cy) < 0; });
+  out.lethal = overlapsCell(
+      pose, [&](int cx, int cy) { return grid_.inside(cx, cy) && value(cx, cy) >= config_.lethal_threshold; });
+  return out;
 }
 
 double FootprintChecker::sampleStepM() const

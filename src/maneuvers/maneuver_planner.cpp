@@ -92,6 +92,8 @@ const char* toString(ManeuverError error)
       return "start in obstacle";
     case ManeuverError::GoalInObstacle:
       return "goal in obstacle";
+    case ManeuverError::GoalUnknown:
+      return "goal unknown";
     case ManeuverError::NoPath:
       return "no path";
     case ManeuverError::NoMap:
@@ -1068,7 +1070,13 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
   if (impl_->checker->collides(start))
     return fail(ManeuverError::StartInObstacle, "the rover's footprint at the start touches an obstacle");
   if (impl_->checker->collides(goal))
+  {
+    // Unseen ground is a reason to sweep, an obstacle a reason to pick another goal.
+    const FootprintContact c = impl_->checker->contact(goal);
+    if (c.unknown && !c.lethal && !c.outside)
+      return fail(ManeuverError::GoalUnknown, "the rover's footprint at the goal is on ground not seen yet");
     return fail(ManeuverError::GoalInObstacle, "the rover's footprint at the goal touches an obstacle");
+  }
 
   std::vector<Method> methods{method};
   if (method == Method::Auto)

@@ -25,6 +25,8 @@ const char* errorCodeName(ManeuverError error)
       return "START_IN_OBSTACLE";
     case ManeuverError::GoalInObstacle:
       return "GOAL_IN_OBSTACLE";
+    case ManeuverError::GoalUnknown:
+      return "GOAL_UNKNOWN";
     case ManeuverError::NoPath:
       return "NO_PATH";
     case ManeuverError::NoMap:

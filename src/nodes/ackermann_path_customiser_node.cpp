@@ -12,6 +12,7 @@
 #include "rover_turn_assist/PlanHolonomic.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/maneuvers/refusal.h"
 #include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
@@ -35,12 +36,61 @@ uint8_t toSrvCode(mv::ManeuverError e)
       return Response::START_IN_OBSTACLE;
     case mv::ManeuverError::GoalInObstacle:
       return Response::GOAL_IN_OBSTACLE;
+    case mv::ManeuverError::GoalUnknown:
+      return Response::GOAL_UNKNOWN;
     case mv::ManeuverError::NoPath:
       return Response::NO_PATH;
     case mv::ManeuverError::NoMap:
       return Response::NO_MAP;
   }
   return Response::NO_PATH;
+}
+
+const char* codeName(uint8_t code)
+{
+  switch (code)
+  {
+    case Response::OK:
+      return "OK";
+    case Response::START_INVALID:
+      return "START_INVALID";
+    case Response::GOAL_INVALID:
+      return "GOAL_INVALID";
+    case Response::START_IN_OBSTACLE:
+      return "START_IN_OBSTACLE";
+    case Response::GOAL_IN_OBSTACLE:
+      return "GOAL_IN_OBSTACLE";
+    case Response::NO_PATH:
+      return "NO_PATH";
+    case Response::NO_MAP:
+      return "NO_MAP";
+    case Response::UNKNOWN_METHOD:
+      return "UNKNOWN_METHOD";
+    case Response::NO_POSE:
+      return "NO_POSE";
+    case Response::GOAL_UNKNOWN:
+      return "GOAL_UNKNOWN";
+    default:
+      return "UNKNOWN";
+  }
+}
+
+uint8_t refusedByCode(mv::RefusedBy part)
+{
+  switch (part)
+  {
+    case mv::RefusedBy::Input:
+      return ManeuverRefusal::INPUT;
+    case mv::RefusedBy::HolonomicPlanner:
+      return ManeuverRefusal::HOLONOMIC_PLANNER;
+    case mv::RefusedBy::GoalFootprint:
+      return ManeuverRefusal::GOAL_FOOTPRINT;
+    case mv::RefusedBy::StartFootprint:
+      return ManeuverRefusal::START_FOOTPRINT;
+    case mv::RefusedBy::Customiser:
+      return ManeuverRefusal::CUSTOMISER;
+  }
+  return ManeuverRefusal::INPUT;
 }
 
 geometry_msgs::Pose2D toPose2D(const mv::Pose2& p)
@@ -78,6 +128,46 @@ geometry_msgs::Point point(double x, double y)
   p.x = x;
   p.y = y;
   return p;
+}
+
+/// DELETEALL in the frame of the markers that follow (rviz drops a marker without a frame).
+visualization_msgs::Marker deleteAll(const std::string& frame)
+{
+  visualization_msgs::Marker m;
+  m.header.frame_id = frame;
+  m.action = visualization_msgs::Marker::DELETEALL;
+  return m;
+}
+
+/// scale.x = width (lines), or the diameter of every sphere (sphere lists).
+visualization_msgs::Marker marker(const std_msgs::Header& header, const std::string& ns, int type, double width,
+                                  float r, float g, float b, float a)
+{
+  visualization_msgs::Marker m;
+  m.header = header;
+  m.ns = ns;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = width;
+  if (type == visualization_msgs::Marker::SPHERE_LIST)
+    m.scale.y = m.scale.z = width;
+  m.color.r = r;
+  m.color.g = g;
+  m.color.b = b;
+  m.color.a = a;
+  return m;
+}
+
+/// The rover's rectangle at a pose as four lines of a LINE_LIST.
+void addFootprint(visualization_msgs::Marker& m, const mv::VehicleModel& v, const mv::Pose2& pose)
+{
+  const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad), hw = v.footprint_half_width_m;
+  const double lx[4] = {v.footprint_min_x_m, v.footprint_max_x_m, v.footprint_max_x_m, v.footprint_min_x_m};
+  const double ly[4] = {-hw, -hw, hw, hw};
+  for (int i = 0; i < 4; ++i)
+    for (int j : {i, (i + 1) % 4})
+      m.points.push_back(point(pose.x_m + lx[j] * c - ly[j] * sn, pose.y_m + lx[j] * sn + ly[j] * c));
 }
 }  // namespace
 
@@ -123,6 +213,7 @@ AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros
   preview_pub_ = nh_.advertise<Maneuver>("maneuver_preview", 1, true);
   path_pub_ = nh_.advertise<nav_msgs::Path>("ackermann_path", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("maneuver_markers", 1, true);
+  refusal_pub_ = nh_.advertise<ManeuverRefusal>("maneuver_refusal", 1, true);
   holonomic_client_ = nh_.serviceClient<PlanHolonomic>("plan_holonomic");
   grid_sub_ = nh_.subscribe("traversability", 1, &AckermannPathCustomiserNode::onGrid, this);
   goal_sub_ = nh_.subscribe("/move_base_simple/goal", 1, &AckermannPathCustomiserNode::onGoal, this);
@@ -184,6 +275,8 @@ void AckermannPathCustomiserNode::onGrid(const nav_msgs::OccupancyGrid::ConstPtr
 
 void AckermannPathCustomiserNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
 {
+  const ros::WallTime arrived = ros::WallTime::now();
+  withdrawPreview(*msg);
   const Outcome o = planAndPublish(std::nullopt, *msg, default_method_);
   if (o.error_code == Response::NO_MAP)
   {
@@ -192,9 +285,19 @@ void AckermannPathCustomiserNode::onGoal(const geometry_msgs::PoseStamped::Const
     return;
   }
   if (o.error_code == Response::OK)
+  {
     ROS_INFO("maneuver %u (%s): %s", o.maneuver.id, o.maneuver.method.c_str(), o.message.c_str());
-  else
-    ROS_WARN_THROTTLE(1.0, "no maneuver to the goal: %s", o.message.c_str());
+    return;
+  }
+  ROS_WARN_THROTTLE(1.0, "no maneuver to the goal: %s", o.message.c_str());
+  try
+  {
+    publishRefusal(*msg, o, (ros::WallTime::now() - arrived).toSec());
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_THROTTLE(1.0, "maneuver_refusal not published: %s", e.what());
+  }
 }
 
 bool AckermannPathCustomiserNode::onPlanManeuver(PlanManeuver::Request& req, PlanManeuver::Response& res)
@@ -301,12 +404,12 @@ AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::plan(
   if (!toGrid(goal_msg, Response::GOAL_INVALID, "goal", goal))
     return o;
 
-  std::string note;
   const bool uses_waypoints = method != mv::Method::Turn && method != mv::Method::Shift;
-  const auto paths = uses_waypoints ? holonomicPaths(start, goal, note) : std::vector<mv::Waypoints>{};
+  const auto paths = uses_waypoints ? holonomicPaths(start, goal, o.holonomic_failure) : std::vector<mv::Waypoints>{};
   const mv::ManeuverResult r = planner_->plan(method, start, goal, paths);
+  o.planner_error = r.error;
   o.error_code = toSrvCode(r.error);
-  o.message = r.message + note;
+  o.message = r.message + (o.holonomic_failure.empty() ? "" : " (" + o.holonomic_failure + ")");
 
   Maneuver& m = o.maneuver;
   m.header.stamp = ros::Time::now();
@@ -333,12 +436,14 @@ AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::plan(
   m.metrics.cusps = static_cast<uint32_t>(r.metrics.cusps);
   m.metrics.max_curvature_1pm = r.metrics.max_curvature_1pm;
   m.metrics.min_clearance_m = r.metrics.min_clearance_m;
+  m.metrics.duration_s = r.metrics.duration_s;
   publish(m, r.path);
   return o;
 }
 
 std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(const mv::Pose2& start,
-                                                                              const mv::Pose2& goal, std::string& note)
+                                                                              const mv::Pose2& goal,
+                                                                              std::string& failure)
 {
   std::vector<mv::Waypoints> out;
   PlanHolonomic srv;
@@ -351,7 +456,7 @@ std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(co
   // Without a holonomic planner the direct methods (reeds_shepp) still work.
   if (!holonomic_client_.waitForExistence(ros::Duration(holonomic_timeout_s_)) || !holonomic_client_.call(srv))
   {
-    note = " (plan_holonomic unavailable)";
+    failure = "plan_holonomic unavailable";
     return out;
   }
   // The planner may receive the same new map a moment after this node did.
@@ -364,7 +469,7 @@ std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(co
   }
   if (srv.response.error_code != PlanHolonomic::Response::OK)
   {
-    note = " (plan_holonomic: " + srv.response.message + ")";
+    failure = "plan_holonomic: " + srv.response.message;
     return out;
   }
   for (const auto& path : srv.response.paths)
@@ -393,57 +498,123 @@ void AckermannPathCustomiserNode::publish(const Maneuver& maneuver, const mv::Pa
   }
   path_pub_.publish(nav);
 
+  // The operator must still see the map: the path as a line coloured by direction, a faint
+  // footprint every ~marker_step_m, and outlines only where the rover's pose matters (cusps, goal).
   visualization_msgs::MarkerArray markers;
-  visualization_msgs::Marker clear;
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  markers.markers.push_back(clear);
-  auto base = [&](const std::string& ns, int type) {
-    visualization_msgs::Marker m;
-    m.header = maneuver.header;
-    m.ns = ns;
-    m.type = type;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    m.color.a = 1.0;
-    return m;
+  markers.markers.push_back(deleteAll(maneuver.header.frame_id));
+  // The "planning ..." note by name too: it must not outlive the answer even where a viewer
+  // handles the DELETEALL late.
+  auto planning_note = marker(maneuver.header, "goal_note", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.0, 0.0f,
+                              0.0f, 0.0f, 0.0f);
+  planning_note.action = visualization_msgs::Marker::DELETE;
+  markers.markers.push_back(planning_note);
+  auto line = [&](const std::string& ns, double width, float r, float g, float b, float a) {
+    return marker(maneuver.header, ns, visualization_msgs::Marker::LINE_LIST, width, r, g, b, a);
   };
-  auto forward = base("footprint_forward", visualization_msgs::Marker::LINE_LIST);
-  forward.scale.x = 0.01;
-  forward.color.g = 0.8;
-  auto reverse = base("footprint_reverse", visualization_msgs::Marker::LINE_LIST);
-  reverse.scale.x = 0.01;
-  reverse.color.r = 0.9;
+  auto forward = line("path_forward", 0.02, 0.1f, 0.8f, 0.1f, 1.0f);
+  auto reverse = line("path_reverse", 0.02, 0.9f, 0.1f, 0.1f, 1.0f);
+  auto sparse = line("footprints", 0.006, 0.8f, 0.8f, 0.8f, 0.5f);
+  auto at_cusps = line("footprint_cusps", 0.015, 1.0f, 0.2f, 1.0f, 1.0f);
+  auto at_goal = line("footprint_goal", 0.03, 1.0f, 0.85f, 0.1f, 1.0f);
+  const auto samples = mv::samplePath(path, 0.05);
+  for (std::size_t i = 1; i < samples.size(); ++i)
+  {
+    auto& m = samples[i].direction > 0 ? forward : reverse;
+    m.points.push_back(point(samples[i - 1].pose.x_m, samples[i - 1].pose.y_m));
+    m.points.push_back(point(samples[i].pose.x_m, samples[i].pose.y_m));
+  }
   const auto& v = planner_->vehicle();
   for (const auto& s : mv::samplePath(path, marker_step_m_))
-  {
-    const double c = std::cos(s.pose.yaw_rad), sn = std::sin(s.pose.yaw_rad), hw = v.footprint_half_width_m;
-    const double lx[4] = {v.footprint_min_x_m, v.footprint_max_x_m, v.footprint_max_x_m, v.footprint_min_x_m};
-    const double ly[4] = {-hw, -hw, hw, hw};
-    auto& m = s.direction > 0 ? forward : reverse;
-    for (int i = 0; i < 4; ++i)
-      for (int j : {i, (i + 1) % 4})
-        m.points.push_back(point(s.pose.x_m + lx[j] * c - ly[j] * sn, s.pose.y_m + lx[j] * sn + ly[j] * c));
-  }
-  auto cusps = base("cusps", visualization_msgs::Marker::SPHERE_LIST);
-  cusps.scale.x = cusps.scale.y = cusps.scale.z = 0.08;
-  cusps.color.r = cusps.color.b = 1.0;
+    addFootprint(sparse, v, s.pose);
+  auto cusps = marker(maneuver.header, "cusps", visualization_msgs::Marker::SPHERE_LIST, 0.08, 1.0f, 0.2f,
+                      1.0f, 1.0f);
   for (std::size_t i = 1; i < path.segments.size(); ++i)
     if (path.segments[i].direction != path.segments[i - 1].direction)
+    {
       cusps.points.push_back(point(path.segments[i].start.x_m, path.segments[i].start.y_m));
-  auto text = base("summary", visualization_msgs::Marker::TEXT_VIEW_FACING);
-  text.scale.z = 0.15;
-  text.color.r = text.color.g = text.color.b = 1.0;
+      addFootprint(at_cusps, v, path.segments[i].start);
+    }
+  addFootprint(at_goal, v, {maneuver.goal.x, maneuver.goal.y, maneuver.goal.theta});
+  auto text = marker(maneuver.header, "summary", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.15, 1.0f,
+                     1.0f, 1.0f, 1.0f);
   text.pose.position.x = maneuver.goal.x;
   text.pose.position.y = maneuver.goal.y;
+  text.scale.z = 0.15;
   text.pose.position.z = 0.5;
   std::ostringstream label;
   label.precision(3);
   label << maneuver.method << ": " << maneuver.metrics.length_m << " m, " << maneuver.metrics.cusps << " cusps";
   text.text = label.str();
-  for (auto* m : {&forward, &reverse, &cusps})
+  for (auto* m : {&forward, &reverse, &sparse, &at_cusps, &cusps, &at_goal})
     if (!m->points.empty())
       markers.markers.push_back(*m);
   markers.markers.push_back(text);
   markers_pub_.publish(markers);
+}
+
+void AckermannPathCustomiserNode::withdrawPreview(const geometry_msgs::PoseStamped& goal)
+{
+  nav_msgs::Path empty;
+  empty.header.frame_id = grid_frame_.empty() ? goal.header.frame_id : grid_frame_;
+  empty.header.stamp = ros::Time::now();
+  path_pub_.publish(empty);
+  visualization_msgs::MarkerArray markers;
+  markers.markers.push_back(deleteAll(goalHeader(goal).frame_id));
+  auto text = goalText(goal, "planning ...", 0.7f, 0.7f, 0.7f);
+  markers.markers.push_back(text);
+  markers_pub_.publish(markers);
+}
+
+void AckermannPathCustomiserNode::publishRefusal(const geometry_msgs::PoseStamped& goal, const Outcome& o,
+                                                 double planning_time_s)
+{
+  const mv::Refusal why = o.planner_error ? mv::explainRefusal(*o.planner_error, o.message, o.holonomic_failure)
+                                          : mv::Refusal{mv::RefusedBy::Input, o.message};
+  ManeuverRefusal r;
+  r.header.stamp = ros::Time::now();
+  r.header.frame_id = grid_frame_;
+  r.goal = goal;
+  r.error_code = o.error_code;
+  r.error_name = codeName(o.error_code);
+  r.refused_by = refusedByCode(why.refused_by);
+  r.reason = why.reason;
+  r.detail = o.message;
+  r.planning_time_s = planning_time_s;
+  refusal_pub_.publish(r);
+
+  // Drawn in the goal's own frame, so a goal that could not be transformed is still marked.
+  visualization_msgs::MarkerArray markers;
+  markers.markers.push_back(deleteAll(goalHeader(goal).frame_id));
+  auto outline = marker(goalHeader(goal), "refusal_footprint", visualization_msgs::Marker::LINE_LIST, 0.03, 1.0f, 0.1f,
+                        0.1f, 1.0f);
+  const auto& q = goal.pose.orientation;
+  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  if (std::isfinite(goal.pose.position.x) && std::isfinite(goal.pose.position.y) && std::isfinite(norm) && norm > 1e-6)
+  {
+    addFootprint(outline, planner_->vehicle(), {goal.pose.position.x, goal.pose.position.y, tf2::getYaw(q)});
+    markers.markers.push_back(outline);
+    markers.markers.push_back(goalText(goal, "refused: " + why.reason, 1.0f, 0.1f, 0.1f));
+  }
+  markers_pub_.publish(markers);
+}
+
+std_msgs::Header AckermannPathCustomiserNode::goalHeader(const geometry_msgs::PoseStamped& goal) const
+{
+  std_msgs::Header h;  // stamp 0: drawn with the latest transform, like the goal itself
+  h.frame_id = goal.header.frame_id.empty() ? grid_frame_ : goal.header.frame_id;
+  return h;
+}
+
+visualization_msgs::Marker AckermannPathCustomiserNode::goalText(const geometry_msgs::PoseStamped& goal,
+                                                                 const std::string& text, float r, float g,
+                                                                 float b) const
+{
+  auto m = marker(goalHeader(goal), "goal_note", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.0, r, g, b, 1.0f);
+  m.scale.z = 0.2;
+  m.pose.position.x = std::isfinite(goal.pose.position.x) ? goal.pose.position.x : 0.0;
+  m.pose.position.y = std::isfinite(goal.pose.position.y) ? goal.pose.position.y : 0.0;
+  m.pose.position.z = 0.6;
+  m.text = text;
+  return m;
 }
 }  // namespace rover_turn_assist::nodes

@@ -255,6 +255,7 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
 
   map_pub_ = nh_.advertise<rover_turn_assist::ElevationMap>("elevation_map", 1);
   trav_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
+  knowledge_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("ground_knowledge", 1, true);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("elevation_cloud", 1);
   mesh_pub_ = nh_.advertise<visualization_msgs::Marker>("elevation_mesh", 1);
   save_srv_ = nh_.advertiseService("save_map", &ElevationMapperNode::saveMap, this);
@@ -386,6 +387,7 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   const ros::Time stamp = msg.header.stamp;
   map_pub_.publish(toMessage(out.map, map_layers_, stamp));
   trav_pub_.publish(toMessage(out.traversability, stamp));
+  knowledge_pub_.publish(toMessage(out.knowledge, stamp));
   const std::string height = out.map.has(elevation::layer::FILTERED) ? elevation::layer::FILTERED
                                                                      : elevation::layer::ELEVATION;
   if (cloud_pub_.getNumSubscribers() > 0)

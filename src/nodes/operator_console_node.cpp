@@ -1,7 +1,7 @@
 #include "rover_turn_assist/nodes/operator_console_node.h"
 
-#include <nlohmann/json.hpp>
 #include <visualization_msgs/Marker.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <ros/callback_queue.h>
 
@@ -12,6 +12,7 @@
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/nodes/params.h"
+#include "rover_turn_assist/teleop/execution_view.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -104,8 +105,9 @@ OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh
   if (console_frame_.empty())
     throw ConfigError("~console_frame must not be empty");
 
-  status_pub_ = nh_.advertise<std_msgs::String>("operator_status", 10, true);
+  status_pub_ = nh_.advertise<rover_turn_assist::OperatorStatus>("operator_status", 10, true);
   progress_pub_ = nh_.advertise<visualization_msgs::Marker>("operator_console/progress", 10, true);
+  execution_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("operator_console/execution", 1, true);
   plan_client_ = nh_.serviceClient<rover_turn_assist::PlanManeuver>("plan_maneuver");
   sweep_client_ = nh_.serviceClient<std_srvs::Trigger>("start_sweep");
   action_client_ = std::make_unique<ActionClient>(nh_, "execute_maneuver", false);
@@ -137,6 +139,53 @@ OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh
   sweep_srv_ = pnh.advertiseService("request_sweep", &OperatorConsoleNode::onSweepService, this);
   command_sub_ = nh_.subscribe("operator_command", 10, &OperatorConsoleNode::onCommand, this);
   preview_sub_ = nh_.subscribe("maneuver_preview", 10, &OperatorConsoleNode::onPreview, this);
+  // The goal rviz sent (the customiser's input): the preview on screen no longer answers it.
+  goal_sub_ = nh_.subscribe("/move_base_simple/goal", 10, &OperatorConsoleNode::onGoal, this);
+  refusal_sub_ = nh_.subscribe("maneuver_refusal", 10, &OperatorConsoleNode::onRefusal, this);
+  sweep_sub_ = nh_.subscribe("sweep", 10, &OperatorConsoleNode::onSweep, this);
+}
+
+void OperatorConsoleNode::onGoal(const geometry_msgs::PoseStampedConstPtr& goal)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  // A preview planned after the goal was sent already answers it (it may overtake the goal here).
+  if (logic_.previewId() != 0 && !goal->header.stamp.isZero() && preview_.header.stamp >= goal->header.stamp)
+    return;
+  const std::uint32_t withdrawn = logic_.withdrawPreview();
+  if (!shown_marker_.empty())
+  {
+    markers_->erase(shown_marker_);
+    shown_marker_.clear();
+    markers_->applyChanges();
+  }
+  refusal_code_ = 0;
+  refusal_reason_.clear();
+  std::ostringstream text;
+  text.precision(2);
+  text << std::fixed << "planning the goal " << goal->pose.position.x << ", " << goal->pose.position.y;
+  if (withdrawn != 0)
+    text << " (preview " << withdrawn << " withdrawn)";
+  publishStatus(text.str());
+}
+
+void OperatorConsoleNode::onRefusal(const rover_turn_assist::ManeuverRefusalConstPtr& refusal)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  refusal_code_ = refusal->error_code;
+  refusal_reason_ = refusal->reason;
+  if (logic_.state() != teleop::ConsoleState::Executing)
+    publishProgressText("goal refused: " + refusal->reason);
+  publishStatus("goal refused (" + refusal->error_name + "): " + refusal->reason);
+}
+
+void OperatorConsoleNode::onSweep(const rover_turn_assist::SweepInfoConstPtr& sweep)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
+  sweep_id_ = sweep->sweep_id;
+  sweep_scans_done_ = sweep->scan_count;
+  sweep_progress_ = 1.0;
+  publishStatus("sweep " + std::to_string(sweep->sweep_id) + " done (" + std::to_string(sweep->scan_count) + " scans)");
 }
 
 void OperatorConsoleNode::onPreview(const rover_turn_assist::ManeuverConstPtr& maneuver)
@@ -158,6 +207,8 @@ void OperatorConsoleNode::takePreview(const rover_turn_assist::Maneuver& maneuve
     return;
   }
   preview_ = maneuver;
+  refusal_code_ = 0;
+  refusal_reason_.clear();
   if (logic_.state() == teleop::ConsoleState::Previewing)
     showPreviewMarker();
   publishStatus("preview " + summary(maneuver) +
@@ -288,6 +339,7 @@ void OperatorConsoleNode::startExecution()
       [this, id](const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f) { onActionFeedback(id, f); });
   publishStatus("executing " + summary(executing_));
   publishProgressText("executing " + summary(executing_));
+  publishExecution();
 }
 
 void OperatorConsoleNode::onActionFeedback(std::uint32_t id, const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f)
@@ -299,8 +351,12 @@ void OperatorConsoleNode::onActionFeedback(std::uint32_t id, const rover_turn_as
   const bool new_segment = f->segment_index != segment_index_;
   segment_index_ = f->segment_index;
   progress_ = f->progress;
-  const std::string text = teleop::progressText(f->segment_index, executing_.segments.size(), f->progress);
+  const std::string text = teleop::progressText(f->segment_index, executing_.segments.size(), f->progress,
+                                                teleop::remainingS(f->progress, executing_.metrics.duration_s));
   publishProgressText("maneuver " + std::to_string(id) + ": " + text);
+  // Redrawn per segment and per percent: the bridge's feedback rate would flood a delayed link.
+  if (new_segment || std::abs(progress_ - shown_progress_) >= 0.01)
+    publishExecution();
   publishStatus(text, new_segment);
 }
 
@@ -327,6 +383,7 @@ void OperatorConsoleNode::onActionDone(std::uint32_t id, const actionlib::Simple
     progress_ = 1.0;
   logic_.onExecutionDone(outcome, message);
   finished_id_ = id;
+  publishExecution();
   publishProgressText("maneuver " + std::to_string(id) + " " + teleop::toString(outcome));
   if (logic_.state() == teleop::ConsoleState::Previewing)
     showPreviewMarker();
@@ -390,6 +447,7 @@ teleop::Decision OperatorConsoleNode::requestSweep()
 {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_REQUESTED;
     publishStatus("requesting a new sweep");
   }
   std_srvs::Trigger srv;
@@ -399,6 +457,12 @@ teleop::Decision OperatorConsoleNode::requestSweep()
   {
     publishStatus("sweep request failed: start_sweep is not available");
     return {false, "start_sweep is not available"};
+  }
+  if (srv.response.success)
+  {
+    sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_RUNNING;
+    sweep_scans_done_ = 0;
+    sweep_progress_ = 0.0;
   }
   publishStatus(std::string(srv.response.success ? "sweep started" : "sweep refused") +
                 (srv.response.message.empty() ? "" : ": " + srv.response.message));
@@ -481,28 +545,131 @@ void OperatorConsoleNode::watchExecutor()
 
 void OperatorConsoleNode::publishStatus(const std::string& message, bool log_info)
 {
-  nlohmann::json status;
-  status["state"] = teleop::toString(logic_.state());
-  status["auto_execute"] = logic_.autoExecute();
-  status["preview_id"] = logic_.previewId();
-  status["executing_id"] = logic_.executingId();
-  status["finished_id"] = finished_id_;
-  status["method"] = logic_.state() == teleop::ConsoleState::Executing ? executing_.method : preview_.method;
-  status["segment_index"] = segment_index_;
-  status["progress"] = progress_;
-  status["outcome"] = teleop::toString(logic_.lastOutcome());
-  status["outcome_message"] = logic_.lastMessage();
-  status["final_position_error_m"] = final_position_error_m_;
-  status["final_heading_error_rad"] = final_heading_error_rad_;
-  status["executor_connected"] = executor_connected_;
-  status["message"] = message;
-  std_msgs::String msg;
-  msg.data = status.dump();
-  status_pub_.publish(msg);
+  using Status = rover_turn_assist::OperatorStatus;
+  Status s;
+  s.header.stamp = ros::Time::now();
+  const bool executing = logic_.state() == teleop::ConsoleState::Executing;
+  switch (logic_.state())
+  {
+    case teleop::ConsoleState::Idle:
+      s.state = Status::IDLE;
+      break;
+    case teleop::ConsoleState::Previewing:
+      s.state = Status::PREVIEWING;
+      break;
+    case teleop::ConsoleState::Executing:
+      s.state = Status::EXECUTING;
+      break;
+  }
+  s.state_name = teleop::toString(logic_.state());
+  s.auto_execute = logic_.autoExecute();
+  s.preview_id = logic_.previewId();
+  s.executing_id = logic_.executingId();
+  s.finished_id = finished_id_;
+  s.method = executing ? executing_.method : preview_.method;
+  s.segment_index = segment_index_;
+  s.segment_count = executing ? static_cast<std::uint32_t>(executing_.segments.size()) : 0u;
+  s.progress = progress_;
+  s.remaining_s = executing ? teleop::remainingS(progress_, executing_.metrics.duration_s) : 0.0;
+  switch (logic_.lastOutcome())
+  {
+    case teleop::Outcome::None:
+      s.outcome = Status::OUTCOME_NONE;
+      break;
+    case teleop::Outcome::Succeeded:
+      s.outcome = Status::OUTCOME_SUCCEEDED;
+      break;
+    case teleop::Outcome::Failed:
+      s.outcome = Status::OUTCOME_FAILED;
+      break;
+    case teleop::Outcome::Cancelled:
+      s.outcome = Status::OUTCOME_CANCELLED;
+      break;
+  }
+  s.outcome_name = teleop::toString(logic_.lastOutcome());
+  s.outcome_message = logic_.lastMessage();
+  s.final_position_error_m = final_position_error_m_;
+  s.final_heading_error_rad = final_heading_error_rad_;
+  s.executor_connected = executor_connected_;
+  s.refusal_code = refusal_code_;
+  s.refusal_reason = refusal_reason_;
+  s.sweep_state = sweep_state_;
+  s.sweep_id = sweep_id_;
+  s.sweep_scans_done = sweep_scans_done_;
+  s.sweep_progress = sweep_progress_;
+  s.message = message;
+  status_pub_.publish(s);
   if (log_info)
     ROS_INFO("operator_console: %s", message.c_str());
   else
     ROS_DEBUG("operator_console: %s", message.c_str());
+}
+
+void OperatorConsoleNode::publishExecution()
+{
+  namespace mv = maneuvers;
+  mv::Path path;
+  for (const auto& s : executing_.segments)
+  {
+    mv::Segment seg;
+    seg.type = s.type == s.ARC ? mv::SegmentType::Arc : mv::SegmentType::Straight;
+    seg.direction = s.direction == s.REVERSE ? -1 : 1;
+    seg.steering_rad = s.steering_rad;
+    seg.curvature_1pm = s.curvature_1pm;
+    seg.length_m = s.length_m;
+    seg.start = {s.start_pose.x, s.start_pose.y, s.start_pose.theta};
+    path.segments.push_back(seg);
+  }
+  const teleop::ExecutionView view = teleop::executionView(path, segment_index_, progress_);
+  shown_progress_ = progress_;
+
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker clear;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+  auto lines = [&](const std::string& ns, const std::vector<mv::Point2d>& points, double width, float r, float g,
+                   float b) {
+    if (points.empty())
+      return;
+    visualization_msgs::Marker m;
+    m.header.frame_id = executing_.header.frame_id;
+    m.ns = ns;
+    m.type = visualization_msgs::Marker::LINE_LIST;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.pose.position.z = 0.03;  // above the preview's lines
+    m.scale.x = width;
+    m.color.r = r;
+    m.color.g = g;
+    m.color.b = b;
+    m.color.a = 1.0f;
+    for (const auto& p : points)
+    {
+      geometry_msgs::Point q;
+      q.x = p.x_m;
+      q.y = p.y_m;
+      m.points.push_back(q);
+    }
+    markers.markers.push_back(m);
+  };
+  lines("driven", view.driven, 0.03, 0.55f, 0.55f, 0.55f);
+  lines("current_segment", view.current, 0.06, 1.0f, 0.85f, 0.1f);
+  lines("ahead_forward", view.ahead_forward, 0.02, 0.1f, 0.8f, 0.1f);
+  lines("ahead_reverse", view.ahead_reverse, 0.02, 0.9f, 0.1f, 0.1f);
+  visualization_msgs::Marker text;
+  text.header.frame_id = executing_.header.frame_id;
+  text.ns = "time_left";
+  text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  text.action = visualization_msgs::Marker::ADD;
+  text.pose = poseFrom2D(executing_.goal, 0.45);
+  text.scale.z = 0.15;
+  text.color.r = text.color.g = text.color.b = text.color.a = 1.0f;
+  const bool running = logic_.state() == teleop::ConsoleState::Executing && logic_.executingId() == executing_.id;
+  text.text = running ? teleop::progressText(segment_index_, executing_.segments.size(), progress_,
+                                             teleop::remainingS(progress_, executing_.metrics.duration_s))
+                      : "maneuver " + std::to_string(executing_.id) + " " + teleop::toString(logic_.lastOutcome());
+  markers.markers.push_back(text);
+  execution_pub_.publish(markers);
 }
 
 void OperatorConsoleNode::publishProgressText(const std::string& text)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 
 #include "rover_turn_assist/ElevationMap.h"
 #include "rover_turn_assist/PlanManeuver.h"
@@ -51,6 +52,40 @@ nlohmann::json maneuverToJson(const rover_turn_assist::Maneuver& m)
                   {"min_clearance_m", m.metrics.min_clearance_m},
                   {"planning_time_s", m.metrics.planning_time_s}};
   return j;
+}
+
+nlohmann::json statusToJson(const rover_turn_assist::OperatorStatus& s)
+{
+  return {{"state", s.state_name},
+          {"auto_execute", static_cast<bool>(s.auto_execute)},
+          {"preview_id", s.preview_id},
+          {"executing_id", s.executing_id},
+          {"finished_id", s.finished_id},
+          {"method", s.method},
+          {"segment_index", s.segment_index},
+          {"segment_count", s.segment_count},
+          {"progress", s.progress},
+          {"remaining_s", s.remaining_s},
+          {"outcome", s.outcome_name},
+          {"outcome_message", s.outcome_message},
+          {"final_position_error_m", s.final_position_error_m},
+          {"final_heading_error_rad", s.final_heading_error_rad},
+          {"executor_connected", static_cast<bool>(s.executor_connected)},
+          {"refusal_code", s.refusal_code},
+          {"refusal_reason", s.refusal_reason},
+          {"sweep_state", s.sweep_state},
+          {"sweep_id", s.sweep_id},
+          {"sweep_progress", s.sweep_progress},
+          {"message", s.message}};
+}
+
+std::string refusalText(const rover_turn_assist::ManeuverRefusal& r)
+{
+  static const char* const parts[] = {"input", "holonomic_planner", "goal_footprint", "start_footprint",
+                                      "customiser"};
+  const std::string part = r.refused_by < std::size(parts) ? parts[r.refused_by] : "unknown part";
+  return "goal refused by " + part + " (" + r.error_name + "): " + r.reason +
+         (r.detail.empty() || r.detail == r.reason ? "" : " [" + r.detail + "]");
 }
 
 nlohmann::json MissionReport::toJson() const
@@ -103,22 +138,17 @@ OperatorScript::OperatorScript(ros::NodeHandle nh, teleop::MissionOptions option
         std::lock_guard<std::mutex> lock(mutex_);
         last_preview_ = *m;
       }));
-  subs_.push_back(nh_.subscribe<std_msgs::String>(
-      "operator_status", 50, [this](const std_msgs::StringConstPtr& m) { onStatus(m->data); }));
-}
-
-void OperatorScript::onStatus(const std::string& json)
-{
-  try
-  {
-    auto parsed = nlohmann::json::parse(json);
-    std::lock_guard<std::mutex> lock(mutex_);
-    status_ = std::move(parsed);
-  }
-  catch (const nlohmann::json::exception& e)
-  {
-    ROS_WARN_THROTTLE(5.0, "operator_script: unreadable operator_status: %s", e.what());
-  }
+  subs_.push_back(nh_.subscribe<rover_turn_assist::ManeuverRefusal>(
+      "maneuver_refusal", 5, [this](const rover_turn_assist::ManeuverRefusalConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        refusals_.push_back(*m);
+      }));
+  subs_.push_back(nh_.subscribe<rover_turn_assist::OperatorStatus>(
+      "operator_status", 50, [this](const rover_turn_assist::OperatorStatusConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        status_ = *m;
+        have_status_ = true;
+      }));
 }
 
 template <typename Pred>
@@ -289,8 +319,23 @@ MissionReport OperatorScript::run()
       report.maneuver = maneuverToJson(preview);
       return true;
     };
+    // The customiser answers the goal with a preview or a refusal; the refusal carries the goal
+    // as sent, so its header says it answers this goal and not an earlier one.
+    const auto refusal_of_goal = [&]() -> const rover_turn_assist::ManeuverRefusal* {
+      for (auto it = refusals_.rbegin(); it != refusals_.rend(); ++it)
+        if (it->goal.header.stamp == goal_msg.header.stamp && it->goal.header.frame_id == goal_msg.header.frame_id)
+          return &*it;
+      return nullptr;
+    };
     if (!stage(report, "preview", [&] {
-          if (!wait_preview(known_preview))
+          const bool answered =
+              waitFor([&] { return (last_preview_ && last_preview_->id != known_preview) || refusal_of_goal(); });
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (const auto* refusal = refusal_of_goal())
+              return fail(refusalText(*refusal));
+          }
+          if (!answered || !wait_preview(known_preview))
             return fail("no maneuver_preview" + whyNoPreview(goal_msg));
           return "maneuver " + std::to_string(preview.id) + ": " + preview.method + ", " +
                  std::to_string(preview.metrics.length_m) + " m, " + std::to_string(preview.metrics.cusps) + " cusps";
@@ -313,18 +358,17 @@ MissionReport OperatorScript::run()
           bool auto_execute = false;
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            auto_execute = status_.value("auto_execute", false);
+            auto_execute = have_status_ && status_.auto_execute;
           }
           if (!auto_execute)
             command("execute " + std::to_string(id));
-          if (!waitFor([&] { return status_.value("finished_id", 0u) == id; }))
+          if (!waitFor([&] { return have_status_ && status_.finished_id == id; }))
             return fail("maneuver " + std::to_string(id) + " did not finish (c167_bridge_node execute_maneuver)");
           std::lock_guard<std::mutex> lock(mutex_);
-          const std::string outcome = status_.value("outcome", "");
-          if (outcome != "succeeded")
-            return fail("maneuver " + std::to_string(id) + " " + outcome + ": " + status_.value("outcome_message", ""));
+          if (status_.outcome != rover_turn_assist::OperatorStatus::OUTCOME_SUCCEEDED)
+            return fail("maneuver " + std::to_string(id) + " " + status_.outcome_name + ": " + status_.outcome_message);
           return "maneuver " + std::to_string(id) + " succeeded, bridge's final error " +
-                 std::to_string(status_.value("final_position_error_m", 0.0)) + " m";
+                 std::to_string(status_.final_position_error_m) + " m";
         }))
       return false;
     return !options_.second_sweep || sweep_stages("second_");
@@ -334,7 +378,8 @@ MissionReport OperatorScript::run()
     report.end = *end;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    report.status = status_;
+    if (have_status_)
+      report.status = statusToJson(status_);
   }
   report.success = ok;
   if (!options_.report_path.empty())

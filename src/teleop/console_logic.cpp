@@ -83,6 +83,15 @@ void ConsoleLogic::onExecutionDone(Outcome outcome, const std::string& message)
   state_ = preview_id_ != 0 ? ConsoleState::Previewing : ConsoleState::Idle;
 }
 
+std::uint32_t ConsoleLogic::withdrawPreview()
+{
+  const std::uint32_t id = preview_id_;
+  preview_id_ = 0;
+  if (state_ == ConsoleState::Previewing)
+    state_ = ConsoleState::Idle;
+  return id;
+}
+
 std::string toString(ConsoleState state)
 {
   switch (state)
@@ -113,10 +122,25 @@ std::string toString(Outcome outcome)
   return "unknown";
 }
 
-std::string progressText(std::uint32_t segment_index, std::size_t segment_count, double progress)
+namespace
 {
-  const double clamped = std::isfinite(progress) ? std::clamp(progress, 0.0, 1.0) : 0.0;
-  return "segment " + std::to_string(segment_index + 1) + "/" + std::to_string(segment_count) + ", " +
-         std::to_string(static_cast<int>(std::lround(clamped * 100.0))) + " %";
+double clampProgress(double progress)
+{
+  return std::isfinite(progress) ? std::clamp(progress, 0.0, 1.0) : 0.0;
+}
+}  // namespace
+
+std::string progressText(std::uint32_t segment_index, std::size_t segment_count, double progress, double remaining_s)
+{
+  std::string text = "segment " + std::to_string(segment_index + 1) + "/" + std::to_string(segment_count) + ", " +
+                     std::to_string(static_cast<int>(std::lround(clampProgress(progress) * 100.0))) + " %";
+  if (std::isfinite(remaining_s) && remaining_s >= 0.0)
+    text += ", " + std::to_string(static_cast<long>(std::lround(remaining_s))) + " s left";
+  return text;
+}
+
+double remainingS(double progress, double duration_s)
+{
+  return (1.0 - clampProgress(progress)) * duration_s;
 }
 }  // namespace rover_turn_assist::teleop

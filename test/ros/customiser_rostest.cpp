@@ -292,16 +292,21 @@ TEST_F(CustomiserNode, UTurnInTheCorridorBySevenAtomicAndSmooth)
       const auto mk = markers();
       return mk.markers.size() >= 4 && mk.markers.back().header.stamp == m.header.stamp;
     }));
-    bool forward = false, reverse = false, cusps = false, text = false;
+    bool forward = false, reverse = false, cusps = false, text = false, goal = false;
+    std::size_t cusp_outlines = 0;
     for (const auto& mk : markers().markers)
     {
-      forward |= mk.ns == "footprint_forward" && !mk.points.empty();
-      reverse |= mk.ns == "footprint_reverse" && !mk.points.empty();
+      forward |= mk.ns == "path_forward" && !mk.points.empty();
+      reverse |= mk.ns == "path_reverse" && !mk.points.empty();
       cusps |= mk.ns == "cusps" && mk.points.size() == m.metrics.cusps;
+      if (mk.ns == "footprint_cusps")
+        cusp_outlines = mk.points.size() / 8;  // four lines of two points per outline
+      goal |= mk.ns == "footprint_goal" && mk.points.size() == 8;
       text |= mk.ns == "summary" && mk.text.find(method) != std::string::npos &&
               mk.text.find("cusps") != std::string::npos;
     }
-    EXPECT_TRUE(forward && reverse && cusps && text) << method;
+    EXPECT_TRUE(forward && reverse && cusps && text && goal) << method;
+    EXPECT_EQ(cusp_outlines, m.metrics.cusps) << "an outline at every cusp, and only there";
   }
 }
 

@@ -1,13 +1,20 @@
 // The operator's first step in a real rviz: 2D Nav Goal on rviz/operator.rviz publishes a
 // geometry_msgs/PoseStamped on /move_base_simple/goal in the fixed frame (map). With ~with_preview
 // the customiser and planner run too: the test publishes a free traversability grid and checks
-// that the goal from rviz comes back as a maneuver preview ending at that goal.
+// that the goal from rviz comes back as a maneuver preview ending at that goal. With ~with_refusal
+// the ground beyond x = 1.3 m is unknown: a first goal (sent by the test) gets a preview, the rviz
+// goal on the unknown ground is refused, and the screenshots show the red refusal at the goal and
+// the first preview gone.
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/ManeuverRefusal.h"
+#include "rover_turn_assist/PlanManeuver.h"
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/package.h>
 #include <ros/ros.h>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -75,6 +82,21 @@ int onDisplay(const std::string& display, const std::string& command)
   return std::system(("DISPLAY=" + display + " " + command).c_str());
 }
 
+// Pixels of a screenshot within the rectangle whose colour passes the test.
+template <typename Colour>
+int countPixels(const std::string& png, int x0, int y0, int x1, int y1, Colour colour)
+{
+  const cv::Mat image = cv::imread(png, cv::IMREAD_COLOR);
+  int n = 0;
+  for (int y = std::max(0, y0); y < std::min(image.rows, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(image.cols, x1); ++x)
+    {
+      const cv::Vec3b bgr = image.at<cv::Vec3b>(y, x);
+      n += colour(bgr[2], bgr[1], bgr[0]);
+    }
+  return n;
+}
+
 template <typename Pred>
 bool spinUntil(Pred pred, double bound_s)
 {
@@ -106,7 +128,8 @@ TEST(RvizGoal, NavGoalToolPublishesAPoseInTheMapFrame)
   const std::string display = ":" + number;
 
   ros::NodeHandle nh;
-  const bool with_preview = ros::NodeHandle("~").param("with_preview", false);
+  const bool with_refusal = ros::NodeHandle("~").param("with_refusal", false);
+  const bool with_preview = with_refusal || ros::NodeHandle("~").param("with_preview", false);
   ros::Publisher grid_pub = nh.advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
   if (with_preview)
   {
@@ -121,11 +144,18 @@ TEST(RvizGoal, NavGoalToolPublishesAPoseInTheMapFrame)
     grid.info.origin.position.y = -2.0;
     grid.info.origin.orientation.w = 1.0;
     grid.data.assign(grid.info.width * grid.info.height, 0);
+    if (with_refusal)
+      for (std::uint32_t cy = 0; cy < grid.info.height; ++cy)
+        for (std::uint32_t cx = 66; cx < grid.info.width; ++cx)  // x >= 1.3 m: never seen
+          grid.data[cy * grid.info.width + cx] = -1;
     grid_pub.publish(grid);
   }
   std::vector<rover_turn_assist::Maneuver> previews;
   auto preview_sub = nh.subscribe<rover_turn_assist::Maneuver>(
       "maneuver_preview", 10, [&](const rover_turn_assist::ManeuverConstPtr& m) { previews.push_back(*m); });
+  std::vector<rover_turn_assist::ManeuverRefusal> refusals;
+  auto refusal_sub = nh.subscribe<rover_turn_assist::ManeuverRefusal>(
+      "maneuver_refusal", 10, [&](const rover_turn_assist::ManeuverRefusalConstPtr& m) { refusals.push_back(*m); });
   std::vector<geometry_msgs::PoseStamped> goals;
   auto sub = nh.subscribe<geometry_msgs::PoseStamped>(
       "/move_base_simple/goal", 10, [&](const geometry_msgs::PoseStampedConstPtr& m) { goals.push_back(*m); });
@@ -136,6 +166,24 @@ TEST(RvizGoal, NavGoalToolPublishesAPoseInTheMapFrame)
       << "no rviz window appeared";
   // The SetGoal tool advertises its topic when rviz has loaded the configuration.
   ASSERT_TRUE(spinUntil([&] { return sub.getNumPublishers() > 0; }, 60.0)) << "rviz never advertised the goal topic";
+  const std::string before_png = g_artefact_dir + "/rviz_before_refusal.png";
+  if (with_refusal)
+  {
+    // The operator's previous goal, 20 cm ahead on seen ground: its preview is on screen.
+    ros::Publisher goal_pub = nh.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 1);
+    // A goal is not latched: send it once the customiser (besides this test) listens.
+    ASSERT_TRUE(spinUntil([&] { return goal_pub.getNumSubscribers() >= 2; }, 30.0));
+    geometry_msgs::PoseStamped first;
+    first.header.frame_id = "map";
+    first.header.stamp = ros::Time::now();
+    first.pose.position.x = 0.5;
+    first.pose.orientation.w = 1.0;
+    goal_pub.publish(first);
+    ASSERT_TRUE(spinUntil([&] { return !previews.empty(); }, 60.0)) << "no preview for the first goal";
+    spinUntil([] { return false; }, 2.0);
+    onDisplay(display, "import -window root '" + before_png + "'");
+    goals.clear();
+  }
 
   // Without a window manager the window sits at (0, 0); the render view fills the area right of
   // the Displays dock, and its centre looks at the view's focal point on the ground plane.
@@ -164,6 +212,33 @@ TEST(RvizGoal, NavGoalToolPublishesAPoseInTheMapFrame)
   EXPECT_TRUE(std::isfinite(goal.pose.position.x) && std::isfinite(goal.pose.position.y));
   if (!with_preview)
     return;
+  if (with_refusal)
+  {
+    ASSERT_TRUE(spinUntil(
+        [&] { return !refusals.empty() && refusals.back().goal.header.stamp == goal.header.stamp; }, 60.0))
+        << "no maneuver_refusal for the rviz goal on unknown ground";
+    EXPECT_EQ(refusals.back().error_code, rover_turn_assist::PlanManeuver::Response::GOAL_UNKNOWN)
+        << refusals.back().reason;
+    spinUntil([] { return false; }, 2.0);
+    const std::string after_png = g_artefact_dir + "/rviz_refusal.png";
+    onDisplay(display, "import -window root '" + after_png + "'");
+    // The refusal's red (1.0, 0.1, 0.1) text and outline around the goal's screen position (the
+    // drag started there; the text stands 0.6 m above it).
+    const auto red = [](int r, int g, int b) { return r > 200 && g < 80 && b < 80; };
+    const int red_before = countPixels(before_png, x - 300, y - 250, x + 300, y + 100, red);
+    const int red_after = countPixels(after_png, x - 300, y - 250, x + 300, y + 100, red);
+    EXPECT_GT(red_after, red_before + 200) << "no red refusal at the goal (" << red_before << " -> " << red_after << ")";
+    // The previous preview's thick yellow goal outline is withdrawn (its path lies under the
+    // rover's body). The render view only: the Displays dock on the left has coloured icons.
+    const auto yellow = [](int r, int g, int b) { return r > 200 && g > 170 && b < 90; };
+    const int view_x0 = 380, view_y0 = 70, view_x1 = 1270, view_y1 = 920;
+    const int yellow_before = countPixels(before_png, view_x0, view_y0, view_x1, view_y1, yellow);
+    const int yellow_after = countPixels(after_png, view_x0, view_y0, view_x1, view_y1, yellow);
+    EXPECT_GT(yellow_before, 50) << "the first preview was not on screen";
+    EXPECT_LT(yellow_after, 10) << "the first preview's goal outline is still shown (" << yellow_before << " -> "
+                                << yellow_after << ")";
+    return;
+  }
 
   ASSERT_TRUE(spinUntil([&] { return !previews.empty(); }, 60.0)) << "no maneuver_preview for the rviz goal";
   const auto& preview = previews.back();

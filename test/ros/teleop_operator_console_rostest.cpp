@@ -1,6 +1,8 @@
 // operator_console_node between a fake customiser (previews, plan_maneuver) and a fake bridge
-// (execute_maneuver action server, start_sweep): menu, command topic, services, auto_execute.
+// (execute_maneuver action server, start_sweep): menu, command topic, services, auto_execute, a
+// new goal withdrawing the preview, refusals and sweeps in the typed status.
 #include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -17,7 +19,11 @@
 
 #include "rover_turn_assist/ExecuteManeuverAction.h"
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/ManeuverRefusal.h"
+#include "rover_turn_assist/OperatorStatus.h"
 #include "rover_turn_assist/PlanManeuver.h"
+#include "rover_turn_assist/SweepInfo.h"
+#include "rover_turn_assist/nodes/operator_script.h"
 
 namespace
 {
@@ -58,11 +64,17 @@ public:
     preview_pub_ = nh_.advertise<rover_turn_assist::Maneuver>("maneuver_preview", 10);
     command_pub_ = nh_.advertise<std_msgs::String>("operator_command", 10);
     feedback_pub_ = nh_.advertise<visualization_msgs::InteractiveMarkerFeedback>("operator_console/feedback", 10);
-    status_sub_ = nh_.subscribe<std_msgs::String>("operator_status", 100, [this](const std_msgs::StringConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_ = nlohmann::json::parse(m->data);
-      statuses_.push_back(status_);
-    });
+    goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 10);
+    refusal_pub_ = nh_.advertise<rover_turn_assist::ManeuverRefusal>("maneuver_refusal", 10);
+    sweep_pub_ = nh_.advertise<rover_turn_assist::SweepInfo>("sweep", 10);
+    // The typed status as JSON with the message's field names (as operator_script reports it).
+    status_sub_ = nh_.subscribe<rover_turn_assist::OperatorStatus>(
+        "operator_status", 100, [this](const rover_turn_assist::OperatorStatusConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          status_ = rover_turn_assist::nodes::statusToJson(*m);
+          typed_ = *m;
+          statuses_.push_back(status_);
+        });
     plan_srv_ = nh_.advertiseService<rover_turn_assist::PlanManeuver::Request, rover_turn_assist::PlanManeuver::Response>(
         "plan_maneuver", [this](auto& req, auto& res) {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -101,7 +113,42 @@ public:
         return true;
     return false;
   }
+  rover_turn_assist::OperatorStatus typed()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return typed_;
+  }
   void preview(std::uint32_t id) { preview_pub_.publish(maneuver(id, "seven_atomic")); }
+  void goal()
+  {
+    geometry_msgs::PoseStamped g;
+    g.header.frame_id = "map";
+    g.header.stamp = ros::Time::now();
+    g.pose.position.x = 2.0;
+    g.pose.orientation.w = 1.0;
+    goal_pub_.publish(g);
+  }
+  void refuse(const std::string& reason)
+  {
+    rover_turn_assist::ManeuverRefusal r;
+    r.error_code = rover_turn_assist::PlanManeuver::Response::GOAL_UNKNOWN;
+    r.error_name = "GOAL_UNKNOWN";
+    r.refused_by = rover_turn_assist::ManeuverRefusal::GOAL_FOOTPRINT;
+    r.reason = reason;
+    refusal_pub_.publish(r);
+  }
+  void sweepDone(std::uint32_t id)
+  {
+    rover_turn_assist::SweepInfo s;
+    s.sweep_id = id;
+    s.scan_count = 40;
+    sweep_pub_.publish(s);
+  }
+  bool connectedForGoals() const
+  {
+    return goal_pub_.getNumSubscribers() > 0 && refusal_pub_.getNumSubscribers() > 0 &&
+           sweep_pub_.getNumSubscribers() > 0;
+  }
   void command(const std::string& line)
   {
     std_msgs::String m;
@@ -169,7 +216,11 @@ private:
   ros::Publisher preview_pub_;
   ros::Publisher command_pub_;
   ros::Publisher feedback_pub_;
+  ros::Publisher goal_pub_;
+  ros::Publisher refusal_pub_;
+  ros::Publisher sweep_pub_;
   ros::Subscriber status_sub_;
+  rover_turn_assist::OperatorStatus typed_;
   ros::ServiceServer plan_srv_;
   ros::ServiceServer sweep_srv_;
   std::mutex mutex_;
@@ -268,6 +319,42 @@ TEST(OperatorConsole, CommandsAndServicesForScripts)
   ASSERT_TRUE(spinUntil([&] { return rover.status()["outcome"] == "cancelled"; }));
   EXPECT_EQ(rover.status()["state"], "idle");
   rover.hold = false;
+}
+
+TEST(OperatorConsole, NewGoalWithdrawsThePreviewAndARefusalIsReported)
+{
+  FakeRover rover("/");
+  rover.waitConnected();
+  ASSERT_TRUE(spinUntil([&] { return rover.connectedForGoals(); }));
+  rover.preview(30);
+  ASSERT_TRUE(spinUntil([&] { return rover.status()["preview_id"] == 30; }));
+  rover.goal();
+  ASSERT_TRUE(spinUntil([&] { return rover.status()["preview_id"] == 0; }));
+  EXPECT_EQ(rover.status()["state"], "idle");
+  EXPECT_NE(rover.status()["message"].get<std::string>().find("preview 30 withdrawn"), std::string::npos)
+      << rover.status()["message"];
+  rover.command("execute 30");
+  ASSERT_TRUE(spinUntil([&] {
+    return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos;
+  }));
+
+  rover.refuse("goal is on ground the rover has not seen yet: request a sweep");
+  ASSERT_TRUE(spinUntil([&] { return rover.typed().refusal_code != 0; }));
+  EXPECT_EQ(rover.typed().refusal_code, rover_turn_assist::PlanManeuver::Response::GOAL_UNKNOWN);
+  EXPECT_EQ(rover.typed().refusal_reason, "goal is on ground the rover has not seen yet: request a sweep");
+  EXPECT_EQ(rover.typed().state, rover_turn_assist::OperatorStatus::IDLE);
+  // The next preview answers a goal again: the refusal is cleared.
+  rover.preview(31);
+  ASSERT_TRUE(spinUntil([&] { return rover.typed().preview_id == 31; }));
+  EXPECT_EQ(rover.typed().refusal_code, 0);
+  EXPECT_EQ(rover.typed().state, rover_turn_assist::OperatorStatus::PREVIEWING);
+
+  rover.sweepDone(12);
+  ASSERT_TRUE(spinUntil([&] { return rover.typed().sweep_id == 12; }));
+  EXPECT_EQ(rover.typed().sweep_state, rover_turn_assist::OperatorStatus::SWEEP_IDLE);
+  EXPECT_DOUBLE_EQ(rover.typed().sweep_progress, 1.0);
+  rover.command("cancel");
+  ASSERT_TRUE(spinUntil([&] { return rover.status()["state"] == "idle"; }));
 }
 
 TEST(OperatorConsole, AutoExecuteRunsPreviewsWithoutConfirmation)

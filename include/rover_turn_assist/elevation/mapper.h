@@ -38,6 +38,7 @@ public:
   {
     ElevationMap map;
     common::OccupancyGrid traversability;
+    common::OccupancyGrid knowledge;  ///< layer::KNOWLEDGE as knowledgeGrid() values (ground_knowledge)
   };
   /// Snapshot, filter and classify; with the robot's pose (in frame_id) the configured
   /// assumed-free areas are placed there. @throw DataError if a filter lacks a layer.

@@ -14,6 +14,14 @@ struct CheckerConfig
   bool unknown_is_obstacle = true;  ///< treat -1 cells as obstacles
 };
 
+/// What a footprint overlaps: why a pose collides.
+struct FootprintContact
+{
+  bool lethal = false;   ///< a cell with a value >= lethal_threshold
+  bool unknown = false;  ///< a -1 cell (whether or not unknown_is_obstacle)
+  bool outside = false;  ///< the footprint leaves the grid
+};
+
 /// Exact footprint test: a pose collides if the rectangle's interior overlaps any obstacle cell
 /// or any cell outside the grid. A distance transform accepts poses far from every obstacle
 /// without visiting the footprint's cells.
@@ -31,6 +39,8 @@ public:
   }
   /// true if the footprint at the pose (grid frame) touches an obstacle cell or leaves the grid.
   bool collides(const Pose2& pose) const;
+  /// Every kind of cell the footprint at the pose overlaps (the same overlap test as collides()).
+  FootprintContact contact(const Pose2& pose) const;
   /// true if every sample (spacing <= half a cell, at most 2 cm) is collision-free.
   bool pathFree(const Path& path) const;
   /// Centre of the cell to the centre of the nearest obstacle cell (the ring outside the grid counts) [m]:
@@ -45,6 +55,10 @@ public:
   double sampleStepM() const;
 
 private:
+  /// true if a cell (possibly outside the grid) with is(cx, cy) overlaps the footprint's interior.
+  template <typename Predicate>
+  bool overlapsCell(const Pose2& pose, Predicate is) const;
+
   common::OccupancyGrid grid_;
   VehicleModel vehicle_;
   CheckerConfig config_;

@@ -34,6 +34,7 @@ enum class ManeuverError
   GoalInvalid,
   StartInObstacle,
   GoalInObstacle,
+  GoalUnknown,  ///< the goal footprint touches no obstacle, only ground not seen yet (unknown_is_obstacle)
   NoPath,
   NoMap
 };

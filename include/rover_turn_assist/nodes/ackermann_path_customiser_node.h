@@ -7,12 +7,14 @@
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/Marker.h>
 
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/ManeuverRefusal.h"
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
 
@@ -34,6 +36,8 @@ private:
   {
     uint8_t error_code = PlanManeuver::Response::NO_PATH;
     std::string message;
+    std::string holonomic_failure;  ///< why plan_holonomic gave no path (empty: it gave some or was not asked)
+    std::optional<maneuvers::ManeuverError> planner_error;  ///< set when the maneuver planner ran
     Maneuver maneuver;
   };
 
@@ -46,8 +50,17 @@ private:
   Outcome plan(const std::optional<geometry_msgs::PoseStamped>& start, const geometry_msgs::PoseStamped& goal,
                const std::string& method_name);
   std::vector<maneuvers::Waypoints> holonomicPaths(const maneuvers::Pose2& start, const maneuvers::Pose2& goal,
-                                                   std::string& note);
+                                                   std::string& failure);
   void publish(const Maneuver& maneuver, const maneuvers::Path& path);
+  /// A new goal: the previous preview's path and markers go, a "planning" note marks the goal.
+  void withdrawPreview(const geometry_msgs::PoseStamped& goal);
+  /// maneuver_refusal and the red marker at the goal with the reason.
+  void publishRefusal(const geometry_msgs::PoseStamped& goal, const Outcome& outcome, double planning_time_s);
+  /// Header for markers at the goal: its frame (the grid's for a goal without one), stamp 0.
+  std_msgs::Header goalHeader(const geometry_msgs::PoseStamped& goal) const;
+  /// A text above the goal (namespace goal_note).
+  visualization_msgs::Marker goalText(const geometry_msgs::PoseStamped& goal, const std::string& text, float r,
+                                      float g, float b) const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;
@@ -57,7 +70,7 @@ private:
   int alternatives_ = 3;
   double tf_timeout_s_ = 0.5;
   double holonomic_timeout_s_ = 5.0;
-  double marker_step_m_ = 0.25;
+  double marker_step_m_ = 1.0;
   std::unique_ptr<maneuvers::ManeuverPlanner> planner_;
   std::string grid_frame_;
   uint32_t next_id_ = 1;
@@ -73,6 +86,7 @@ private:
   ros::Publisher preview_pub_;
   ros::Publisher path_pub_;
   ros::Publisher markers_pub_;
+  ros::Publisher refusal_pub_;
   ros::ServiceServer plan_srv_;
   ros::ServiceClient holonomic_client_;
   diagnostic_updater::Updater diagnostics_;

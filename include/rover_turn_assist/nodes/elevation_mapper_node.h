@@ -75,7 +75,7 @@ private:
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber cloud_sub_;
-  ros::Publisher map_pub_, trav_pub_, cloud_pub_, mesh_pub_;
+  ros::Publisher map_pub_, trav_pub_, knowledge_pub_, cloud_pub_, mesh_pub_;
   ros::ServiceServer save_srv_, reload_srv_;
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;

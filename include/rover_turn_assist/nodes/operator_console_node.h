@@ -18,7 +18,12 @@
 #include <vector>
 
 #include "rover_turn_assist/ExecuteManeuverAction.h"
+#include <geometry_msgs/PoseStamped.h>
+
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/ManeuverRefusal.h"
+#include "rover_turn_assist/OperatorStatus.h"
+#include "rover_turn_assist/SweepInfo.h"
 #include "rover_turn_assist/teleop/console_logic.h"
 
 namespace rover_turn_assist::nodes
@@ -38,6 +43,9 @@ private:
 
   void onPreview(const rover_turn_assist::ManeuverConstPtr& maneuver);
   void onCommand(const std_msgs::StringConstPtr& command);
+  void onGoal(const geometry_msgs::PoseStampedConstPtr& goal);
+  void onRefusal(const rover_turn_assist::ManeuverRefusalConstPtr& refusal);
+  void onSweep(const rover_turn_assist::SweepInfoConstPtr& sweep);
   void onMenu(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback);
   bool onExecuteService(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   bool onCancelService(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -60,6 +68,9 @@ private:
   void publishStatus(const std::string& message, bool log_info = true);
   void watchExecutor();
   void publishProgressText(const std::string& text);
+  /// operator_console/execution: the executing maneuver driven (grey), its running segment
+  /// (yellow), the rest (green forward, red reverse) and the time left at its goal.
+  void publishExecution();
 
   void onActionDone(std::uint32_t id, const actionlib::SimpleClientGoalState& state,
                     const rover_turn_assist::ExecuteManeuverResultConstPtr& result);
@@ -70,8 +81,13 @@ private:
   double server_wait_s_;
   ros::Subscriber preview_sub_;
   ros::Subscriber command_sub_;
+  ros::Subscriber goal_sub_;
+  ros::Subscriber refusal_sub_;
+  ros::Subscriber sweep_sub_;
   ros::Publisher status_pub_;
   ros::Publisher progress_pub_;
+  ros::Publisher execution_pub_;
+  double shown_progress_ = -1.0;  ///< progress of the last execution view published
   ros::ServiceServer execute_srv_;
   ros::ServiceServer cancel_srv_;
   ros::ServiceServer sweep_srv_;
@@ -95,6 +111,12 @@ private:
   double progress_ = 0.0;
   double final_position_error_m_ = 0.0;
   double final_heading_error_rad_ = 0.0;
+  std::uint8_t refusal_code_ = 0;  ///< the last goal's refusal (0: none since the last preview)
+  std::string refusal_reason_;
+  std::uint8_t sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
+  std::uint32_t sweep_id_ = 0;
+  std::uint32_t sweep_scans_done_ = 0;
+  double sweep_progress_ = 0.0;
   bool executor_connected_ = false;  ///< execute_maneuver's server, as last seen by watchExecutor()
   bool executor_warned_ = false;
   ros::WallTime started_ = ros::WallTime::now();

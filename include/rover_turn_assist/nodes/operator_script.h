@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/ManeuverRefusal.h"
+#include "rover_turn_assist/OperatorStatus.h"
 #include "rover_turn_assist/teleop/mission_options.h"
 
 namespace rover_turn_assist::nodes
@@ -38,12 +40,16 @@ struct MissionReport
   teleop::Pose2D goal;   ///< goal sent, in options.frame
   teleop::Pose2D end;    ///< rover pose after the mission (odometry)
   nlohmann::json maneuver;  ///< the executed (or last previewed) maneuver, empty if none
-  nlohmann::json status;    ///< operator_console_node's last status
+  nlohmann::json status;    ///< operator_console_node's last status (statusToJson), null if none came
   nlohmann::json toJson() const;
 };
 
 /// Maneuver message as JSON (id, method, frame, start, goal, segments, metrics).
 nlohmann::json maneuverToJson(const rover_turn_assist::Maneuver& maneuver);
+/// OperatorStatus as JSON, every field by its message name (state and outcome by name).
+nlohmann::json statusToJson(const rover_turn_assist::OperatorStatus& status);
+/// The operator's line for a refusal: "goal refused by goal_footprint (GOAL_UNKNOWN): reason [detail]".
+std::string refusalText(const rover_turn_assist::ManeuverRefusal& refusal);
 
 class OperatorScript
 {
@@ -65,7 +71,6 @@ private:
   void command(const std::string& line);
   /// Why no preview came for goal, asked of the customiser's plan_maneuver service.
   std::string whyNoPreview(const geometry_msgs::PoseStamped& goal);
-  void onStatus(const std::string& json);
 
   ros::NodeHandle nh_;
   teleop::MissionOptions options_;
@@ -80,7 +85,9 @@ private:
   ros::Time last_map_;
   ros::Time last_traversability_;
   std::optional<rover_turn_assist::Maneuver> last_preview_;
-  nlohmann::json status_;
+  std::vector<rover_turn_assist::ManeuverRefusal> refusals_;  ///< since start, oldest first
+  rover_turn_assist::OperatorStatus status_;
+  bool have_status_ = false;
   ros::WallTime mission_start_;
   // Last, so they go first: unsubscribing waits for a callback in flight, which still finds the
   // state above (the spinner outlives the script).

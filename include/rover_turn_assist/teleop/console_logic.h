@@ -55,6 +55,9 @@ public:
   /// Ask for the current preview's goal to be planned again with another method. Refused while
   /// executing, without a preview, or for a method not in the list.
   Decision requestReplan(const std::string& method) const;
+  /// A new goal was sent: the preview awaiting a decision (shown, or kept during an execution)
+  /// answers an older goal and is dropped; a running maneuver goes on. @return its id (0: none).
+  std::uint32_t withdrawPreview();
   /// The running maneuver finished. A preview that arrived meanwhile becomes the current one.
   void onExecutionDone(Outcome outcome, const std::string& message);
 
@@ -85,7 +88,11 @@ std::string toString(ConsoleState state);
 /// Lower-case name of an outcome ("none", "succeeded", "failed", "cancelled").
 std::string toString(Outcome outcome);
 
-/// One-line progress text for the operator, e.g. "segment 3/7, 42 %".
+/// One-line progress text for the operator, e.g. "segment 3/7, 42 %, 12 s left".
 /// @param segment_index 0-based index of the running segment; progress in [0, 1] (clamped).
-std::string progressText(std::uint32_t segment_index, std::size_t segment_count, double progress);
+/// @param remaining_s time left [s]; negative or not finite: not shown.
+std::string progressText(std::uint32_t segment_index, std::size_t segment_count, double progress,
+                         double remaining_s = -1.0);
+/// Driving time left of a maneuver of duration_s once progress (clamped to [0, 1]) of it is driven [s].
+double remainingS(double progress, double duration_s);
 }  // namespace rover_turn_assist::teleop

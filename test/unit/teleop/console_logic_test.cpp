@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rover_turn_assist/teleop/console_logic.h"
 
 using rover_turn_assist::teleop::ConsoleLogic;
 using rover_turn_assist::teleop::ConsoleState;
 using rover_turn_assist::teleop::Outcome;
 using rover_turn_assist::teleop::progressText;
+using rover_turn_assist::teleop::remainingS;
 
 namespace
 {
@@ -114,6 +117,30 @@ TEST(ConsoleLogic, ProgressTextIsOneBasedAndClamped)
 {
   EXPECT_EQ(progressText(2, 7, 0.424), "segment 3/7, 42 %");
   EXPECT_EQ(progressText(0, 1, 1.7), "segment 1/1, 100 %");
+  EXPECT_EQ(progressText(2, 7, 0.5, 12.4), "segment 3/7, 50 %, 12 s left");
+  EXPECT_EQ(progressText(2, 7, 0.5, -1.0), "segment 3/7, 50 %");
+  EXPECT_DOUBLE_EQ(remainingS(0.25, 40.0), 30.0);
+  EXPECT_DOUBLE_EQ(remainingS(1.5, 40.0), 0.0);
+  EXPECT_DOUBLE_EQ(remainingS(std::nan(""), 40.0), 40.0);
+}
+
+TEST(ConsoleLogic, NewGoalWithdrawsThePreviewButNotTheRunningManeuver)
+{
+  ConsoleLogic logic = manual();
+  logic.onPreview(3);
+  EXPECT_EQ(logic.withdrawPreview(), 3u);
+  EXPECT_EQ(logic.state(), ConsoleState::Idle);
+  EXPECT_FALSE(logic.requestExecute(3).accepted);
+  EXPECT_EQ(logic.withdrawPreview(), 0u);
+
+  logic.onPreview(4);
+  ASSERT_TRUE(logic.requestExecute(4).accepted);
+  logic.onPreview(5);  // kept for after the execution...
+  EXPECT_EQ(logic.withdrawPreview(), 5u);  // ...until a newer goal makes it stale
+  EXPECT_EQ(logic.state(), ConsoleState::Executing);
+  EXPECT_EQ(logic.executingId(), 4u);
+  logic.onExecutionDone(Outcome::Succeeded, "done");
+  EXPECT_EQ(logic.state(), ConsoleState::Idle);
 }
 
 TEST(ConsoleLogic, RepeatedPreviewIsNotExecutedTwice)

@@ -1,0 +1,48 @@
+#include "rover_turn_assist/maneuvers/refusal.h"
+
+namespace rover_turn_assist::maneuvers
+{
+const char* toString(RefusedBy part)
+{
+  switch (part)
+  {
+    case RefusedBy::Input:
+      return "input";
+    case RefusedBy::HolonomicPlanner:
+      return "holonomic_planner";
+    case RefusedBy::GoalFootprint:
+      return "goal_footprint";
+    case RefusedBy::StartFootprint:
+      return "start_footprint";
+    case RefusedBy::Customiser:
+      return "customiser";
+  }
+  return "unknown";
+}
+
+Refusal explainRefusal(ManeuverError error, const std::string& planner_message, const std::string& holonomic_failure)
+{
+  switch (error)
+  {
+    case ManeuverError::GoalUnknown:
+      return {RefusedBy::GoalFootprint, "goal is on ground the rover has not seen yet: request a sweep"};
+    case ManeuverError::GoalInObstacle:
+      return {RefusedBy::GoalFootprint, "the rover does not fit at the goal: its footprint there touches an obstacle"};
+    case ManeuverError::StartInObstacle:
+      return {RefusedBy::StartFootprint,
+              "the rover's footprint where it stands touches an obstacle: request a sweep or drive it clear"};
+    case ManeuverError::NoMap:
+      return {RefusedBy::Input, "no traversability map yet: request a sweep"};
+    case ManeuverError::NoPath:
+      if (!holonomic_failure.empty())
+        return {RefusedBy::HolonomicPlanner, "no drivable way: every passage to the goal is narrower than the rover"};
+      return {RefusedBy::Customiser,
+              "no drivable way: the passage to the goal is too tight for every maneuver method"};
+    case ManeuverError::StartInvalid:
+    case ManeuverError::GoalInvalid:
+    case ManeuverError::Ok:
+      break;
+  }
+  return {RefusedBy::Input, planner_message};
+}
+}  // namespace rover_turn_assist::maneuvers
