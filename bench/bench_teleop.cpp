@@ -3,7 +3,9 @@
 // corridor_turn as the traversability grid and the rover's pose, sends goals on
 // /move_base_simple/goal as rviz does and times each until its maneuver_preview arrives. Anchor:
 // the customiser's own planning time for that preview (metrics.planning_time_s), so the ratio is
-// what the holonomic service call, the messages and the scheduling add.
+// what the holonomic service call, the messages and the scheduling add. Goals the customiser
+// refuses are timed the same way until their maneuver_refusal, against the refusal's own
+// planning_time_s (goal arrival to answer inside the customiser).
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <signal.h>
@@ -28,6 +30,7 @@
 #include <vector>
 
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/ManeuverRefusal.h"
 #include "rover_turn_assist/nodes/elevation_mapper_node.h"
 #include "rover_turn_assist/planning/map_io.h"
 
@@ -144,6 +147,14 @@ int main(int argc, char** argv)
           last = *m;
           ++previews;
         });
+    rover_turn_assist::ManeuverRefusal last_refusal;
+    std::atomic<unsigned> refusals{0};
+    auto refusal_sub = nh.subscribe<rover_turn_assist::ManeuverRefusal>(
+        "maneuver_refusal", 10, [&](const rover_turn_assist::ManeuverRefusalConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex);
+          last_refusal = *m;
+          ++refusals;
+        });
     auto goal_pub = nh.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 1);
     deadline = ros::WallTime::now() + ros::WallDuration(60.0);
     while ((goal_pub.getNumSubscribers() == 0 || preview_sub.getNumPublishers() == 0 ||
@@ -171,30 +182,38 @@ int main(int argc, char** argv)
     const std::vector<Goal> goals{{"turn around 1 m ahead", 2.0, 0.0, M_PI},
                                   {"straight 1.2 m", 2.2, 0.0, 0.0},
                                   {"0.3 m to the left, 0.8 m ahead", 1.8, 0.3, 0.0}};
+    // The corridor is 1.3 m wide about y = 0: these goals put the rover into its wall.
+    const std::vector<Goal> refused{{"goal in the corridor wall", 2.0, 0.75, 0.0}};
     namespace rb = rover_turn_assist::bench;
     nlohmann::json results = nlohmann::json::array();
-    for (const Goal& g : goals)
-    {
-      std::vector<double> latency_ms, planning_ms;
+    // Times REPEATS goals until counter moves; the anchor is what answer_time_ms reads then.
+    const auto timeAnswers = [&](const Goal& g, const std::atomic<unsigned>& counter, const auto& answer_time_ms,
+                                 std::vector<double>& latency_ms, std::vector<double>& own_ms) {
       int lost = 0;
       for (int r = 0; r < REPEATS; ++r)
       {
         const geometry_msgs::PoseStamped goal = goal_msg(g);
-        const unsigned before = previews;
+        const unsigned before = counter;
         const auto t0 = Clock::now();
         goal_pub.publish(goal);
-        while (previews == before &&
-               std::chrono::duration<double>(Clock::now() - t0).count() < PREVIEW_TIMEOUT_S)
+        while (counter == before && std::chrono::duration<double>(Clock::now() - t0).count() < PREVIEW_TIMEOUT_S)
           std::this_thread::sleep_for(std::chrono::microseconds(200));
-        if (previews == before)
+        if (counter == before)
         {
           ++lost;
           continue;
         }
         latency_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         std::lock_guard<std::mutex> lock(mutex);
-        planning_ms.push_back(1e3 * last.metrics.planning_time_s);
+        own_ms.push_back(answer_time_ms());
       }
+      return lost;
+    };
+    for (const Goal& g : goals)
+    {
+      std::vector<double> latency_ms, planning_ms;
+      const int lost = timeAnswers(g, previews, [&] { return 1e3 * last.metrics.planning_time_s; }, latency_ms,
+                                   planning_ms);
       std::string method;
       {
         std::lock_guard<std::mutex> lock(mutex);
@@ -206,6 +225,25 @@ int main(int argc, char** argv)
                                   "corridor_turn map (0.05 m cells), method auto (" + method + "), " +
                                       std::to_string(latency_ms.size()) + " previews, " + std::to_string(lost) +
                                       " lost; includes the plan_holonomic call and both messages"));
+      if (latency_ms.empty())
+        rc = 1;
+    }
+    for (const Goal& g : refused)
+    {
+      std::vector<double> latency_ms, answer_ms;
+      const int lost =
+          timeAnswers(g, refusals, [&] { return 1e3 * last_refusal.planning_time_s; }, latency_ms, answer_ms);
+      std::string code;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        code = last_refusal.error_name;
+      }
+      results.push_back(rb::entry("goal -> refusal: " + g.name, "ms", latency_ms,
+                                  "the refusal's own planning_time_s (goal arrival to answer in the customiser)",
+                                  rb::stats(answer_ms).median, "",
+                                  "corridor_turn map, method auto, " + code + ", " + std::to_string(latency_ms.size()) +
+                                      " refusals, " + std::to_string(lost) +
+                                      " lost; includes the plan_holonomic call, the markers and both messages"));
       if (latency_ms.empty())
         rc = 1;
     }

@@ -55,7 +55,7 @@ target_link_libraries(elevation_mapper_node rover_turn_assist_elevation_node)
 install(TARGETS elevation_mapper_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   rta_add_rostest_gtest(elevation_mapper_rostest TEST test/ros/elevation_mapper.test
-    SOURCES test/ros/elevation_mapper_rostest.cpp)
+    SOURCES test/ros/elevation_mapper_rostest.cpp LIBS rover_turn_assist_elevation)
   add_dependencies(elevation_mapper_rostest elevation_mapper_node)
 endif()
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rover_turn_assist/elevation/traversability.h"
+
 namespace rover_turn_assist::elevation
 {
 void markMeasured(ElevationMap& map)
@@ -39,16 +41,8 @@ std::int8_t knowledgeValue(Knowledge knowledge)
 
 common::OccupancyGrid knowledgeGrid(const ElevationMap& map)
 {
-  const auto& g = map.geometry();
   const auto& knowledge = map.layer(layer::KNOWLEDGE);
-  common::OccupancyGrid out;
-  out.frame_id = map.frame_id;
-  out.resolution_m = g.resolution_m;
-  out.width = g.width;
-  out.height = g.height;
-  out.origin_x_m = g.origin_x_m;
-  out.origin_y_m = g.origin_y_m;
-  out.data.resize(knowledge.size());
+  common::OccupancyGrid out = gridLike(map, knowledgeValue(Knowledge::NEVER_SEEN));
   for (std::size_t i = 0; i < knowledge.size(); ++i)
   {
     const float k = knowledge[i];

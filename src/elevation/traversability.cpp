@@ -343,6 +343,20 @@ void TraversabilityConfig::validate() const
     throw ConfigError("traversability: unknown_value = " + std::to_string(unknown_value) + " must be -1 or 0..100");
 }
 
+common::OccupancyGrid gridLike(const ElevationMap& map, std::int8_t fill)
+{
+  const GridGeometry& g = map.geometry();
+  common::OccupancyGrid grid;
+  grid.frame_id = map.frame_id;
+  grid.resolution_m = g.resolution_m;
+  grid.width = g.width;
+  grid.height = g.height;
+  grid.origin_x_m = g.origin_x_m;
+  grid.origin_y_m = g.origin_y_m;
+  grid.data.assign(g.cells(), fill);
+  return grid;
+}
+
 common::OccupancyGrid computeTraversability(ElevationMap& map, const TraversabilityConfig& config,
                                             const std::vector<RobotBox>& assumed_free, const RobotPose& pose)
 {
@@ -367,14 +381,7 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   std::vector<float> grad2, rough;
   planeFit(hgt, w, h, cellsFor(config.slope_window_m, g.resolution_m), g.resolution_m, grad2, rough);
 
-  common::OccupancyGrid grid;
-  grid.frame_id = map.frame_id;
-  grid.resolution_m = g.resolution_m;
-  grid.width = w;
-  grid.height = h;
-  grid.origin_x_m = g.origin_x_m;
-  grid.origin_y_m = g.origin_y_m;
-  grid.data.assign(n, static_cast<std::int8_t>(config.unknown_value));
+  common::OccupancyGrid grid = gridLike(map, static_cast<std::int8_t>(config.unknown_value));
 
   // Known, non-lethal cells not yet visited by the plateau search below.
   std::vector<std::uint8_t> open(n, 0);

@@ -13,6 +13,7 @@
 
 #include "rover_turn_assist/ElevationMap.h"
 #include "rover_turn_assist/SaveMap.h"
+#include "rover_turn_assist/elevation/knowledge.h"
 
 namespace
 {
@@ -49,6 +50,8 @@ protected:
       trav_ = m;
       ++trav_count_;
     });
+    knowledge_sub_ = nh_.subscribe<nav_msgs::OccupancyGrid>(
+        "ground_knowledge", 1, [this](const nav_msgs::OccupancyGridConstPtr& m) { knowledge_ = m; });
     map_sub_ = nh_.subscribe<rover_turn_assist::ElevationMap>("elevation_map", 1,
                                                               [this](const rover_turn_assist::ElevationMapConstPtr& m) { map_ = m; });
     mesh_sub_ = nh_.subscribe<visualization_msgs::Marker>("elevation_mesh", 1,
@@ -79,12 +82,13 @@ protected:
     return waitFor([&] { return trav_count_ > before; });
   }
 
-  std::int8_t cell(double x, double y) const
+  static std::int8_t cellOf(const nav_msgs::OccupancyGrid& g, double x, double y)
   {
-    const int cx = static_cast<int>(std::floor((x - trav_->info.origin.position.x) / trav_->info.resolution));
-    const int cy = static_cast<int>(std::floor((y - trav_->info.origin.position.y) / trav_->info.resolution));
-    return trav_->data[static_cast<std::size_t>(cy) * trav_->info.width + cx];
+    const int cx = static_cast<int>(std::floor((x - g.info.origin.position.x) / g.info.resolution));
+    const int cy = static_cast<int>(std::floor((y - g.info.origin.position.y) / g.info.resolution));
+    return g.data[static_cast<std::size_t>(cy) * g.info.width + cx];
   }
+  std::int8_t cell(double x, double y) const { return cellOf(*trav_, x, y); }
 
   bool reload()
   {
@@ -96,8 +100,8 @@ protected:
 
   ros::NodeHandle nh_;
   ros::Publisher cloud_pub_;
-  ros::Subscriber trav_sub_, map_sub_, mesh_sub_;
-  nav_msgs::OccupancyGridConstPtr trav_;
+  ros::Subscriber trav_sub_, knowledge_sub_, map_sub_, mesh_sub_;
+  nav_msgs::OccupancyGridConstPtr trav_, knowledge_;
   rover_turn_assist::ElevationMapConstPtr map_;
   visualization_msgs::MarkerConstPtr mesh_;
   int trav_count_ = 0;
@@ -113,6 +117,13 @@ TEST_F(ElevationMapperTest, MapsABoxKeepsRunningOnBadInputAndReloads)
   EXPECT_EQ(cell(1.5, 0.0), 100);   // box
   EXPECT_EQ(cell(2.2, 0.6), 0);     // floor
   EXPECT_EQ(cell(-2.0, -2.0), -1);  // never seen
+  // ground_knowledge on the same grid: measured where points fell, never seen elsewhere.
+  ASSERT_TRUE(waitFor([&] { return knowledge_ && knowledge_->header.stamp == trav_->header.stamp; }));
+  EXPECT_EQ(knowledge_->info.width, trav_->info.width);
+  EXPECT_EQ(knowledge_->info.origin.position.x, trav_->info.origin.position.x);
+  namespace el = rover_turn_assist::elevation;
+  EXPECT_EQ(cellOf(*knowledge_, 1.5, 0.0), el::knowledgeValue(el::Knowledge::MEASURED));
+  EXPECT_EQ(cellOf(*knowledge_, -2.0, -2.0), el::knowledgeValue(el::Knowledge::NEVER_SEEN));
   ASSERT_TRUE(waitFor([&] { return map_ && mesh_; }));
   EXPECT_EQ(map_->layers.size(), 7u);
   for (const auto& l : map_->layers)

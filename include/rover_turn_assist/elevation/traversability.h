@@ -56,6 +56,9 @@ struct RobotPose
 std::vector<RobotBox> assumedFreeBoxes(const common::VehicleGeometry& vehicle, bool footprint, bool blind_zone,
                                        double margin_m);
 
+/// An occupancy grid on the map's geometry and frame with every cell set to fill.
+common::OccupancyGrid gridLike(const ElevationMap& map, std::int8_t fill);
+
 /// Compute the grid from layer::FILTERED (layer::ELEVATION if there is no filtered layer) and
 /// layer::CLASS; GAP cells use their floor (already in elevation). FROM_ABOVE cells (and cells
 /// without a class, e.g. filled holes) that end up below lethal become CellClass::TRAVERSABLE;
