@@ -656,19 +656,6 @@ void OperatorConsoleNode::publishExecution()
   lines("current_segment", view.current, 0.06, 1.0f, 0.85f, 0.1f);
   lines("ahead_forward", view.ahead_forward, 0.02, 0.1f, 0.8f, 0.1f);
   lines("ahead_reverse", view.ahead_reverse, 0.02, 0.9f, 0.1f, 0.1f);
-  visualization_msgs::Marker text;
-  text.header.frame_id = executing_.header.frame_id;
-  text.ns = "time_left";
-  text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-  text.action = visualization_msgs::Marker::ADD;
-  text.pose = poseFrom2D(executing_.goal, 0.45);
-  text.scale.z = 0.15;
-  text.color.r = text.color.g = text.color.b = text.color.a = 1.0f;
-  const bool running = logic_.state() == teleop::ConsoleState::Executing && logic_.executingId() == executing_.id;
-  text.text = running ? teleop::progressText(segment_index_, executing_.segments.size(), progress_,
-                                             teleop::remainingS(progress_, executing_.metrics.duration_s))
-                      : "maneuver " + std::to_string(executing_.id) + " " + teleop::toString(logic_.lastOutcome());
-  markers.markers.push_back(text);
   execution_pub_.publish(markers);
 }
 

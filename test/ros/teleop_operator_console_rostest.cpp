@@ -9,7 +9,9 @@
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/InteractiveMarkerFeedback.h>
 #include <visualization_msgs/InteractiveMarkerUpdate.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -48,6 +50,14 @@ rover_turn_assist::Maneuver maneuver(std::uint32_t id, const std::string& method
   m.goal.y = 0.5;
   m.goal.theta = 3.0;
   m.segments.resize(3);
+  for (std::size_t i = 0; i < m.segments.size(); ++i)  // 1 m straight each, along x
+  {
+    m.segments[i].type = rover_turn_assist::ManeuverSegment::STRAIGHT;
+    m.segments[i].direction = rover_turn_assist::ManeuverSegment::FORWARD;
+    m.segments[i].length_m = 1.0;
+    m.segments[i].start_pose.x = static_cast<double>(i);
+  }
+  m.metrics.duration_s = 30.0;
   m.metrics.length_m = 2.5;
   m.metrics.cusps = 2;
   return m;
@@ -67,6 +77,11 @@ public:
     goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 10);
     refusal_pub_ = nh_.advertise<rover_turn_assist::ManeuverRefusal>("maneuver_refusal", 10);
     sweep_pub_ = nh_.advertise<rover_turn_assist::SweepInfo>("sweep", 10);
+    execution_sub_ = nh_.subscribe<visualization_msgs::MarkerArray>(
+        "operator_console/execution", 100, [this](const visualization_msgs::MarkerArrayConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          executions_.push_back(*m);
+        });
     // The typed status as JSON with the message's field names (as operator_script reports it).
     status_sub_ = nh_.subscribe<rover_turn_assist::OperatorStatus>(
         "operator_status", 100, [this](const rover_turn_assist::OperatorStatusConstPtr& m) {
@@ -112,6 +127,20 @@ public:
       if (s.contains(key) && s[key] == value)
         return true;
     return false;
+  }
+  /// Namespaces with points of every execution view seen, in order.
+  std::vector<std::vector<std::string>> executionViews()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::vector<std::string>> out;
+    for (const auto& a : executions_)
+    {
+      out.emplace_back();
+      for (const auto& m : a.markers)
+        if (!m.points.empty())
+          out.back().push_back(m.ns);
+    }
+    return out;
   }
   rover_turn_assist::OperatorStatus typed()
   {
@@ -220,6 +249,8 @@ private:
   ros::Publisher refusal_pub_;
   ros::Publisher sweep_pub_;
   ros::Subscriber status_sub_;
+  ros::Subscriber execution_sub_;
+  std::vector<visualization_msgs::MarkerArray> executions_;
   rover_turn_assist::OperatorStatus typed_;
   ros::ServiceServer plan_srv_;
   ros::ServiceServer sweep_srv_;
@@ -251,6 +282,21 @@ TEST(OperatorConsole, MenuConfirmationExecutesThePreviewAndReportsProgress)
   ASSERT_EQ(rover.executed().size(), 1u);
   EXPECT_EQ(rover.executed()[0], 1u);
   EXPECT_TRUE(rover.sawStatus("progress", 0.5)) << "feedback never shown";
+  EXPECT_TRUE(rover.sawStatus("remaining_s", 15.0)) << "half of 30 s left at progress 0.5";
+  // In rviz: at the feedback (segment 2 of 3, half the length) the first segment is driven, the
+  // second partly driven and highlighted, the third ahead; at the end all of it is driven.
+  const auto contains = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  ASSERT_TRUE(spinUntil([&] { return !rover.executionViews().empty(); }));
+  bool mid_seen = false;
+  for (const auto& view : rover.executionViews())
+    mid_seen |= contains(view, "driven") && contains(view, "current_segment") && contains(view, "ahead_forward");
+  EXPECT_TRUE(mid_seen) << "no execution view at the feedback";
+  ASSERT_TRUE(spinUntil([&] {
+    const auto last = rover.executionViews().back();
+    return contains(last, "driven") && !contains(last, "current_segment") && !contains(last, "ahead_forward");
+  })) << "the finished maneuver is not shown driven";
   EXPECT_EQ(rover.status()["state"], "idle");
   EXPECT_DOUBLE_EQ(rover.status()["final_position_error_m"].get<double>(), 0.02);
 

@@ -69,7 +69,7 @@ private:
   void watchExecutor();
   void publishProgressText(const std::string& text);
   /// operator_console/execution: the executing maneuver driven (grey), its running segment
-  /// (yellow), the rest (green forward, red reverse) and the time left at its goal.
+  /// (yellow), the rest (green forward, red reverse); the time left is in the progress text.
   void publishExecution();
 
   void onActionDone(std::uint32_t id, const actionlib::SimpleClientGoalState& state,
