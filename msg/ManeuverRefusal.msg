@@ -10,6 +10,7 @@ uint8 HOLONOMIC_PLANNER=1          #   no passage wide enough for the rover's di
 uint8 GOAL_FOOTPRINT=2             #   the rover does not fit at the goal (obstacle or unseen ground)
 uint8 START_FOOTPRINT=3            #   the rover's footprint where it stands touches an obstacle
 uint8 CUSTOMISER=4                 #   holonomic paths exist, no maneuver method drives one
+string refused_by_name             # the same as text ("input", "holonomic_planner", "goal_footprint", ...)
 string reason                      # one line in plain words, for the operator
 string detail                      # the planners' own messages
 float64 planning_time_s            # wall time from the goal's arrival to this answer [s]

@@ -577,6 +577,7 @@ void AckermannPathCustomiserNode::publishRefusal(const geometry_msgs::PoseStampe
   r.error_code = o.error_code;
   r.error_name = codeName(o.error_code);
   r.refused_by = refusedByCode(why.refused_by);
+  r.refused_by_name = mv::toString(why.refused_by);
   r.reason = why.reason;
   r.detail = o.message;
   r.planning_time_s = planning_time_s;

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
 
 #include "rover_turn_assist/ElevationMap.h"
 #include "rover_turn_assist/PlanManeuver.h"
@@ -81,10 +80,7 @@ nlohmann::json statusToJson(const rover_turn_assist::OperatorStatus& s)
 
 std::string refusalText(const rover_turn_assist::ManeuverRefusal& r)
 {
-  static const char* const parts[] = {"input", "holonomic_planner", "goal_footprint", "start_footprint",
-                                      "customiser"};
-  const std::string part = r.refused_by < std::size(parts) ? parts[r.refused_by] : "unknown part";
-  return "goal refused by " + part + " (" + r.error_name + "): " + r.reason +
+  return "goal refused by " + r.refused_by_name + " (" + r.error_name + "): " + r.reason +
          (r.detail.empty() || r.detail == r.reason ? "" : " [" + r.detail + "]");
 }
 

@@ -163,6 +163,7 @@ public:
     r.error_code = rover_turn_assist::PlanManeuver::Response::GOAL_UNKNOWN;
     r.error_name = "GOAL_UNKNOWN";
     r.refused_by = rover_turn_assist::ManeuverRefusal::GOAL_FOOTPRINT;
+    r.refused_by_name = "goal_footprint";
     r.reason = reason;
     refusal_pub_.publish(r);
   }
