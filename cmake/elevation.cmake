@@ -10,7 +10,8 @@ rta_core_library(rover_turn_assist_elevation
   src/elevation/config.cpp
   src/elevation/pcd_reader.cpp
   src/elevation/map_io.cpp
-  src/elevation/mapper.cpp)
+  src/elevation/mapper.cpp
+  src/elevation/knowledge.cpp)
 target_include_directories(rover_turn_assist_elevation SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rover_turn_assist_elevation rover_turn_assist_common yaml-cpp ${OpenCV_LIBS})
 
@@ -26,7 +27,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/elevation/traversability_areas_test.cpp
     test/unit/elevation/gap_fill_test.cpp
     test/unit/elevation/io_test.cpp
-    test/unit/elevation/config_test.cpp)
+    test/unit/elevation/config_test.cpp
+    test/unit/elevation/knowledge_test.cpp)
   rta_add_gtest(elevation_unit_test SOURCES ${RTA_ELEVATION_TEST_SOURCES} LIBS rover_turn_assist_elevation)
   target_include_directories(elevation_unit_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(elevation_unit_test ${PCL_LIBRARIES})
@@ -53,7 +55,7 @@ target_link_libraries(elevation_mapper_node rover_turn_assist_elevation_node)
 install(TARGETS elevation_mapper_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   rta_add_rostest_gtest(elevation_mapper_rostest TEST test/ros/elevation_mapper.test
-    SOURCES test/ros/elevation_mapper_rostest.cpp)
+    SOURCES test/ros/elevation_mapper_rostest.cpp LIBS rover_turn_assist_elevation)
   add_dependencies(elevation_mapper_rostest elevation_mapper_node)
 endif()
 

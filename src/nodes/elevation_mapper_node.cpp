@@ -258,6 +258,7 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
   // the one serialized copy it has anyway).
   map_pub_ = nh_.advertise<rover_turn_assist::ElevationMap>("elevation_map", 1, true);
   trav_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
+  knowledge_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("ground_knowledge", 1, true);
   const auto late_subscriber = [this](const ros::SingleSubscriberPublisher&) { publishViews(); };
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("elevation_cloud", 1, late_subscriber,
                                                        ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
@@ -392,6 +393,7 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   const ros::Time stamp = msg.header.stamp;
   map_pub_.publish(toMessage(out.map, map_layers_, stamp));
   trav_pub_.publish(toMessage(out.traversability, stamp));
+  knowledge_pub_.publish(toMessage(out.knowledge, stamp));
   last_ = std::move(out);
   last_stamp_ = stamp;
   cloud_current_ = mesh_current_ = false;

@@ -1,13 +1,17 @@
 // operator_console_node between a fake customiser (previews, plan_maneuver) and a fake bridge
-// (execute_maneuver action server, start_sweep): menu, command topic, services, auto_execute.
+// (execute_maneuver action server, start_sweep): menu, command topic, services, auto_execute, a
+// new goal withdrawing the preview, refusals and sweeps in the typed status.
 #include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/InteractiveMarkerFeedback.h>
 #include <visualization_msgs/InteractiveMarkerUpdate.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -17,7 +21,11 @@
 
 #include "rover_turn_assist/ExecuteManeuverAction.h"
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/ManeuverRefusal.h"
+#include "rover_turn_assist/OperatorStatus.h"
 #include "rover_turn_assist/PlanManeuver.h"
+#include "rover_turn_assist/SweepInfo.h"
+#include "rover_turn_assist/nodes/operator_script.h"
 
 namespace
 {
@@ -42,6 +50,14 @@ rover_turn_assist::Maneuver maneuver(std::uint32_t id, const std::string& method
   m.goal.y = 0.5;
   m.goal.theta = 3.0;
   m.segments.resize(3);
+  for (std::size_t i = 0; i < m.segments.size(); ++i)  // 1 m straight each, along x
+  {
+    m.segments[i].type = rover_turn_assist::ManeuverSegment::STRAIGHT;
+    m.segments[i].direction = rover_turn_assist::ManeuverSegment::FORWARD;
+    m.segments[i].length_m = 1.0;
+    m.segments[i].start_pose.x = static_cast<double>(i);
+  }
+  m.metrics.duration_s = 30.0;
   m.metrics.length_m = 2.5;
   m.metrics.cusps = 2;
   return m;
@@ -58,11 +74,22 @@ public:
     preview_pub_ = nh_.advertise<rover_turn_assist::Maneuver>("maneuver_preview", 10);
     command_pub_ = nh_.advertise<std_msgs::String>("operator_command", 10);
     feedback_pub_ = nh_.advertise<visualization_msgs::InteractiveMarkerFeedback>("operator_console/feedback", 10);
-    status_sub_ = nh_.subscribe<std_msgs::String>("operator_status", 100, [this](const std_msgs::StringConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_ = nlohmann::json::parse(m->data);
-      statuses_.push_back(status_);
-    });
+    goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 10);
+    refusal_pub_ = nh_.advertise<rover_turn_assist::ManeuverRefusal>("maneuver_refusal", 10);
+    sweep_pub_ = nh_.advertise<rover_turn_assist::SweepInfo>("sweep", 10);
+    execution_sub_ = nh_.subscribe<visualization_msgs::MarkerArray>(
+        "operator_console/execution", 100, [this](const visualization_msgs::MarkerArrayConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          executions_.push_back(*m);
+        });
+    // The typed status as JSON with the message's field names (as operator_script reports it).
+    status_sub_ = nh_.subscribe<rover_turn_assist::OperatorStatus>(
+        "operator_status", 100, [this](const rover_turn_assist::OperatorStatusConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          status_ = rover_turn_assist::nodes::statusToJson(*m);
+          typed_ = *m;
+          statuses_.push_back(status_);
+        });
     plan_srv_ = nh_.advertiseService<rover_turn_assist::PlanManeuver::Request, rover_turn_assist::PlanManeuver::Response>(
         "plan_maneuver", [this](auto& req, auto& res) {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -101,7 +128,57 @@ public:
         return true;
     return false;
   }
+  /// Namespaces with points of every execution view seen, in order.
+  std::vector<std::vector<std::string>> executionViews()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::vector<std::string>> out;
+    for (const auto& a : executions_)
+    {
+      out.emplace_back();
+      for (const auto& m : a.markers)
+        if (!m.points.empty())
+          out.back().push_back(m.ns);
+    }
+    return out;
+  }
+  rover_turn_assist::OperatorStatus typed()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return typed_;
+  }
   void preview(std::uint32_t id) { preview_pub_.publish(maneuver(id, "seven_atomic")); }
+  void goal()
+  {
+    geometry_msgs::PoseStamped g;
+    g.header.frame_id = "map";
+    g.header.stamp = ros::Time::now();
+    g.pose.position.x = 2.0;
+    g.pose.orientation.w = 1.0;
+    goal_pub_.publish(g);
+  }
+  void refuse(const std::string& reason)
+  {
+    rover_turn_assist::ManeuverRefusal r;
+    r.error_code = rover_turn_assist::PlanManeuver::Response::GOAL_UNKNOWN;
+    r.error_name = "GOAL_UNKNOWN";
+    r.refused_by = rover_turn_assist::ManeuverRefusal::GOAL_FOOTPRINT;
+    r.refused_by_name = "goal_footprint";
+    r.reason = reason;
+    refusal_pub_.publish(r);
+  }
+  void sweepDone(std::uint32_t id)
+  {
+    rover_turn_assist::SweepInfo s;
+    s.sweep_id = id;
+    s.scan_count = 40;
+    sweep_pub_.publish(s);
+  }
+  bool connectedForGoals() const
+  {
+    return goal_pub_.getNumSubscribers() > 0 && refusal_pub_.getNumSubscribers() > 0 &&
+           sweep_pub_.getNumSubscribers() > 0;
+  }
   void command(const std::string& line)
   {
     std_msgs::String m;
@@ -169,7 +246,13 @@ private:
   ros::Publisher preview_pub_;
   ros::Publisher command_pub_;
   ros::Publisher feedback_pub_;
+  ros::Publisher goal_pub_;
+  ros::Publisher refusal_pub_;
+  ros::Publisher sweep_pub_;
   ros::Subscriber status_sub_;
+  ros::Subscriber execution_sub_;
+  std::vector<visualization_msgs::MarkerArray> executions_;
+  rover_turn_assist::OperatorStatus typed_;
   ros::ServiceServer plan_srv_;
   ros::ServiceServer sweep_srv_;
   std::mutex mutex_;
@@ -200,6 +283,21 @@ TEST(OperatorConsole, MenuConfirmationExecutesThePreviewAndReportsProgress)
   ASSERT_EQ(rover.executed().size(), 1u);
   EXPECT_EQ(rover.executed()[0], 1u);
   EXPECT_TRUE(rover.sawStatus("progress", 0.5)) << "feedback never shown";
+  EXPECT_TRUE(rover.sawStatus("remaining_s", 15.0)) << "half of 30 s left at progress 0.5";
+  // In rviz: at the feedback (segment 2 of 3, half the length) the first segment is driven, the
+  // second partly driven and highlighted, the third ahead; at the end all of it is driven.
+  const auto contains = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  ASSERT_TRUE(spinUntil([&] { return !rover.executionViews().empty(); }));
+  bool mid_seen = false;
+  for (const auto& view : rover.executionViews())
+    mid_seen |= contains(view, "driven") && contains(view, "current_segment") && contains(view, "ahead_forward");
+  EXPECT_TRUE(mid_seen) << "no execution view at the feedback";
+  ASSERT_TRUE(spinUntil([&] {
+    const auto last = rover.executionViews().back();
+    return contains(last, "driven") && !contains(last, "current_segment") && !contains(last, "ahead_forward");
+  })) << "the finished maneuver is not shown driven";
   EXPECT_EQ(rover.status()["state"], "idle");
   EXPECT_DOUBLE_EQ(rover.status()["final_position_error_m"].get<double>(), 0.02);
 
@@ -268,6 +366,42 @@ TEST(OperatorConsole, CommandsAndServicesForScripts)
   ASSERT_TRUE(spinUntil([&] { return rover.status()["outcome"] == "cancelled"; }));
   EXPECT_EQ(rover.status()["state"], "idle");
   rover.hold = false;
+}
+
+TEST(OperatorConsole, NewGoalWithdrawsThePreviewAndARefusalIsReported)
+{
+  FakeRover rover("/");
+  rover.waitConnected();
+  ASSERT_TRUE(spinUntil([&] { return rover.connectedForGoals(); }));
+  rover.preview(30);
+  ASSERT_TRUE(spinUntil([&] { return rover.status()["preview_id"] == 30; }));
+  rover.goal();
+  ASSERT_TRUE(spinUntil([&] { return rover.status()["preview_id"] == 0; }));
+  EXPECT_EQ(rover.status()["state"], "idle");
+  EXPECT_NE(rover.status()["message"].get<std::string>().find("preview 30 withdrawn"), std::string::npos)
+      << rover.status()["message"];
+  rover.command("execute 30");
+  ASSERT_TRUE(spinUntil([&] {
+    return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos;
+  }));
+
+  rover.refuse("goal is on ground the rover has not seen yet: request a sweep");
+  ASSERT_TRUE(spinUntil([&] { return rover.typed().refusal_code != 0; }));
+  EXPECT_EQ(rover.typed().refusal_code, rover_turn_assist::PlanManeuver::Response::GOAL_UNKNOWN);
+  EXPECT_EQ(rover.typed().refusal_reason, "goal is on ground the rover has not seen yet: request a sweep");
+  EXPECT_EQ(rover.typed().state, rover_turn_assist::OperatorStatus::IDLE);
+  // The next preview answers a goal again: the refusal is cleared.
+  rover.preview(31);
+  ASSERT_TRUE(spinUntil([&] { return rover.typed().preview_id == 31; }));
+  EXPECT_EQ(rover.typed().refusal_code, 0);
+  EXPECT_EQ(rover.typed().state, rover_turn_assist::OperatorStatus::PREVIEWING);
+
+  rover.sweepDone(12);
+  ASSERT_TRUE(spinUntil([&] { return rover.typed().sweep_id == 12; }));
+  EXPECT_EQ(rover.typed().sweep_state, rover_turn_assist::OperatorStatus::SWEEP_IDLE);
+  EXPECT_DOUBLE_EQ(rover.typed().sweep_progress, 1.0);
+  rover.command("cancel");
+  ASSERT_TRUE(spinUntil([&] { return rover.status()["state"] == "idle"; }));
 }
 
 TEST(OperatorConsole, AutoExecuteRunsPreviewsWithoutConfirmation)
