@@ -38,7 +38,7 @@ endif()
 
 # Scene tests need the simulated world (build with RTA_AREAS including sim).
 if(CATKIN_ENABLE_TESTING AND TARGET rover_turn_assist_sim)
-  rta_add_gtest(elevation_scene_test SOURCES test/unit/elevation/scene_test.cpp
+  rta_add_gtest(elevation_scene_test SOURCES test/unit/elevation/scene_test.cpp test/unit/elevation/coverage_test.cpp
     LIBS rover_turn_assist_elevation rover_turn_assist_sim)
 endif()
 

@@ -58,6 +58,8 @@ if(CATKIN_ENABLE_TESTING)
     rta_add_rostest_gtest(e2e_corridor_turn_rostest TEST test/ros/e2e_corridor_turn.test
       SOURCES test/ros/e2e_corridor_turn_rostest.cpp LIBS rover_turn_assist_teleop_ros)
     add_rostest(test/ros/e2e_corridor_turn_delay.test DEPENDENCIES e2e_corridor_turn_rostest)
+    add_rostest(test/ros/e2e_t_junction.test DEPENDENCIES e2e_corridor_turn_rostest)
+    add_rostest(test/ros/e2e_boulder_ground.test DEPENDENCIES e2e_corridor_turn_rostest)
   else()
     roslaunch_add_file_check(launch/operator.launch)
   endif()

@@ -10,8 +10,11 @@ urg_tilt_scan:
   cluster: 1
   tilt:
     enabled: true
-    step: 0.017453            # [rad] thesis: 1 degree; min/max default to the URDF tilt_joint limits
-    settle_time: 0.3          # [s] after joint_states reports the angle
+    mode: continuous          # nodding at a constant rate while the URG streams (stop_and_scan: thesis)
+    step: 0.0043633           # [rad] 0.25 deg between scan lines: 200 scans in 20 s, ground known to 3 m
+                              # (the sweep action's spacing_rad 0.017453 is the 5 s quick look);
+                              # min/max default to the URDF tilt_joint limits
+    settle_time: 0.3          # [s] after joint_states reports the (start) angle
     tolerance_rad: 0.01
   sweep_on_start: false       # the operator asks for a map with the start_sweep service
   continuous_sweeps: false

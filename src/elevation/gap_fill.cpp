@@ -9,16 +9,15 @@
 
 namespace rover_turn_assist::elevation
 {
-void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, double max_gap_m, double max_difference_m,
-                  std::vector<float>& out)
+namespace
 {
-  if (in.size() != g.cells())
-    throw DataError("fill_gaps: " + std::to_string(in.size()) + " heights for " + std::to_string(g.cells()) + " cells");
+/// Calls f(first_cell_index, step_index_delta, steps, v0, v) for every pair of consecutive known
+/// cells (finite in) of one row, column or diagonal at most max_gap_m apart with at least one
+/// cell between them; step_index_delta is the index step from one cell of the line to the next.
+template <typename F>
+void forEachGap(const GridGeometry& g, const std::vector<float>& in, double max_gap_m, F&& f)
+{
   const int w = g.width, h = g.height;
-  out = in;
-  // Shortest bracketing gap found so far per cell [m]; the value it interpolates is in out.
-  std::vector<float> best(in.size(), std::numeric_limits<float>::infinity());
-
   // Each direction visits its lines' cells in increasing position while the grid is read row by
   // row: line(x, y) names the line, pos(x, y) the place on it, (sx, sy) the step along it.
   struct Direction
@@ -47,6 +46,7 @@ void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, double ma
     last_pos.assign(static_cast<std::size_t>(d.lines), NONE);
     last_x.assign(last_pos.size(), 0);
     last_y.assign(last_pos.size(), 0);
+    const long delta = static_cast<long>(d.sy) * w + d.sx;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
       {
@@ -56,25 +56,72 @@ void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, double ma
         const auto l = static_cast<std::size_t>(d.line(x, y, h));
         const int p = d.pos(x, y);
         const int steps = p - last_pos[l];
-        const float v0 = steps <= max_steps ? in[static_cast<std::size_t>(last_y[l]) * w + last_x[l]] : v;
-        if (steps >= 2 && steps <= max_steps && std::fabs(v - v0) <= max_difference_m)
+        if (steps >= 2 && steps <= max_steps)
         {
-          const float span = static_cast<float>(steps * step_m);
-          for (int k = 1; k < steps; ++k)
-          {
-            const std::size_t c = static_cast<std::size_t>(last_y[l] + k * d.sy) * w + (last_x[l] + k * d.sx);
-            if (span < best[c])
-            {
-              best[c] = span;
-              out[c] = v0 + (v - v0) * static_cast<float>(k) / static_cast<float>(steps);
-            }
-          }
+          const std::size_t first = static_cast<std::size_t>(last_y[l]) * w + last_x[l];
+          f(first, delta, steps, static_cast<float>(steps * step_m), in[first], v);
         }
         last_pos[l] = p;
         last_x[l] = x;
         last_y[l] = y;
       }
   }
+}
+}  // namespace
+
+void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, double max_gap_m, double max_difference_m,
+                  std::vector<float>& out)
+{
+  if (in.size() != g.cells())
+    throw DataError("fill_gaps: " + std::to_string(in.size()) + " heights for " + std::to_string(g.cells()) + " cells");
+  out = in;
+  // Shortest bracketing gap found so far per cell [m]; the value it interpolates is in out.
+  std::vector<float> best(in.size(), std::numeric_limits<float>::infinity());
+  forEachGap(g, in, max_gap_m, [&](std::size_t first, long delta, int steps, float span, float v0, float v) {
+    if (std::fabs(v - v0) > max_difference_m)
+      return;
+    for (int k = 1; k < steps; ++k)
+    {
+      const std::size_t c = first + static_cast<std::size_t>(k * delta);
+      if (span < best[c])
+      {
+        best[c] = span;
+        out[c] = v0 + (v - v0) * static_cast<float>(k) / static_cast<float>(steps);
+      }
+    }
+  });
+}
+
+std::vector<float> knowledgeLayer(const GridGeometry& g, const std::vector<float>& count,
+                                  const std::vector<float>& filtered, double between_lines_max_m,
+                                  double max_difference_m)
+{
+  if (count.size() != g.cells() || filtered.size() != g.cells())
+    throw DataError("knowledge: layer sizes do not match the grid");
+  std::vector<float> k(g.cells(), static_cast<float>(Knowledge::NEVER_SEEN));
+  std::vector<float> measured(g.cells(), ElevationMap::NaN);
+  for (std::size_t i = 0; i < k.size(); ++i)
+  {
+    if (count[i] > 0.0f && std::isfinite(filtered[i]))
+    {
+      k[i] = static_cast<float>(Knowledge::MEASURED);
+      measured[i] = filtered[i];
+    }
+    else if (std::isfinite(filtered[i]))
+      k[i] = static_cast<float>(Knowledge::INTERPOLATED);
+  }
+  const float between = static_cast<float>(Knowledge::BETWEEN_LINES);
+  forEachGap(g, measured, between_lines_max_m, [&](std::size_t first, long delta, int steps, float, float v0, float v) {
+    if (std::fabs(v - v0) > max_difference_m)
+      return;  // an edge, a step or a shadow: not smooth ground between two lines
+    for (int j = 1; j < steps; ++j)
+    {
+      const std::size_t c = first + static_cast<std::size_t>(j * delta);
+      if (!std::isfinite(filtered[c]))
+        k[c] = between;
+    }
+  });
+  return k;
 }
 
 namespace

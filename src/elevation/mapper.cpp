@@ -2,10 +2,19 @@
 
 #include <malloc.h>
 
+#include "rover_turn_assist/elevation/gap_fill.h"
 #include "rover_turn_assist/elevation/traversability.h"
 
 namespace rover_turn_assist::elevation
 {
+namespace
+{
+// Unknown cells between measured ones this close (along a row, column or diagonal) count as
+// "between scan lines" rather than never seen: 1 m is four times the line spacing of a 1 deg
+// sweep at 2.25 m, so the operator sees where a finer spacing would fill the map.
+constexpr double BETWEEN_LINES_MAX_M = 1.0;
+}  // namespace
+
 void keepFreedMemory()
 {
 #ifdef __GLIBC__
@@ -52,6 +61,10 @@ Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<
   out.map = grid_.toMap();
   out.map.frame_id = frame_id;
   chain_.apply(out.map);
+  const std::vector<float>& heights =
+      out.map.has(layer::FILTERED) ? out.map.layer(layer::FILTERED) : out.map.layer(layer::ELEVATION);
+  out.map.add(layer::KNOWLEDGE, knowledgeLayer(out.map.geometry(), out.map.layer(layer::COUNT), heights,
+                                               BETWEEN_LINES_MAX_M, config_.traversability.max_step_m));
   out.traversability = robot ? computeTraversability(out.map, config_.traversability, config_.assumed_free, *robot)
                              : computeTraversability(out.map, config_.traversability);
   return out;

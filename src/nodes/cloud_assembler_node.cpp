@@ -48,15 +48,18 @@ std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::Buff
 {
   if (scan.ranges.empty())
     return 0;
-  const ros::Time t0 = scan.header.stamp;
-  const ros::Time t1 = t0 + ros::Duration(static_cast<double>(scan.ranges.size() - 1) * scan.time_increment);
   const std::string& laser = scan.header.frame_id;
-  cloud::ScanPoses poses;
-  poses.T_fixed_laser_first = tf2::transformToEigen(tf.lookupTransform(fixed_frame, laser, t0));
-  poses.T_fixed_laser_last = tf2::transformToEigen(tf.lookupTransform(fixed_frame, laser, t1));
-  poses.tilt_first_rad = tilt.tiltOf(tf2::transformToEigen(tf.lookupTransform(tilt.tilt_base_frame, laser, t0)).linear());
-  poses.tilt_last_rad = tilt.tiltOf(tf2::transformToEigen(tf.lookupTransform(tilt.tilt_base_frame, laser, t1)).linear());
-  return cloud::projectScan(toScanRays(scan), poses, out);
+  std::vector<cloud::PoseKnot> knots;
+  for (const std::size_t ray : cloud::knotRays(scan.ranges.size(), KNOT_STRIDE_RAYS))
+  {
+    const ros::Time t = scan.header.stamp + ros::Duration(static_cast<double>(ray) * scan.time_increment);
+    cloud::PoseKnot k;
+    k.ray = ray;
+    k.T_fixed_laser = tf2::transformToEigen(tf.lookupTransform(fixed_frame, laser, t));
+    k.tilt_rad = tilt.tiltOf(tf2::transformToEigen(tf.lookupTransform(tilt.tilt_base_frame, laser, t)).linear());
+    knots.push_back(k);
+  }
+  return cloud::projectScan(toScanRays(scan), knots, out);
 }
 
 sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const std::string& frame_id)

@@ -107,7 +107,7 @@ OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh
   status_pub_ = nh_.advertise<std_msgs::String>("operator_status", 10, true);
   progress_pub_ = nh_.advertise<visualization_msgs::Marker>("operator_console/progress", 10, true);
   plan_client_ = nh_.serviceClient<rover_turn_assist::PlanManeuver>("plan_maneuver");
-  sweep_client_ = nh_.serviceClient<std_srvs::Trigger>("start_sweep");
+  sweep_client_ = std::make_unique<actionlib::SimpleActionClient<rover_turn_assist::SweepAction>>(nh_, "sweep", false);
   action_client_ = std::make_unique<ActionClient>(nh_, "execute_maneuver", false);
   // The operator (and a script) should know before confirming whether a preview can be executed.
   executor_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { watchExecutor(); });
@@ -388,21 +388,28 @@ teleop::Decision OperatorConsoleNode::replan(const std::string& method)
 
 teleop::Decision OperatorConsoleNode::requestSweep()
 {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    publishStatus("requesting a new sweep");
-  }
-  std_srvs::Trigger srv;
-  const bool called = sweep_client_.call(srv);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!called)
+  if (!sweep_client_->isServerConnected())
   {
-    publishStatus("sweep request failed: start_sweep is not available");
-    return {false, "start_sweep is not available"};
+    publishStatus("sweep request failed: the sweep action is not available");
+    return {false, "the sweep action is not available"};
   }
-  publishStatus(std::string(srv.response.success ? "sweep started" : "sweep refused") +
-                (srv.response.message.empty() ? "" : ": " + srv.response.message));
-  return {srv.response.success != 0, srv.response.message};
+  // The driver's default sweep; progress shows above the rover, the outcome in the status.
+  sweep_client_->sendGoal(
+      rover_turn_assist::SweepGoal(),
+      [this](const actionlib::SimpleClientGoalState& state, const rover_turn_assist::SweepResultConstPtr& result) {
+        std::lock_guard<std::mutex> l(mutex_);
+        const std::string why = result ? result->message : state.getText();
+        publishProgressText(state == actionlib::SimpleClientGoalState::SUCCEEDED ? "sweep done" : "sweep " + state.toString());
+        publishStatus("sweep " + state.toString() + (why.empty() ? "" : ": " + why));
+      },
+      actionlib::SimpleActionClient<rover_turn_assist::SweepAction>::SimpleActiveCallback(),
+      [this](const rover_turn_assist::SweepFeedbackConstPtr& f) {
+        std::lock_guard<std::mutex> l(mutex_);
+        publishProgressText(teleop::sweepProgressText(f->scans_done, f->scans_expected));
+      });
+  publishStatus("sweep requested");
+  return {true, "sweep requested"};
 }
 
 bool OperatorConsoleNode::onExecuteService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)

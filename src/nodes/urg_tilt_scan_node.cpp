@@ -26,7 +26,52 @@ double hostNow() { return ros::Time::now().toSec(); }
 // robot_state_publisher skips joint states closer than 1/publish_frequency (default 50 Hz) to the
 // last one it published.
 constexpr double STATE_PUBLISHER_PERIOD_S = 0.02;
+// Continuous mode streams servo set-points at the C167's telemetry rate (50 Hz): the servo slews
+// to each within about a millisecond, so its angle stays within one set-point increment
+// (rate / 50 Hz) of the constant-rate ramp, and every set-point shows in joint_states.
+constexpr double SETPOINT_PERIOD_S = 0.02;
+// A sweep goal that arrives while the laser is (re)connecting waits this long before it is aborted.
+constexpr double GOAL_CONNECT_WAIT_S = 10.0;
 }  // namespace
+
+TiltMode tiltModeFromName(const std::string& name)
+{
+  if (name == "stop_and_scan")
+    return TiltMode::STOP_AND_SCAN;
+  if (name == "continuous")
+    return TiltMode::CONTINUOUS;
+  throw ConfigError("tilt mode must be stop_and_scan or continuous, not '" + name + "'");
+}
+
+SweepPlan validateSweepPlan(SweepPlan p, double limit_min_rad, double limit_max_rad, double scan_period_s,
+                            const std::string& prefix)
+{
+  auto fail = [&](const std::string& what) { throw ConfigError(prefix + what); };
+  if (!std::isfinite(p.min_rad) || !std::isfinite(p.max_rad))
+    fail("tilt range must be finite");
+  if (p.min_rad > p.max_rad)
+    fail("tilt minimum " + std::to_string(p.min_rad) + " rad exceeds the maximum " + std::to_string(p.max_rad) + " rad");
+  if (p.min_rad < limit_min_rad - 1e-9 || p.max_rad > limit_max_rad + 1e-9)
+    fail("tilt range [" + std::to_string(p.min_rad) + ", " + std::to_string(p.max_rad) +
+         "] rad exceeds the URDF's tilt_joint limits [" + std::to_string(limit_min_rad) + ", " +
+         std::to_string(limit_max_rad) + "] rad");
+  if (!(p.step_rad > 1e-4) || !std::isfinite(p.step_rad))
+    fail("tilt step must be > 1e-4 rad, not " + std::to_string(p.step_rad));
+  if (p.mode == TiltMode::CONTINUOUS)
+  {
+    if (!std::isfinite(p.rate_rad_s) || p.rate_rad_s < 0.0)
+      fail("tilt rate must be > 0 rad/s, not " + std::to_string(p.rate_rad_s));
+    if (p.rate_rad_s == 0.0)
+      p.rate_rad_s = p.step_rad / scan_period_s;
+    // The sensor delivers one scan line per scan period: at this rate lines lie rate x period apart.
+    const double spacing = p.rate_rad_s * scan_period_s;
+    if (p.step_rad < 0.99 * spacing)  // 1 %: the motor speed in PP is nominal
+      fail("tilt spacing " + std::to_string(p.step_rad) + " rad is finer than the sensor delivers at " +
+           std::to_string(p.rate_rad_s) + " rad/s (one scan per " + std::to_string(scan_period_s) + " s: " +
+           std::to_string(spacing) + " rad)");
+  }
+  return p;
+}
 
 UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
 {
@@ -34,7 +79,7 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
   rejectUnknownParams(pnh, {"port", "baud", "frame_id", "angle_min", "angle_max", "cluster", "range_gain",
                             "range_offset", "error6_as_inf", "time_offset_s", "timestamp_at_rear", "interval",
                             "reply_timeout_s", "clock_sync_rounds", "error_limit", "reconnect_interval_s",
-                            "tilt/enabled", "tilt/joint", "tilt/step", "tilt/settle_time", "tilt/tolerance_rad",
+                            "tilt/enabled", "tilt/joint", "tilt/step", "tilt/mode", "tilt/rate_rad_s", "tilt/settle_time", "tilt/tolerance_rad",
                             "tilt/timeout_s", "sweep_on_start", "continuous_sweeps", "tilt/min_angle",
                             "tilt/max_angle"});
   readParam(pnh, "port", c.port);
@@ -56,6 +101,10 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
   readParam(pnh, "tilt/enabled", c.tilt_enabled);
   readParam(pnh, "tilt/joint", c.tilt_joint);
   readParam(pnh, "tilt/step", c.tilt_step);
+  std::string mode = "stop_and_scan";
+  readParam(pnh, "tilt/mode", mode);
+  const bool have_rate = pnh.hasParam("tilt/rate_rad_s");
+  readParam(pnh, "tilt/rate_rad_s", c.tilt_rate_rad_s);
   readParam(pnh, "tilt/settle_time", c.tilt_settle_time);
   readParam(pnh, "tilt/tolerance_rad", c.tilt_tolerance_rad);
   readParam(pnh, "tilt/timeout_s", c.tilt_timeout_s);
@@ -104,6 +153,8 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
     const common::VehicleGeometry g = common::vehicleGeometryFromUrdf(urdf);
     lim_min = g.tilt_min_rad;
     lim_max = g.tilt_max_rad;
+    c.tilt_limit_min = lim_min;
+    c.tilt_limit_max = lim_max;
     c.tilt_min_angle = lim_min;
     c.tilt_max_angle = lim_max;
   }
@@ -118,12 +169,16 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
       throw ConfigError("parameter ~tilt/joint must not be empty");
     requireFinite("tilt/min_angle", c.tilt_min_angle);
     requireFinite("tilt/max_angle", c.tilt_max_angle);
-    if (c.tilt_min_angle > c.tilt_max_angle)
-      throw ConfigError("parameter ~tilt/min_angle must not exceed ~tilt/max_angle");
-    if (c.tilt_min_angle < lim_min - 1e-9 || c.tilt_max_angle > lim_max + 1e-9)
-      throw ConfigError("parameters ~tilt/min_angle..~tilt/max_angle exceed the URDF's tilt_joint limits");
-    if (!(c.tilt_step > 1e-4) || !std::isfinite(c.tilt_step))
-      throw ConfigError("parameter ~tilt/step must be > 1e-4 rad");
+    c.tilt_mode = tiltModeFromName(mode);
+    if (!have_urdf)
+    {
+      c.tilt_limit_min = c.tilt_min_angle;  // without a URDF the configured range is the bound
+      c.tilt_limit_max = c.tilt_max_angle;
+    }
+    c.tilt_rate_set = have_rate;
+    if (have_rate && !(c.tilt_rate_rad_s > 0.0))
+      throw ConfigError("parameter ~tilt/rate_rad_s must be > 0 rad/s (omit it to derive it from ~tilt/step)");
+    validateSweepPlan(c.defaultPlan(), lim_min, lim_max, URG_NOMINAL_SCAN_PERIOD_S, "parameter ~tilt/: ");
     if (!(c.tilt_settle_time >= 0.0) || c.tilt_settle_time > 10.0)
       throw ConfigError("parameter ~tilt/settle_time must lie in [0, 10] s");
     if (!(c.tilt_tolerance_rad > 0.0) || c.tilt_tolerance_rad > 0.2)
@@ -166,6 +221,10 @@ UrgTiltScanNode::UrgTiltScanNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.05, 50));
   updater_.add(*freq_);
   start_sweep_srv_ = nh_.advertiseService("start_sweep", &UrgTiltScanNode::startSweep, this);
+  sweep_server_ = std::make_unique<SweepServer>(
+      nh_, "sweep", [this](SweepServer::GoalHandle gh) { onSweepGoal(gh); },
+      [this](SweepServer::GoalHandle gh) { onSweepCancel(gh); }, false);
+  sweep_server_->start();
   sweep_requested_ = config_.tilt_enabled && (config_.sweep_on_start || config_.continuous_sweeps);
 }
 
@@ -236,6 +295,7 @@ void UrgTiltScanNode::connect()
   t.ranges.assign(static_cast<std::size_t>(request_.valueCount()), 0.0f);
   if (!config_.tilt_enabled)
     min_freq_ = max_freq_ = 1.0 / (pp.scanPeriodS() * (request_.interval + 1));
+  scan_period_s_ = pp.scanPeriodS();
 
   const scip::VersionInfo& vv = device_->version();
   {
@@ -412,6 +472,28 @@ void UrgTiltScanNode::handleScan(const scip::RawScan& raw)
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  if (window_.open)
+  {
+    const ros::Time t = scan.header.stamp;
+    if (t >= window_.start && (window_.end.isZero() || t < window_.end))
+    {
+      if (window_.count == 0)
+        window_.first_stamp = t;
+      window_.last_stamp = t;
+      window_.scan_time_s = scan.scan_time;
+      window_.last_ray_offset_s = (scan.ranges.size() - 1) * scan.time_increment;
+      ++window_.count;
+      scan_pub_.publish(scan);
+      ++scans_published_;
+      freq_->tick();
+    }
+    else if (!window_.end.isZero() && t >= window_.end)
+    {
+      window_.passed_end = true;
+      cv_.notify_all();
+    }
+    return;
+  }
   if (slot_.pending && !slot_.done && scan.header.stamp >= slot_.not_before)
   {
     slot_.scan = scan;
@@ -457,12 +539,11 @@ bool UrgTiltScanNode::startSweep(std_srvs::Trigger::Request&, std_srvs::Trigger:
   return true;
 }
 
-bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
+bool UrgTiltScanNode::commandTilt(double angle_rad)
 {
   SetTilt srv;
   srv.request.angle_rad = angle_rad;
-  srv.request.wait = false;  // settling is judged here, from joint_states
-  const ros::Time commanded = ros::Time::now();
+  srv.request.wait = false;  // arrival is judged here, from joint_states
   if (!set_tilt_client_.call(srv) || !srv.response.success)
   {
     ++tilt_failures_;
@@ -470,14 +551,18 @@ bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
                       srv.response.message.empty() ? "service unavailable" : srv.response.message.c_str());
     return false;
   }
-  std::unique_lock<std::mutex> lock(mutex_);
+  return true;
+}
+
+bool UrgTiltScanNode::waitForAngle(double angle_rad, const ros::Time& commanded, std::unique_lock<std::mutex>& lock)
+{
   // Only joint states received after the command count: an old one may sit at the same angle.
   const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(config_.tilt_timeout_s);
   while (!(have_joint_ && joint_received_ > commanded && std::fabs(joint_position_ - angle_rad) <= config_.tilt_tolerance_rad))
   {
-    if (!running_ || ros::WallTime::now() > give_up)
+    if (!sweepActive() || ros::WallTime::now() > give_up)
     {
-      if (running_)
+      if (sweepActive())
       {
         ++tilt_failures_;
         ROS_WARN_THROTTLE(5.0, "tilt joint did not reach %.4f rad within %.1f s", angle_rad, config_.tilt_timeout_s);
@@ -486,6 +571,32 @@ bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
     }
     cv_.wait_for(lock, std::chrono::milliseconds(20));
   }
+  return true;
+}
+
+bool UrgTiltScanNode::waitForJointStateAfter(const ros::Time& t, std::unique_lock<std::mutex>& lock,
+                                             const ros::WallTime& deadline)
+{
+  // tf interpolates the tilt between joint states: hold the servo until robot_state_publisher has
+  // published one after t, or the next move leaks into the rays before t. A state one publisher
+  // period past t guarantees that.
+  while (!(joint_stamp_ >= t + ros::Duration(STATE_PUBLISHER_PERIOD_S)))
+  {
+    if (!sweepActive() || ros::WallTime::now() > deadline)
+      return false;
+    cv_.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
+{
+  const ros::Time commanded = ros::Time::now();
+  if (!commandTilt(angle_rad))
+    return false;
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!waitForAngle(angle_rad, commanded, lock))
+    return false;
   const ros::Time settled = joint_received_ + ros::Duration(config_.tilt_settle_time);
   // The scan's first ray must follow settling even allowing for the clock mapping's error.
   slot_ = ScanSlot();
@@ -495,7 +606,7 @@ bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
       ros::WallTime::now() + ros::WallDuration(config_.tilt_settle_time + config_.tilt_timeout_s);
   while (!slot_.done)
   {
-    if (!running_ || ros::WallTime::now() > scan_deadline)
+    if (!sweepActive() || ros::WallTime::now() > scan_deadline)
     {
       slot_.pending = false;
       return false;
@@ -504,36 +615,134 @@ bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
   }
   slot_.pending = false;
   scan = slot_.scan;
-  // tf interpolates the tilt between joint states: hold the servo until robot_state_publisher has
-  // published one after the last ray, or the next move leaks into this scan's projection (its late
-  // rays tilt early). A state one publisher period past the ray guarantees that.
   const ros::Time last_ray = scan.header.stamp + ros::Duration((scan.ranges.size() - 1) * scan.time_increment);
-  while (!(joint_stamp_ >= last_ray + ros::Duration(STATE_PUBLISHER_PERIOD_S)))
+  return waitForJointStateAfter(last_ray, lock, scan_deadline);
+}
+
+bool UrgTiltScanNode::runContinuousSweep(const SweepPlan& plan, bool descending, SweepInfo& info)
+{
+  const double from = descending ? plan.max_rad : plan.min_rad, to = descending ? plan.min_rad : plan.max_rad;
+  const double sign = to >= from ? 1.0 : -1.0;
+  const double duration = std::fabs(to - from) / plan.rate_rad_s;
+  const auto expected = static_cast<std::uint32_t>(std::floor(duration / scan_period_s_)) + 1;
+  reportProgress(0, expected, duration);
   {
-    if (!running_ || ros::WallTime::now() > scan_deadline)
+    const ros::Time commanded = ros::Time::now();
+    if (!commandTilt(from))
       return false;
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!waitForAngle(from, commanded, lock))
+      return false;
+  }
+  if (!sleepFor(config_.tilt_settle_time) || !sweepActive())
+    return false;
+  // Every ray has its own time and tf its own tilt, so each scan from the ramp's start on counts,
+  // whatever the servo did during it.
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    window_ = ScanWindow();
+    window_.open = true;
+    window_.start = ros::Time::now();
+  }
+  auto close = [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    window_.open = false;
+  };
+  const ros::WallTime w0 = ros::WallTime::now();
+  ros::Time last_command;
+  for (int k = 1;; ++k)
+  {
+    const double t = std::min(k * SETPOINT_PERIOD_S, duration);
+    const ros::WallTime due = w0 + ros::WallDuration(t);
+    while (sweepActive() && ros::WallTime::now() < due)
+      ros::WallDuration(std::min(0.005, std::max(0.0, (due - ros::WallTime::now()).toSec()))).sleep();
+    if (!sweepActive())
+    {
+      close();
+      stopServo();
+      return false;
+    }
+    if (k % 5 == 0)
+    {
+      std::uint32_t done;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done = window_.count;
+      }
+      reportProgress(done, expected, duration - t);
+    }
+    last_command = ros::Time::now();
+    if (!commandTilt(t >= duration ? to : from + sign * plan.rate_rad_s * t))
+    {
+      close();
+      return false;
+    }
+    if (t >= duration)
+      break;
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!waitForAngle(to, last_command, lock))
+  {
+    window_.open = false;
+    return false;
+  }
+  // Scans starting after the servo arrived are not part of this sweep; wait for the first one so
+  // that every scan before it has been published.
+  window_.end = joint_received_;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.tilt_timeout_s);
+  while (!window_.passed_end)
+  {
+    if (!sweepActive() || ros::WallTime::now() > deadline)
+    {
+      window_.open = false;
+      return false;
+    }
     cv_.wait_for(lock, std::chrono::milliseconds(20));
   }
+  window_.open = false;
+  if (window_.count == 0)
+    return false;
+  if (!waitForJointStateAfter(window_.last_stamp + ros::Duration(window_.last_ray_offset_s), lock, deadline))
+    return false;
+  info.start_stamp = window_.first_stamp;
+  info.end_stamp = window_.last_stamp + ros::Duration(window_.scan_time_s);
+  info.scan_count = window_.count;
   return true;
 }
 
-bool UrgTiltScanNode::runSweep(bool descending)
+bool UrgTiltScanNode::runSweep(const SweepPlan& plan, bool descending, SweepInfo& info)
 {
-  const std::vector<double> angles =
-      sweepAngles(config_.tilt_min_angle, config_.tilt_max_angle, config_.tilt_step, descending);
-  SweepInfo info;
+  info = SweepInfo();
   info.sweep_id = sweep_id_;
-  info.tilt_min_rad = config_.tilt_min_angle;
-  info.tilt_max_rad = config_.tilt_max_angle;
-  for (const double angle : angles)
+  info.tilt_min_rad = plan.min_rad;
+  info.tilt_max_rad = plan.max_rad;
+  if (plan.mode == TiltMode::CONTINUOUS)
   {
-    sensor_msgs::LaserScan scan;
-    if (!takeScanAt(angle, scan))
+    if (!runContinuousSweep(plan, descending, info))
       return false;
-    if (info.scan_count == 0)
-      info.start_stamp = scan.header.stamp;
-    info.end_stamp = scan.header.stamp + ros::Duration(scan.scan_time);
-    ++info.scan_count;
+  }
+  else
+  {
+    const std::vector<double> angles = sweepAngles(plan.min_rad, plan.max_rad, plan.step_rad, descending);
+    const auto expected = static_cast<std::uint32_t>(angles.size());
+    const ros::WallTime t0 = ros::WallTime::now();
+    reportProgress(0, expected, std::numeric_limits<double>::quiet_NaN());
+    for (const double angle : angles)
+    {
+      sensor_msgs::LaserScan scan;
+      if (!sweepActive() || !takeScanAt(angle, scan))
+      {
+        if (cancel_)
+          stopServo();
+        return false;
+      }
+      if (info.scan_count == 0)
+        info.start_stamp = scan.header.stamp;
+      info.end_stamp = scan.header.stamp + ros::Duration(scan.scan_time);
+      ++info.scan_count;
+      const double per_scan = (ros::WallTime::now() - t0).toSec() / info.scan_count;
+      reportProgress(info.scan_count, expected, per_scan * (expected - info.scan_count));
+    }
   }
   info.header.stamp = info.end_stamp;
   info.header.frame_id = config_.frame_id;
@@ -542,57 +751,217 @@ bool UrgTiltScanNode::runSweep(bool descending)
   return true;
 }
 
+bool UrgTiltScanNode::sweepActive() const { return running_ && !cancel_ && ros::ok(); }
+
+void UrgTiltScanNode::stopServo()
+{
+  double here;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!have_joint_)
+      return;
+    here = joint_position_;
+  }
+  // The servo holds its last set-point: commanding where it is stops it there.
+  commandTilt(std::clamp(here, config_.tilt_limit_min, config_.tilt_limit_max));
+}
+
+void UrgTiltScanNode::reportProgress(std::uint32_t done, std::uint32_t expected, double time_left_s)
+{
+  std::lock_guard<std::mutex> lock(goal_mutex_);
+  if (!goal_active_)
+    return;
+  SweepFeedback fb;
+  fb.scans_done = done;
+  fb.scans_expected = expected;
+  {
+    std::lock_guard<std::mutex> jl(mutex_);
+    fb.tilt_rad = joint_position_;
+  }
+  fb.time_left_s = time_left_s;
+  goal_.publishFeedback(fb);
+}
+
+SweepPlan UrgTiltScanNode::planFromGoal(const SweepGoal& goal) const
+{
+  SweepPlan p = config_.defaultPlan();
+  if (!goal.mode.empty())
+    p.mode = tiltModeFromName(goal.mode);
+  if (goal.tilt_min_rad != 0.0 || goal.tilt_max_rad != 0.0)
+  {
+    p.min_rad = goal.tilt_min_rad;
+    p.max_rad = goal.tilt_max_rad;
+  }
+  if (goal.spacing_rad != 0.0)
+  {
+    p.step_rad = goal.spacing_rad;
+    if (!config_.tilt_rate_set)
+      p.rate_rad_s = 0.0;  // derived from this goal's spacing
+  }
+  return validateSweepPlan(p, config_.tilt_limit_min, config_.tilt_limit_max, scan_period_s_, "sweep goal: ");
+}
+
+void UrgTiltScanNode::onSweepGoal(SweepServer::GoalHandle gh)
+{
+  SweepResult result;
+  result.success = false;
+  if (!config_.tilt_enabled)
+  {
+    result.message = "tilt/enabled is false: the laser does not tilt";
+    gh.setRejected(result, result.message);
+    return;
+  }
+  SweepPlan plan;
+  try
+  {
+    plan = planFromGoal(*gh.getGoal());
+  }
+  catch (const ConfigError& e)
+  {
+    ++goals_rejected_;
+    result.message = e.what();
+    ROS_WARN_THROTTLE(1.0, "%s", e.what());
+    gh.setRejected(result, result.message);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> gl(goal_mutex_);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (goal_active_ || sweeping_ || goal_pending_)
+    {
+      ++goals_rejected_;
+      result.message = "a sweep is already running (sweep " + std::to_string(sweep_id_) +
+                       "); cancel it or wait for its end";
+      gh.setRejected(result, result.message);
+      return;
+    }
+    goal_ = gh;
+    goal_active_ = true;
+    goal_pending_ = true;
+    goal_plan_ = plan;
+    goal_received_ = ros::WallTime::now();
+  }
+  gh.setAccepted();
+  cv_.notify_all();
+}
+
+void UrgTiltScanNode::onSweepCancel(SweepServer::GoalHandle gh)
+{
+  std::lock_guard<std::mutex> gl(goal_mutex_);
+  if (goal_active_ && goal_ == gh)
+    cancel_ = true;
+  cv_.notify_all();
+}
+
+void UrgTiltScanNode::finishGoal(bool ok, const SweepInfo& info, const std::string& why)
+{
+  std::lock_guard<std::mutex> gl(goal_mutex_);
+  if (!goal_active_)
+    return;
+  SweepResult result;
+  result.success = ok;
+  if (ok)
+  {
+    result.info = info;
+    result.message = "sweep " + std::to_string(info.sweep_id) + ": " + std::to_string(info.scan_count) + " scans";
+    goal_.setSucceeded(result, result.message);
+  }
+  else if (cancel_)
+  {
+    result.message = "cancelled; the servo stopped where it was";
+    goal_.setCanceled(result, result.message);
+  }
+  else
+  {
+    result.message = why.empty() ? "sweep failed (servo or laser; see the diagnostics)" : why;
+    goal_.setAborted(result, result.message);
+  }
+  goal_active_ = false;
+  cancel_ = false;
+}
+
 void UrgTiltScanNode::sweepLoop()
 {
   bool descending = false;
   while (running_ && ros::ok())
   {
+    SweepPlan plan = config_.defaultPlan();
+    bool for_goal = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      if (!sweep_requested_)
+      if (goal_pending_)
+      {
+        plan = goal_plan_;
+        goal_pending_ = false;
+        for_goal = true;
+      }
+      else if (sweep_requested_)
+        sweep_requested_ = config_.continuous_sweeps;
+      else
       {
         cv_.wait_for(lock, std::chrono::milliseconds(100));
         continue;
       }
-      sweep_requested_ = config_.continuous_sweeps;
+      sweeping_ = true;
     }
+    auto done = [this] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      sweeping_ = false;
+    };
+    auto retry = [this] {
+      // The operator asked for a map: try the sweep again (after a reconnect, if need be).
+      std::lock_guard<std::mutex> lock(mutex_);
+      sweep_requested_ = true;
+    };
     if (!connected_)
     {
+      done();
+      if (for_goal && ros::WallTime::now() - goal_received_ < ros::WallDuration(GOAL_CONNECT_WAIT_S))
       {
-        // Keep the request until the laser is streaming again.
-        std::lock_guard<std::mutex> lock(mutex_);
-        sweep_requested_ = true;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          goal_pending_ = true;  // the laser may be connecting (start-up, reconnect): wait a little
+        }
+        sleepFor(0.1);
       }
-      sleepFor(0.1);
+      else if (for_goal)
+        finishGoal(false, SweepInfo(), "the laser is not connected");
+      else
+      {
+        retry();  // keep the request until the laser is streaming again
+        sleepFor(0.1);
+      }
       continue;
     }
+    SweepInfo info;
+    bool ok = false;
+    std::string why;
     try
     {
-      if (runSweep(descending))
-      {
-        ++sweeps_done_;
-        descending = !descending;  // the next sweep starts where this one ended
-      }
-      else if (running_)
-      {
-        ++sweeps_aborted_;
-        ROS_WARN_THROTTLE(5.0, "tilt sweep %u aborted; retrying", sweep_id_);
-        {
-          // The operator asked for a map: try the sweep again (after a reconnect, if need be).
-          std::lock_guard<std::mutex> lock(mutex_);
-          sweep_requested_ = true;
-        }
-        sleepFor(0.5);
-      }
+      if (!for_goal)
+        plan = validateSweepPlan(plan, config_.tilt_limit_min, config_.tilt_limit_max, scan_period_s_, "tilt sweep: ");
+      ok = runSweep(plan, descending, info);
     }
     catch (const std::exception& e)
     {
+      why = std::string("tilt sweep failed: ") + e.what();
+    }
+    done();
+    if (ok)
+    {
+      ++sweeps_done_;
+      descending = !descending;  // the next sweep starts where this one ended
+    }
+    else if (running_)
+    {
       ++sweeps_aborted_;
-      ROS_WARN_THROTTLE(5.0, "tilt sweep failed: %s; retrying", e.what());
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        sweep_requested_ = true;
-      }
+      ROS_WARN_THROTTLE(5.0, "tilt sweep %u %s", sweep_id_, cancel_ ? "cancelled" : why.empty() ? "aborted" : why.c_str());
+    }
+    if (for_goal)
+      finishGoal(ok, info, why);
+    else if (!ok && running_)
+    {
+      retry();
       sleepFor(0.5);
     }
   }
@@ -628,6 +997,7 @@ void UrgTiltScanNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
     stat.add("sweeps completed", sweeps_done_.load());
     stat.add("sweeps aborted", sweeps_aborted_.load());
     stat.add("tilt failures", tilt_failures_.load());
+    stat.add("sweep goals rejected", goals_rejected_.load());
   }
 }
 }  // namespace rover_turn_assist::nodes

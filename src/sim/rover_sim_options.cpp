@@ -40,6 +40,7 @@ std::string roverSimUsage()
          "          [--urg-profile ug01|classic] [--truth-file PATH] [--scan-truth-file PATH]\n"
          "          [--control-fifo PATH] [--start-pose X,Y,YAW_DEG] [--seed N]\n"
          "          [--range-noise-m S] [--no-mixed-pixels] [--range-gain-error G] [--range-offset-error-m O]\n"
+         "          [--max-incidence-deg D]\n"
          "          [--mount-roll-deg D] [--mount-yaw-deg D] [--clock-drift-ppm P] [--initial-clock-ms MS]\n"
          "          [--checksum-corruption-rate R] [--truncation-rate R] [--garbage-rate R]\n"
          "          [--stuck-tm] [--stuck-streaming] [--vv-quirk]\n";
@@ -105,6 +106,8 @@ RoverSimOptions parseRoverSimArgs(const std::vector<std::string>& args)
     }
     else if (flag == "--range-noise-m")
       o.laser.range_noise_m = inRange(flag, value(), 0.0, 1.0);
+    else if (flag == "--max-incidence-deg")
+      o.laser.max_incidence_rad = inRange(flag, value(), 1.0, 90.0) * DEG;
     else if (flag == "--no-mixed-pixels")
       o.laser.mixed_pixels = false;
     else if (flag == "--range-gain-error")

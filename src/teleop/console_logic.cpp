@@ -119,4 +119,11 @@ std::string progressText(std::uint32_t segment_index, std::size_t segment_count,
   return "segment " + std::to_string(segment_index + 1) + "/" + std::to_string(segment_count) + ", " +
          std::to_string(static_cast<int>(std::lround(clamped * 100.0))) + " %";
 }
+
+std::string sweepProgressText(std::uint32_t scans_done, std::uint32_t scans_expected)
+{
+  const double fraction = scans_expected > 0 ? std::min(1.0, static_cast<double>(scans_done) / scans_expected) : 0.0;
+  return "sweep " + std::to_string(scans_done) + "/" + std::to_string(scans_expected) + ", " +
+         std::to_string(static_cast<int>(std::lround(fraction * 100.0))) + " %";
+}
 }  // namespace rover_turn_assist::teleop

@@ -2,6 +2,8 @@
 // ahead, heading reversed" (the reversed rover must stand on ground the sweep saw: behind the
 // rover nothing has been seen), waits for the preview and has it executed (confirmed, or by
 // auto_execute behind the delay relay). Ground truth from rover_sim's truth file decides.
+// Other scenes (e2e_t_junction.test, e2e_boulder_ground.test) set the goal with the private
+// parameters goal_dx_m, goal_dy_m, goal_dyaw_deg.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -55,7 +57,11 @@ TEST(EndToEnd, CorridorTurnReachesTheReversedHeadingWithoutCollision)
 
   rover_turn_assist::teleop::MissionOptions options;
   options.sweep = true;
-  options.goal_relative = {1.0, 0.0, M_PI};
+  double dx = 1.0, dy = 0.0, dyaw_deg = 180.0;
+  pnh.getParam("goal_dx_m", dx);
+  pnh.getParam("goal_dy_m", dy);
+  pnh.getParam("goal_dyaw_deg", dyaw_deg);
+  options.goal_relative = {dx, dy, dyaw_deg * M_PI / 180.0};
   options.relative_goal_set = true;
   options.execute = true;
   options.stage_timeout_s = 120.0;
@@ -87,8 +93,10 @@ TEST(EndToEnd, CorridorTurnReachesTheReversedHeadingWithoutCollision)
   EXPECT_LE(position_error_m, 0.10);
   EXPECT_LE(heading_error_rad, 5.0 * M_PI / 180.0);
   EXPECT_EQ(end.collisions, 0);
-  // The maneuver must really have turned the rover around, not ended where it began.
-  EXPECT_GT(std::abs(rover_turn_assist::teleop::angleDiff(end.pose.yaw_rad, start.yaw_rad)), M_PI / 2.0);
+  // The maneuver must really have moved the rover, not ended where it began.
+  EXPECT_GT(std::hypot(end.pose.x_m - start.x_m, end.pose.y_m - start.y_m) +
+                std::abs(rover_turn_assist::teleop::angleDiff(end.pose.yaw_rad, start.yaw_rad)),
+            0.5 * (std::hypot(dx, dy) + std::abs(dyaw_deg) * M_PI / 180.0));
 }
 
 int main(int argc, char** argv)

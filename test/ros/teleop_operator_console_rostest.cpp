@@ -1,5 +1,5 @@
 // operator_console_node between a fake customiser (previews, plan_maneuver) and a fake bridge
-// (execute_maneuver action server, start_sweep): menu, command topic, services, auto_execute.
+// (execute_maneuver and sweep action servers): menu, command topic, services, auto_execute.
 #include <actionlib/server/simple_action_server.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -18,6 +18,7 @@
 #include "rover_turn_assist/ExecuteManeuverAction.h"
 #include "rover_turn_assist/Maneuver.h"
 #include "rover_turn_assist/PlanManeuver.h"
+#include "rover_turn_assist/SweepAction.h"
 
 namespace
 {
@@ -71,13 +72,7 @@ public:
           res.maneuver = maneuver(100 + static_cast<std::uint32_t>(plan_requests_.size()), req.method);
           return true;
         });
-    sweep_srv_ = nh_.advertiseService<std_srvs::Trigger::Request, std_srvs::Trigger::Response>(
-        "start_sweep", [this](auto&, auto& res) {
-          ++sweeps_;
-          res.success = true;
-          res.message = "sweep 7";
-          return true;
-        });
+    sweep_server_.start();
   }
 
   void waitConnected()
@@ -171,7 +166,20 @@ private:
   ros::Publisher feedback_pub_;
   ros::Subscriber status_sub_;
   ros::ServiceServer plan_srv_;
-  ros::ServiceServer sweep_srv_;
+  actionlib::SimpleActionServer<rover_turn_assist::SweepAction> sweep_server_{
+      nh_, "sweep",
+      [this](const rover_turn_assist::SweepGoalConstPtr&) {
+        ++sweeps_;
+        rover_turn_assist::SweepFeedback f;
+        f.scans_done = 1;
+        f.scans_expected = 2;
+        sweep_server_.publishFeedback(f);
+        rover_turn_assist::SweepResult r;
+        r.success = true;
+        r.message = "sweep 7";
+        sweep_server_.setSucceeded(r);
+      },
+      false};
   std::mutex mutex_;
   nlohmann::json status_;
   std::vector<nlohmann::json> statuses_;
@@ -248,9 +256,9 @@ TEST(OperatorConsole, CommandsAndServicesForScripts)
   auto cancel = nh.serviceClient<std_srvs::Trigger>("operator_console/cancel");
   ASSERT_TRUE(sweep.waitForExistence(ros::Duration(10.0)));
   std_srvs::Trigger call;
-  ASSERT_TRUE(sweep.call(call));
-  EXPECT_TRUE(call.response.success) << call.response.message;
-  EXPECT_EQ(rover.sweeps(), 1);
+  // The console's sweep action client connects on its own time: ask until it has.
+  ASSERT_TRUE(spinUntil([&] { return sweep.call(call) && call.response.success; })) << call.response.message;
+  ASSERT_TRUE(spinUntil([&] { return rover.sweeps() == 1; }));
 
   ASSERT_TRUE(execute.call(call));
   EXPECT_FALSE(call.response.success) << "executing without a preview";

@@ -36,6 +36,27 @@ struct ScanPoses
   double tilt_last_rad = 0.0;
 };
 
+/// The laser pose and tilt at one ray of a scan.
+struct PoseKnot
+{
+  std::size_t ray = 0;  ///< index into ScanRays::ranges_m
+  Eigen::Isometry3d T_fixed_laser = Eigen::Isometry3d::Identity();
+  double tilt_rad = 0.0;
+};
+
+/// Ray indices of the knots for a scan of n rays: every stride-th ray and the last one, so that
+/// the pose is looked up at most stride - 1 rays away from any ray. @throw DataError if stride == 0.
+std::vector<std::size_t> knotRays(std::size_t n, std::size_t stride);
+
+/// As projectScan(ScanPoses) with the pose known at several rays: rays between two knots are
+/// interpolated between those two (translation and tilt linearly, rotation by slerp), so a tilt
+/// that changes speed during the scan (a servo starting, stopping, or stepping between set-points)
+/// is followed knot by knot.
+/// @param knots sorted by ray, strictly increasing, the first at ray 0 and the last at the last ray
+///        (one knot for a one-ray scan).
+/// @throw DataError if the knots do not cover the scan that way.
+std::size_t projectScan(const ScanRays& scan, const std::vector<PoseKnot>& knots, std::vector<SweepPoint>& out);
+
 /// Append the valid rays of a scan to out. Non-finite ranges and ranges outside
 /// [range_min_m, range_max_m] are skipped. time_offset_s of a point = index * time_increment_s.
 /// @param[in] scan ranges in the laser frame.

@@ -18,6 +18,17 @@ namespace rover_turn_assist::elevation
 void fillScanGaps(const GridGeometry& geometry, const std::vector<float>& in, double max_gap_m,
                   double max_difference_m, std::vector<float>& out);
 
+/// Why each cell is known or unknown after the filter chain (layer::KNOWLEDGE values): MEASURED
+/// where the sweep put points (count > 0), INTERPOLATED where the chain filled a height without
+/// points (between scan lines, holes, certainty fill), BETWEEN_LINES where a cell is still unknown
+/// but lies between two measured cells of one row, column or diagonal at most between_lines_max_m
+/// apart whose heights differ by at most max_difference_m (smooth ground the scan lines were too
+/// far apart to fill: a finer sweep spacing would show it), NEVER_SEEN otherwise.
+/// @throw DataError if a layer does not match the geometry.
+std::vector<float> knowledgeLayer(const GridGeometry& geometry, const std::vector<float>& count,
+                                  const std::vector<float>& filtered, double between_lines_max_m,
+                                  double max_difference_m);
+
 /// The fill_gaps filter: params {max_gap_m (0.15), max_height_difference_m (0.05)}.
 std::unique_ptr<MapFilter> makeFillGapsFilter();
 }  // namespace rover_turn_assist::elevation

@@ -40,9 +40,17 @@ struct TiltReference
 /// The scan's rays in core form (no copy of the ranges' meaning: REP-117 values are kept).
 cloud::ScanRays toScanRays(const sensor_msgs::LaserScan& scan);
 
-/// Project one scan into fixed_frame: tf at the first ray (header.stamp) and at the last ray
-/// (stamp + (n-1) * time_increment), rays in between interpolated, tilt from tilt_base -> laser.
-/// @param[in] tf transforms (fixed_frame <- scan frame, tilt_base <- scan frame at both times).
+/// Rays between two tf look-ups of a scan. tf interpolates linearly between joint states (50 Hz)
+/// and odometry; a look-up every 16 rays (1.6 ms of the URG's 97.7 us per step) follows a servo
+/// that starts, stops or steps between set-points at rates up to 0.25 rad/s within 0.2 mrad of a
+/// look-up per ray, and costs
+/// 86 look-ups per scan instead of 1364.
+constexpr std::size_t KNOT_STRIDE_RAYS = 16;
+
+/// Project one scan into fixed_frame, every ray at its own time (header.stamp + i * time_increment):
+/// tf every KNOT_STRIDE_RAYS rays and at the last ray, rays in between interpolated, tilt from
+/// tilt_base -> laser.
+/// @param[in] tf transforms (fixed_frame <- scan frame, tilt_base <- scan frame over the scan's rays).
 /// @param[out] out points appended, time_offset_s relative to header.stamp.
 /// @return points appended.
 /// @throw tf2::TransformException if a transform is not available (nothing is appended then).

@@ -19,6 +19,7 @@
 
 #include "rover_turn_assist/ExecuteManeuverAction.h"
 #include "rover_turn_assist/Maneuver.h"
+#include "rover_turn_assist/SweepAction.h"
 #include "rover_turn_assist/teleop/console_logic.h"
 
 namespace rover_turn_assist::nodes
@@ -76,7 +77,7 @@ private:
   ros::ServiceServer cancel_srv_;
   ros::ServiceServer sweep_srv_;
   ros::ServiceClient plan_client_;
-  ros::ServiceClient sweep_client_;
+  std::unique_ptr<actionlib::SimpleActionClient<rover_turn_assist::SweepAction>> sweep_client_;
   std::unique_ptr<ActionClient> action_client_;
   ros::WallTimer executor_timer_;
   std::unique_ptr<interactive_markers::InteractiveMarkerServer> markers_;

@@ -1,5 +1,7 @@
 #pragma once
-/// @file urg_tilt_scan_node: URG-04LX driver with stop-and-scan tilt sweeps (docs/scip.md).
+/// @file urg_tilt_scan_node: URG-04LX driver with stop-and-scan and continuous nodding tilt sweeps
+/// (docs/scip.md).
+#include <actionlib/server/action_server.h>
 #include <ros/ros.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <diagnostic_updater/update_functions.h>
@@ -15,6 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include <rover_turn_assist/SweepAction.h>
+#include <rover_turn_assist/SweepInfo.h>
+
 #include "rover_turn_assist/common/serial_port.h"
 #include "rover_turn_assist/scip/clock_offset.h"
 #include "rover_turn_assist/scip/device.h"
@@ -22,6 +27,35 @@
 
 namespace rover_turn_assist::nodes
 {
+/// How a sweep tilts the laser.
+enum class TiltMode
+{
+  STOP_AND_SCAN,  ///< servo at rest for each scan (thesis)
+  CONTINUOUS,     ///< servo at a constant rate while the sensor streams; every ray at its own tilt
+};
+
+/// The URG-04LX's nominal scan period (600 rpm) [s]; PP's motor speed replaces it once connected.
+constexpr double URG_NOMINAL_SCAN_PERIOD_S = 0.1;
+
+/// One sweep's tilt motion. The driver's parameters give the default one.
+struct SweepPlan
+{
+  TiltMode mode = TiltMode::STOP_AND_SCAN;
+  double min_rad = 0.0;
+  double max_rad = 0.0;
+  double step_rad = M_PI / 180.0;  ///< stop_and_scan: angle step; continuous: wanted scan-line spacing
+  double rate_rad_s = 0.0;         ///< continuous: servo rate; 0 = step_rad per scan period
+};
+
+/// Check a sweep plan against the tilt joint's limits and the sensor's scan period; fills in a
+/// derived rate. @throw ConfigError with one line naming the bad value (prefix names the source,
+/// e.g. "parameter ~tilt/" or "sweep goal: ").
+SweepPlan validateSweepPlan(SweepPlan plan, double limit_min_rad, double limit_max_rad, double scan_period_s,
+                            const std::string& prefix);
+
+/// "stop_and_scan" / "continuous". @throw ConfigError for any other name.
+TiltMode tiltModeFromName(const std::string& name);
+
 /// The node's private parameters after validation (names and units: docs/scip.md).
 struct UrgTiltScanConfig
 {
@@ -44,11 +78,18 @@ struct UrgTiltScanConfig
   double tilt_min_angle = 0.0;        ///< [rad], positive = laser pitched up
   double tilt_max_angle = 0.0;        ///< [rad]
   double tilt_step = M_PI / 180.0;    ///< [rad]
+  TiltMode tilt_mode = TiltMode::STOP_AND_SCAN;
+  double tilt_rate_rad_s = 0.0;       ///< continuous: servo rate; 0 = tilt_step per scan period
+  bool tilt_rate_set = false;         ///< ~tilt/rate_rad_s given (else derived per sweep from its spacing)
+  double tilt_limit_min = -M_PI;      ///< [rad] URDF tilt_joint limits (the configured range without a URDF)
+  double tilt_limit_max = M_PI;
   double tilt_settle_time = 0.3;      ///< [s] after joint_states reports the angle
   double tilt_tolerance_rad = 0.01;
   double tilt_timeout_s = 5.0;        ///< for the servo to reach an angle, and for the scan after it
   bool sweep_on_start = false;
   bool continuous_sweeps = false;
+
+  SweepPlan defaultPlan() const { return {tilt_mode, tilt_min_angle, tilt_max_angle, tilt_step, tilt_rate_rad_s}; }
 };
 
 /// Read and validate every private parameter. @throw ConfigError naming the parameter.
@@ -82,14 +123,36 @@ private:
     ros::Time not_before;
     sensor_msgs::LaserScan scan;
   };
+  struct ScanWindow  // continuous mode: every scan whose first ray lies in [start, end) is published
+  {
+    bool open = false;
+    ros::Time start, end;  // end zero while the servo still moves
+    bool passed_end = false;  // a scan starting at or after end arrived: the window is complete
+    std::uint32_t count = 0;
+    ros::Time first_stamp, last_stamp;
+    double scan_time_s = 0.0;
+    double last_ray_offset_s = 0.0;
+  };
 
   void deviceLoop();
   void connect();
   void disconnect(const std::string& why);
   void handleScan(const scip::RawScan& raw);
   void sweepLoop();
-  bool runSweep(bool descending);
+  using SweepServer = actionlib::ActionServer<SweepAction>;
+  bool runSweep(const SweepPlan& plan, bool descending, SweepInfo& info);
+  bool sweepActive() const;  // running and not cancelled
+  void stopServo();
+  void reportProgress(std::uint32_t done, std::uint32_t expected, double time_left_s);
+  SweepPlan planFromGoal(const SweepGoal& goal) const;  // @throw ConfigError
+  void onSweepGoal(SweepServer::GoalHandle gh);
+  void onSweepCancel(SweepServer::GoalHandle gh);
+  void finishGoal(bool ok, const SweepInfo& info, const std::string& why);
+  bool runContinuousSweep(const SweepPlan& plan, bool descending, SweepInfo& info);
+  bool commandTilt(double angle_rad);
+  bool waitForAngle(double angle_rad, const ros::Time& commanded, std::unique_lock<std::mutex>& lock);
   bool takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan);
+  bool waitForJointStateAfter(const ros::Time& t, std::unique_lock<std::mutex>& lock, const ros::WallTime& deadline);
   bool startSweep(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void jointStates(const sensor_msgs::JointState::ConstPtr& msg);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
@@ -121,21 +184,33 @@ private:
   std::atomic<bool> connected_{false};
   std::atomic<std::uint64_t> scans_published_{0}, checksum_errors_{0}, timeouts_{0}, protocol_errors_{0},
       io_errors_{0}, reconnects_{0}, error_rays_{0}, clock_resets_{0}, sweeps_done_{0}, sweeps_aborted_{0},
-      tilt_failures_{0};
+      tilt_failures_{0}, goals_rejected_{0};
 
   std::mutex info_mutex_;  // strings shown in diagnostics
   std::string vendor_, product_, firmware_, serial_, sensor_state_, last_error_, fatal_error_;
   std::atomic<double> clock_bound_s_{0.0};
+  std::atomic<double> scan_period_s_{URG_NOMINAL_SCAN_PERIOD_S};  // from PP once connected
 
   std::mutex mutex_;  // sweep coordination
   std::condition_variable cv_;
   ScanSlot slot_;
+  ScanWindow window_;
   bool sweep_requested_ = false;
   bool have_joint_ = false;
   double joint_position_ = 0.0;
   ros::Time joint_received_;
   ros::Time joint_stamp_;  // header stamp of the latest tilt joint state (what tf interpolates)
   std::uint32_t sweep_id_ = 0;
+  bool sweeping_ = false;
+  bool goal_pending_ = false;  // accepted, not yet started
+  SweepPlan goal_plan_;
+  ros::WallTime goal_received_;
+
+  std::mutex goal_mutex_;  // the action's goal; taken before mutex_ when both are needed
+  std::unique_ptr<SweepServer> sweep_server_;
+  SweepServer::GoalHandle goal_;
+  bool goal_active_ = false;
+  std::atomic<bool> cancel_{false};
 
   std::thread device_thread_;
   std::thread sweep_thread_;

@@ -48,7 +48,10 @@ struct LaserModelConfig
   double range_offset_m = 0.0;    ///< [m]
   double mount_roll_rad = 0.0;    ///< misalignment about the laser's x axis, after the tilt [rad] (see laserInBase)
   double mount_yaw_rad = 0.0;     ///< misalignment about the laser's z axis, after the tilt [rad]
-  double max_incidence_rad = 80.0 * M_PI / 180.0;  ///< more grazing than this: code 6, in (0, pi/2]
+  /// More grazing than this: code 6, in (0, pi/2]. 85 deg: matte ground returns out to 4 m from a
+  /// laser 0.35 m up (Kneip et al., ICRA 2009: faulty returns at high incidence are mainly a matter
+  /// of shiny surfaces); 80 deg (rover_sim before issue 16) hides all ground beyond 2 m.
+  double max_incidence_rad = 85.0 * M_PI / 180.0;
   double mixed_pixel_jump_m = 0.10;  ///< depth difference inside one beam that makes a mixed pixel [m], > 0
   std::uint32_t seed = 1;         ///< of the noise generator
 };

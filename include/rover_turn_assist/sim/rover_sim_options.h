@@ -25,7 +25,7 @@ struct RoverSimOptions
   Pose2 start_pose;            ///< --start-pose X,Y,YAW_DEG [m, m, rad after parsing]
   std::uint32_t seed = 1;      ///< --seed N: laser noise, URG faults and C167 noise
   /// --range-noise-m, --no-mixed-pixels, --range-gain-error, --range-offset-error-m,
-  /// --mount-roll-deg, --mount-yaw-deg (stored in radians)
+  /// --max-incidence-deg, --mount-roll-deg, --mount-yaw-deg (stored in radians)
   LaserModelConfig laser;
   /// --clock-drift-ppm, --initial-clock-ms, --checksum-corruption-rate, --truncation-rate,
   /// --garbage-rate, --stuck-tm, --stuck-streaming, --vv-quirk

@@ -88,4 +88,7 @@ std::string toString(Outcome outcome);
 /// One-line progress text for the operator, e.g. "segment 3/7, 42 %".
 /// @param segment_index 0-based index of the running segment; progress in [0, 1] (clamped).
 std::string progressText(std::uint32_t segment_index, std::size_t segment_count, double progress);
+
+/// "sweep 23/51, 45 %": scans of a tilt sweep published so far of those it takes.
+std::string sweepProgressText(std::uint32_t scans_done, std::uint32_t scans_expected);
 }  // namespace rover_turn_assist::teleop

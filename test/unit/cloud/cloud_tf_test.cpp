@@ -5,6 +5,7 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2/LinearMath/Transform.h>
 #include <tf2/buffer_core.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -163,10 +164,27 @@ TEST(CloudTf, MovingRoverMatchesLaserGeometryHighFidelityProjection)
   projector.transformLaserScanToPointCloud("odom", msg, reference, rig.tf, -1.0, laser_geometry::channel_option::Index);
   ASSERT_EQ(reference.width * reference.height, ours.size());
   sensor_msgs::PointCloud2ConstIterator<float> rx(reference, "x"), ry(reference, "y"), rz(reference, "z");
-  double worst = 0.0;
-  for (std::size_t i = 0; i < ours.size(); ++i, ++rx, ++ry, ++rz)
-    worst = std::max(worst, (Eigen::Vector3d(ours[i].x, ours[i].y, ours[i].z) - Eigen::Vector3d(*rx, *ry, *rz)).norm());
-  EXPECT_LT(worst, 1e-4);
+  // Exact: tf looked up at every ray's own time. laser_geometry slerps the composed laser pose
+  // from the first to the last ray, which cuts the chord of the laser's arc about the turning
+  // base (sagitta 0.45 m x 0.1^2 / 8 = 0.6 mm); the look-ups every 16 rays follow the arc.
+  double worst = 0.0, worst_lg = 0.0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < msg.ranges.size(); ++i)
+  {
+    if (!std::isfinite(msg.ranges[i]))
+      continue;
+    const ros::Time t = msg.header.stamp + ros::Duration(i * double(msg.time_increment));
+    const Eigen::Isometry3d T = tf2::transformToEigen(rig.tf.lookupTransform("odom", msg.header.frame_id, t));
+    const double a = msg.angle_min + i * double(msg.angle_increment);
+    const Eigen::Vector3d exact = T * Eigen::Vector3d(msg.ranges[i] * std::cos(a), msg.ranges[i] * std::sin(a), 0.0);
+    const Eigen::Vector3d p(ours[k].x, ours[k].y, ours[k].z);
+    worst = std::max(worst, (p - exact).norm());
+    worst_lg = std::max(worst_lg, (p - Eigen::Vector3d(*rx, *ry, *rz)).norm());
+    ++k, ++rx, ++ry, ++rz;
+  }
+  ASSERT_EQ(k, ours.size());
+  EXPECT_LT(worst, 1e-4) << "against tf per ray";
+  EXPECT_LT(worst_lg, 1e-3) << "against laser_geometry's first/last-ray slerp";
   // The motion matters: the same scan without interpolation would be centimetres off at the end.
   EXPECT_GT((Eigen::Vector3d(ours.back().x, ours.back().y, ours.back().z) -
              Eigen::Vector3d(ours.front().x, ours.front().y, ours.front().z)).norm(), 1.0);

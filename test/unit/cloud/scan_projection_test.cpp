@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "rover_turn_assist/cloud/tilt_geometry.h"
+#include "rover_turn_assist/common/errors.h"
 #include "synthetic_sweep.h"
 
 namespace rc = rover_turn_assist::cloud;
@@ -90,4 +91,64 @@ TEST(ScanProjection, MovingLaserIsInterpolatedPerRay)
   EXPECT_NEAR(pts[2].x, 0.2, 1e-6);
   EXPECT_NEAR(pts[2].y, 1.0, 1e-6);
   EXPECT_NEAR(pts[2].time_offset_s, 0.02, 1e-7);
+}
+
+TEST(ScanProjection, KnotRaysCoverTheScanAtTheStride)
+{
+  EXPECT_EQ(rc::knotRays(682, 16).size(), 44u);  // 0, 16, ..., 672, and 681
+  EXPECT_EQ(rc::knotRays(682, 16).back(), 681u);
+  EXPECT_EQ(rc::knotRays(33, 16), (std::vector<std::size_t>{0, 16, 32}));
+  EXPECT_EQ(rc::knotRays(1, 16), (std::vector<std::size_t>{0}));
+  EXPECT_TRUE(rc::knotRays(0, 16).empty());
+  EXPECT_THROW(rc::knotRays(10, 0), rover_turn_assist::DataError);
+}
+
+// A servo that rests for the first half of the scan and then moves at a constant rate: the tilt
+// has a kink at the middle ray. With a knot there every ray lands on its closed-form point; the
+// two-pose slerp of the whole scan misses the rays of the resting half.
+TEST(ScanProjection, KnotsFollowATiltThatStartsMovingDuringTheScan)
+{
+  const auto g = vehicleGeometryFromUrdfFile(URDF);
+  const auto model = rc::tiltUnitModel(g);
+  rc::ScanRays s = rc::test::urgScanTemplate();
+  s.ranges_m.assign(682, 2.0f);
+  const std::size_t n = s.ranges_m.size(), kink = 340;
+  const double rate_per_ray = 2e-4;  // rad per ray: 2 rad/s at 97.7 us per ray
+  auto tilt = [&](std::size_t i) { return -0.3 + (i > kink ? (i - kink) * rate_per_ray : 0.0); };
+  std::vector<rc::PoseKnot> knots;
+  for (std::size_t i : rc::knotRays(n, 20))  // 340 is a multiple of 20
+    knots.push_back({i, g.laserPose(tilt(i)), tilt(i)});
+  std::vector<rc::SweepPoint> pts, two;
+  ASSERT_EQ(rc::projectScan(s, knots, pts), n);
+  rc::ScanPoses ends;
+  ends.T_fixed_laser_first = g.laserPose(tilt(0));
+  ends.T_fixed_laser_last = g.laserPose(tilt(n - 1));
+  ends.tilt_first_rad = tilt(0);
+  ends.tilt_last_rad = tilt(n - 1);
+  ASSERT_EQ(rc::projectScan(s, ends, two), n);
+  double worst_knots = 0.0, worst_two = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d expected =
+        rc::closedFormPoint(model, s.ranges_m[i], s.angle_min_rad + i * s.angle_increment_rad, tilt(i));
+    worst_knots = std::max(worst_knots, (Eigen::Vector3d(pts[i].x, pts[i].y, pts[i].z) - expected).norm());
+    worst_two = std::max(worst_two, (Eigen::Vector3d(two[i].x, two[i].y, two[i].z) - expected).norm());
+    EXPECT_NEAR(pts[i].tilt_rad, tilt(i), 1e-6);
+  }
+  EXPECT_LT(worst_knots, 1e-5);  // float storage
+  EXPECT_GT(worst_two, 0.025);   // at ray 170: 17 mrad of tilt at 2 m
+}
+
+TEST(ScanProjection, KnotsThatDoNotSpanTheScanAreRejected)
+{
+  rc::ScanRays s = rc::test::urgScanTemplate();
+  s.ranges_m.assign(10, 1.0f);
+  std::vector<rc::SweepPoint> pts;
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  EXPECT_THROW(rc::projectScan(s, std::vector<rc::PoseKnot>{{0, I, 0.0}}, pts), rover_turn_assist::DataError);
+  EXPECT_THROW(rc::projectScan(s, std::vector<rc::PoseKnot>{{1, I, 0.0}, {9, I, 0.0}}, pts),
+               rover_turn_assist::DataError);
+  EXPECT_THROW(rc::projectScan(s, std::vector<rc::PoseKnot>{{0, I, 0.0}, {5, I, 0.0}, {5, I, 0.0}, {9, I, 0.0}}, pts),
+               rover_turn_assist::DataError);
+  EXPECT_TRUE(pts.empty());
 }

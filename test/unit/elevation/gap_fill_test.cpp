@@ -110,3 +110,34 @@ TEST(FillScanGaps, IsAChainFilterWithValidatedParameters)
   std::vector<float> out;
   EXPECT_THROW(fillScanGaps(grid(3, 3), std::vector<float>(4, 0.0f), 0.1, 0.05, out), DataError);
 }
+
+// One row: lines at x = 5 (0.00 m), 15 (0.00 m, filled between), 60 (0.00 m, 45 cells: too far
+// to fill but within 1 m: between lines), 90 (0.20 m: a step, so nothing between is "between
+// lines"); beyond 90 nothing was seen.
+TEST(KnowledgeLayer, MeasuredInterpolatedBetweenLinesAndNeverSeen)
+{
+  const GridGeometry g = grid(120, 1);
+  std::vector<float> count(g.cells(), 0.0f), filtered(g.cells(), NAN);
+  for (int x : {5, 15, 60})
+  {
+    count[at(g, x, 0)] = 2.0f;
+    filtered[at(g, x, 0)] = 0.0f;
+  }
+  count[at(g, 90, 0)] = 1.0f;
+  filtered[at(g, 90, 0)] = 0.2f;
+  for (int x = 6; x < 15; ++x)
+    filtered[at(g, x, 0)] = 0.0f;  // what fill_gaps made of the 10-cell gap
+  const std::vector<float> k = knowledgeLayer(g, count, filtered, 1.0, 0.05);
+  auto is = [&](int x, Knowledge want) { return k[at(g, x, 0)] == static_cast<float>(want); };
+  for (int x : {5, 15, 60, 90})
+    EXPECT_TRUE(is(x, Knowledge::MEASURED)) << x;
+  for (int x = 6; x < 15; ++x)
+    EXPECT_TRUE(is(x, Knowledge::INTERPOLATED)) << x;
+  for (int x = 16; x < 60; ++x)
+    EXPECT_TRUE(is(x, Knowledge::BETWEEN_LINES)) << x;
+  for (int x = 61; x < 90; ++x)
+    EXPECT_TRUE(is(x, Knowledge::NEVER_SEEN)) << x << ": across a 20 cm step";
+  for (int x : {0, 4, 91, 119})
+    EXPECT_TRUE(is(x, Knowledge::NEVER_SEEN)) << x;
+  EXPECT_THROW(knowledgeLayer(g, std::vector<float>(3), filtered, 1.0, 0.05), DataError);
+}

@@ -88,9 +88,9 @@ TEST(LaserModel, FlatFloorMatchesTheAnalyticRanges)
       EXPECT_EQ(raw[s], static_cast<std::uint32_t>(std::round(1000 * floorRange(h, 0.5, s))));
       EXPECT_NEAR(truth[s], floorRange(h, 0.5, s), 1e-9);
     }
-    else if (a > 72 * M_PI / 180 && a < 82 * M_PI / 180)
+    else if (a > 80 * M_PI / 180 && a < 82 * M_PI / 180)
     {
-      EXPECT_EQ(raw[s], UrgCodes::OTHERS);  // incidence above 80 deg, range below 5.6 m
+      EXPECT_EQ(raw[s], UrgCodes::OTHERS);  // incidence above 85 deg, range below 5.6 m
     }
     else if (a > 83 * M_PI / 180)
     {
@@ -326,8 +326,13 @@ TEST(Sweep, MarsYardPointsLieOnOrAboveTheGround)
       ++valid;
       const double r = scan.raw[s] / 1000.0, a = UrgGeometry::angle(s);
       const Eigen::Vector3d p = scan.T_world_laser * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
-      // mm rounding moves a point by at most 0.5 mm along the beam.
-      ASSERT_GE(p.z(), world->supportHeight(p.x(), p.y()) - 0.002) << s;
+      // mm rounding moves a point by at most 0.5 mm along the beam, which may carry a grazing
+      // ground return just past the edge of an object's footprint: the lowest support within 1 mm.
+      double support = world->supportHeight(p.x(), p.y());
+      for (double dx : {-0.001, 0.0, 0.001})
+        for (double dy : {-0.001, 0.0, 0.001})
+          support = std::min(support, world->supportHeight(p.x() + dx, p.y() + dy));
+      ASSERT_GE(p.z(), support - 0.002) << s << " at " << p.transpose();
     }
   EXPECT_GT(valid, 2000);
 }

@@ -55,7 +55,7 @@ TEST(RoverSimOptions, EveryFlag)
   const auto o = parseRoverSimArgs(with({"--urg-profile", "classic", "--truth-file", "/tmp/t", "--scan-truth-file",
                                          "/tmp/s", "--control-fifo", "/tmp/f", "--start-pose", "1.5,-2,90", "--seed",
                                          "42", "--range-noise-m", "0", "--no-mixed-pixels", "--range-gain-error",
-                                         "1.01", "--range-offset-error-m", "-0.02", "--mount-roll-deg", "2",
+                                         "1.01", "--range-offset-error-m", "-0.02", "--max-incidence-deg", "80", "--mount-roll-deg", "2",
                                          "--mount-yaw-deg", "-3", "--clock-drift-ppm", "150", "--initial-clock-ms",
                                          "16777000", "--checksum-corruption-rate", "0.1", "--truncation-rate", "0.2",
                                          "--garbage-rate", "0.3", "--stuck-tm", "--stuck-streaming", "--vv-quirk"}));
@@ -75,6 +75,7 @@ TEST(RoverSimOptions, EveryFlag)
   EXPECT_FALSE(o.laser.mixed_pixels);
   EXPECT_DOUBLE_EQ(o.laser.range_gain, 1.01);
   EXPECT_DOUBLE_EQ(o.laser.range_offset_m, -0.02);
+  EXPECT_NEAR(o.laser.max_incidence_rad, 80 * M_PI / 180, 1e-12);
   EXPECT_NEAR(o.laser.mount_roll_rad, 2 * M_PI / 180, 1e-12);
   EXPECT_NEAR(o.laser.mount_yaw_rad, -3 * M_PI / 180, 1e-12);
   EXPECT_DOUBLE_EQ(o.urg_faults.clock_drift_ppm, 150.0);
@@ -96,6 +97,7 @@ TEST(RoverSimOptions, BadFlagsAreOneLineErrorsNamingTheFlag)
       {with({"--seed", "1.5"}), "--seed"},
       {with({"--range-noise-m", "abc"}), "--range-noise-m"},
       {with({"--range-noise-m", "-0.1"}), "--range-noise-m"},
+      {with({"--max-incidence-deg", "91"}), "--max-incidence-deg"},
       {with({"--garbage-rate", "1.5"}), "--garbage-rate"},
       {with({"--urg-profile", "utm"}), "--urg-profile"},
       {with({"--start-pose", "1,2"}), "--start-pose"},

@@ -6,6 +6,7 @@ using rover_turn_assist::teleop::ConsoleLogic;
 using rover_turn_assist::teleop::ConsoleState;
 using rover_turn_assist::teleop::Outcome;
 using rover_turn_assist::teleop::progressText;
+using rover_turn_assist::teleop::sweepProgressText;
 
 namespace
 {
@@ -114,6 +115,9 @@ TEST(ConsoleLogic, ProgressTextIsOneBasedAndClamped)
 {
   EXPECT_EQ(progressText(2, 7, 0.424), "segment 3/7, 42 %");
   EXPECT_EQ(progressText(0, 1, 1.7), "segment 1/1, 100 %");
+  EXPECT_EQ(sweepProgressText(23, 51), "sweep 23/51, 45 %");
+  EXPECT_EQ(sweepProgressText(205, 201), "sweep 205/201, 100 %");  // a slow servo: more scans than expected
+  EXPECT_EQ(sweepProgressText(0, 0), "sweep 0/0, 0 %");
 }
 
 TEST(ConsoleLogic, RepeatedPreviewIsNotExecutedTwice)

@@ -1,0 +1,178 @@
+// Known ground after one sweep by distance from the laser (issue 16): rover_sim's laser model
+// (noise, error codes, grazing incidence, per-step tilt) on flat_floor, stop-and-scan and
+// continuous nodding, through the whole mapper with the default chain and thresholds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rover_turn_assist/elevation/config.h"
+#include "rover_turn_assist/elevation/mapper.h"
+#include "rover_turn_assist/sim/laser_model.h"
+#include "rover_turn_assist/sim/world.h"
+
+using namespace rover_turn_assist;
+using namespace rover_turn_assist::elevation;
+
+namespace
+{
+const std::string SRC = RTA_SOURCE_DIR;
+constexpr double DEG = M_PI / 180.0;
+constexpr double SCAN_PERIOD_S = 0.1;  // URG-04LX at 600 rpm
+
+struct Coverage
+{
+  double band[3] = {0, 0, 0};  // known fraction of the traversability cells, 0.5-1, 1-2, 2-3 m
+  std::size_t points[3] = {0, 0, 0};
+  Mapper::Output out;
+};
+
+/// One sweep from tilt_min to tilt_max: stop_and_scan holds each tilt for a whole scan; continuous
+/// moves the tilt at step_rad per scan period while the sensor streams (every step at its own tilt).
+Coverage sweepCoverage(const std::string& scene, const sim::Pose2& pose, double step_rad, bool continuous)
+{
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(SRC + "/urdf/outdoor_merlin.urdf");
+  const auto world = sim::World::load(scene, vehicle);
+  sim::LaserModelConfig lc;
+  sim::LaserModel model(world.get(), vehicle, lc);
+  std::vector<Point3f> pts;
+  const double t_total = (vehicle.tilt_max_rad - vehicle.tilt_min_rad) / step_rad * SCAN_PERIOD_S;
+  const int scans = static_cast<int>(std::floor(t_total / SCAN_PERIOD_S + 1e-9)) + 1;
+  const double rate = step_rad / SCAN_PERIOD_S;
+  for (int k = 0; k < scans; ++k)
+  {
+    const double t0 = k * SCAN_PERIOD_S;
+    std::function<double(double)> tilt_at;
+    if (continuous)
+      tilt_at = [&](double t) { return std::min(vehicle.tilt_max_rad, vehicle.tilt_min_rad + rate * t); };
+    else
+    {
+      const double tilt = std::min(vehicle.tilt_max_rad, vehicle.tilt_min_rad + k * step_rad);
+      tilt_at = [tilt](double) { return tilt; };
+    }
+    sim::UrgRawScan raw;
+    model.scan(pose, tilt_at, t0, raw);
+    for (int s = sim::UrgGeometry::FIRST_STEP; s <= sim::UrgGeometry::LAST_STEP; ++s)
+    {
+      if (raw[s] < sim::UrgCodes::MIN_RANGE_MM || raw[s] > sim::UrgCodes::MAX_RANGE_MM)
+        continue;
+      const double r = raw[s] * 1e-3, a = sim::UrgGeometry::angle(s);
+      const Eigen::Vector3d p =
+          model.laserInWorld(pose, tilt_at(t0 + s * sim::UrgGeometry::STEP_TIME_S)) * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+      pts.push_back(Point3f{static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
+    }
+  }
+  MapperConfig config = loadMapperConfigFile(SRC + "/config/outdoor_merlin.yaml", vehicle);
+  Mapper mapper(config, FilterChain(loadFilterChainFile(SRC + "/config/elevation_filters.yaml")), pose.x_m, pose.y_m);
+  mapper.integrate(pts);
+  Coverage c;
+  c.out = mapper.compute("odom");
+  const Eigen::Vector3d laser = model.laserInWorld(pose, 0.0).translation();
+  const auto& grid = c.out.traversability;
+  const GridGeometry& g = c.out.map.geometry();
+  const double lo[3] = {0.5, 1.0, 2.0}, hi[3] = {1.0, 2.0, 3.0};
+  int known[3] = {0, 0, 0}, total[3] = {0, 0, 0};
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const double dx = g.cellCenterX(cx) - laser.x(), dy = g.cellCenterY(cy) - laser.y();
+      const double d = std::hypot(dx, dy);
+      const double bearing = std::remainder(std::atan2(dy, dx) - pose.yaw_rad, 2 * M_PI);
+      if (std::fabs(bearing) > 60 * DEG)
+        continue;
+      for (int b = 0; b < 3; ++b)
+        if (d >= lo[b] && d < hi[b])
+        {
+          ++total[b];
+          known[b] += grid.data[static_cast<std::size_t>(cy) * g.width + cx] != common::OccupancyGrid::UNKNOWN;
+        }
+    }
+  for (const Point3f& p : pts)
+  {
+    const double d = std::hypot(p.x - laser.x(), p.y - laser.y());
+    for (int b = 0; b < 3; ++b)
+      c.points[b] += d >= lo[b] && d < hi[b];
+  }
+  for (int b = 0; b < 3; ++b)
+    c.band[b] = total[b] > 0 ? static_cast<double>(known[b]) / total[b] : 0.0;
+  return c;
+}
+
+void print(const char* what, const Coverage& c)
+{
+  std::printf("%-28s known 0.5-1 m %5.1f %%, 1-2 m %5.1f %%, 2-3 m %5.1f %%  (points %zu, %zu, %zu)\n", what,
+              100 * c.band[0], 100 * c.band[1], 100 * c.band[2], c.points[0], c.points[1], c.points[2]);
+}
+}  // namespace
+
+// The default sweep (continuous, 0.25 deg per scan, 200 scans in 20 s) sees and fills the ground
+// out to 3 m (measured 91.8 / 100 / 99.7 %; 0.5-1 m is capped by the blind zone of the lowest
+// tilt at the band's +-60 deg edges); 1 deg lines lie too far apart beyond 1.6 m for fill_gaps
+// (0.15 m) in either mode (91 / 89-91 / 25-27 %).
+TEST(Coverage, DefaultSweepKnowsNinetyPercentOfTheGroundInEveryBandOutToThreeMetres)
+{
+  const Coverage fine = sweepCoverage("flat_floor", {0, 0, 0}, 0.25 * DEG, true);
+  print("continuous 0.25 deg", fine);
+  for (int b = 0; b < 3; ++b)
+    EXPECT_GE(fine.band[b], 0.90) << "band " << b;
+  const Coverage quick = sweepCoverage("flat_floor", {0, 0, 0}, 1 * DEG, true);
+  const Coverage stop = sweepCoverage("flat_floor", {0, 0, 0}, 1 * DEG, false);
+  print("continuous 1 deg", quick);
+  print("stop_and_scan 1 deg", stop);
+  // The same spacing gives the same coverage whether the servo stops or not.
+  for (int b = 0; b < 3; ++b)
+    EXPECT_NEAR(quick.band[b], stop.band[b], 0.05) << "band " << b;
+  EXPECT_LT(stop.band[2], 0.6) << "1 deg lines lie 16-40 cm apart at 2-3 m: not all of it can be filled";
+}
+
+// Filling between scan lines must not hide a 10 cm cube 2.5 m away: lines every 8 cm hit its top
+// and face, and its edges are steps fill_gaps does not bridge. (Measured: 28 of its 36 inner
+// cells lethal, the others unknown.)
+TEST(Coverage, FillingKeepsATenCentimetreCubeAtTwoAndAHalfMetresLethal)
+{
+  const Coverage c = sweepCoverage(SRC + "/test/data/scenes/box_at_2_5m.yaml", {0, 0, 0}, 0.25 * DEG, true);
+  const auto& grid = c.out.traversability;
+  const GridGeometry& g = c.out.map.geometry();
+  int inside = 0, lethal = 0, free = 0;
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const double x = g.cellCenterX(cx), y = g.cellCenterY(cy);
+      if (std::fabs(x - 2.95) > 0.03 || std::fabs(y - 0.3) > 0.03)
+        continue;  // 2 cm inside the cube's faces
+      ++inside;
+      const std::int8_t v = grid.data[static_cast<std::size_t>(cy) * g.width + cx];
+      lethal += v == common::OccupancyGrid::LETHAL;
+      free += v != common::OccupancyGrid::LETHAL && v != common::OccupancyGrid::UNKNOWN;
+    }
+  ASSERT_GT(inside, 0);
+  // The top's cells the lines missed stay unknown (an obstacle to the planner), never free.
+  EXPECT_EQ(free, 0) << free << " of " << inside << " cells of the cube free";
+  EXPECT_GE(lethal, 0.6 * inside) << lethal << " of " << inside << " cells of the cube lethal";
+}
+
+// The knowledge layer tells measured from interpolated cells, and marks the ground between 1 deg
+// lines that fill_gaps could not bridge as between lines, not as never seen.
+TEST(Coverage, KnowledgeLayerSeparatesMeasuredInterpolatedAndBetweenLines)
+{
+  const Coverage stop = sweepCoverage("flat_floor", {0, 0, 0}, 1 * DEG, false);
+  const auto& k = stop.out.map.layer(layer::KNOWLEDGE);
+  const auto& count = stop.out.map.layer(layer::COUNT);
+  const GridGeometry& g = stop.out.map.geometry();
+  int measured = 0, interpolated = 0, between = 0, mismatched = 0;
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const std::size_t i = static_cast<std::size_t>(cy) * g.width + cx;
+      const double x = g.cellCenterX(cx) - 0.45, y = g.cellCenterY(cy);
+      measured += k[i] == static_cast<float>(Knowledge::MEASURED);
+      interpolated += k[i] == static_cast<float>(Knowledge::INTERPOLATED);
+      mismatched += (k[i] == static_cast<float>(Knowledge::MEASURED)) != (count[i] > 0);
+      if (x > 2.0 && x < 2.5 && std::fabs(y) < 0.5)
+        between += k[i] == static_cast<float>(Knowledge::BETWEEN_LINES);
+    }
+  EXPECT_GT(measured, 1000);
+  EXPECT_GT(interpolated, measured) << "most 1 cm cells between lines are filled near the rover";
+  EXPECT_EQ(mismatched, 0);
+  EXPECT_GT(between, 0.5 * 50 * 100) << "2-2.5 m ahead: lines 20-30 cm apart, beyond fill_gaps' 15 cm";
+}
