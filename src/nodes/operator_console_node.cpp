@@ -388,6 +388,9 @@ teleop::Decision OperatorConsoleNode::replan(const std::string& method)
 
 teleop::Decision OperatorConsoleNode::requestSweep()
 {
+  // Right after start-up the action client may not have met the driver yet (the spinner's other
+  // threads keep connecting it meanwhile).
+  sweep_client_->waitForServer(ros::Duration(server_wait_s_));
   std::lock_guard<std::mutex> lock(mutex_);
   if (!sweep_client_->isServerConnected())
   {
