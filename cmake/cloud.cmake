@@ -51,6 +51,7 @@ if(CATKIN_ENABLE_TESTING)
       SOURCES test/ros/cloud_assembler_rostest.cpp)
     target_include_directories(cloud_assembler_rostest SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIRS})
     add_dependencies(cloud_assembler_rostest rover_sim urg_tilt_scan_node c167_bridge_node cloud_assembler_node)
+    add_rostest(test/ros/cloud_assembler_continuous.test DEPENDENCIES cloud_assembler_rostest)
     rta_add_rostest_gtest(calibration_rostest TEST test/ros/calibration_mount.test
       SOURCES test/ros/calibration_rostest.cpp LIBS rover_turn_assist_cloud)
     add_dependencies(calibration_rostest rover_sim urg_tilt_scan_node c167_bridge_node cloud_assembler_node

@@ -32,6 +32,7 @@ constexpr double STATE_PUBLISHER_PERIOD_S = 0.02;
 constexpr double SETPOINT_PERIOD_S = 0.02;
 // A sweep goal that arrives while the laser is (re)connecting waits this long before it is aborted.
 constexpr double GOAL_CONNECT_WAIT_S = 10.0;
+const SweepPlanNames PARAMETER_NAMES{"parameter ", "~tilt/min_angle..~tilt/max_angle", "~tilt/step", "~tilt/rate_rad_s"};
 }  // namespace
 
 TiltMode tiltModeFromName(const std::string& name)
@@ -44,31 +45,32 @@ TiltMode tiltModeFromName(const std::string& name)
 }
 
 SweepPlan validateSweepPlan(SweepPlan p, double limit_min_rad, double limit_max_rad, double scan_period_s,
-                            const std::string& prefix)
+                            const SweepPlanNames& names)
 {
-  auto fail = [&](const std::string& what) { throw ConfigError(prefix + what); };
+  auto fail = [&](const std::string& what) { throw ConfigError(names.prefix + what); };
   if (!std::isfinite(p.min_rad) || !std::isfinite(p.max_rad))
-    fail("tilt range must be finite");
+    fail(names.range + " must be finite");
   if (p.min_rad > p.max_rad)
-    fail("tilt minimum " + std::to_string(p.min_rad) + " rad exceeds the maximum " + std::to_string(p.max_rad) + " rad");
+    fail(names.range + ": minimum " + std::to_string(p.min_rad) + " rad exceeds the maximum " +
+         std::to_string(p.max_rad) + " rad");
   if (p.min_rad < limit_min_rad - 1e-9 || p.max_rad > limit_max_rad + 1e-9)
-    fail("tilt range [" + std::to_string(p.min_rad) + ", " + std::to_string(p.max_rad) +
+    fail(names.range + " [" + std::to_string(p.min_rad) + ", " + std::to_string(p.max_rad) +
          "] rad exceeds the URDF's tilt_joint limits [" + std::to_string(limit_min_rad) + ", " +
          std::to_string(limit_max_rad) + "] rad");
   if (!(p.step_rad > 1e-4) || !std::isfinite(p.step_rad))
-    fail("tilt step must be > 1e-4 rad, not " + std::to_string(p.step_rad));
+    fail(names.step + " must be > 1e-4 rad, not " + std::to_string(p.step_rad));
   if (p.mode == TiltMode::CONTINUOUS)
   {
     if (!std::isfinite(p.rate_rad_s) || p.rate_rad_s < 0.0)
-      fail("tilt rate must be > 0 rad/s, not " + std::to_string(p.rate_rad_s));
+      fail(names.rate + " must be > 0 rad/s, not " + std::to_string(p.rate_rad_s));
     if (p.rate_rad_s == 0.0)
       p.rate_rad_s = p.step_rad / scan_period_s;
     // The sensor delivers one scan line per scan period: at this rate lines lie rate x period apart.
     const double spacing = p.rate_rad_s * scan_period_s;
     if (p.step_rad < 0.99 * spacing)  // 1 %: the motor speed in PP is nominal
-      fail("tilt spacing " + std::to_string(p.step_rad) + " rad is finer than the sensor delivers at " +
-           std::to_string(p.rate_rad_s) + " rad/s (one scan per " + std::to_string(scan_period_s) + " s: " +
-           std::to_string(spacing) + " rad)");
+      fail(names.step + " " + std::to_string(p.step_rad) + " rad is finer than the sensor delivers at " + names.rate +
+           " " + std::to_string(p.rate_rad_s) + " rad/s (one scan per " + std::to_string(scan_period_s) +
+           " s: " + std::to_string(spacing) + " rad)");
   }
   return p;
 }
@@ -169,7 +171,14 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
       throw ConfigError("parameter ~tilt/joint must not be empty");
     requireFinite("tilt/min_angle", c.tilt_min_angle);
     requireFinite("tilt/max_angle", c.tilt_max_angle);
-    c.tilt_mode = tiltModeFromName(mode);
+    try
+    {
+      c.tilt_mode = tiltModeFromName(mode);
+    }
+    catch (const ConfigError& e)
+    {
+      throw ConfigError(std::string("parameter ~tilt/mode: ") + e.what());
+    }
     if (!have_urdf)
     {
       c.tilt_limit_min = c.tilt_min_angle;  // without a URDF the configured range is the bound
@@ -178,7 +187,7 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
     c.tilt_rate_set = have_rate;
     if (have_rate && !(c.tilt_rate_rad_s > 0.0))
       throw ConfigError("parameter ~tilt/rate_rad_s must be > 0 rad/s (omit it to derive it from ~tilt/step)");
-    validateSweepPlan(c.defaultPlan(), lim_min, lim_max, URG_NOMINAL_SCAN_PERIOD_S, "parameter ~tilt/: ");
+    validateSweepPlan(c.defaultPlan(), lim_min, lim_max, URG_NOMINAL_SCAN_PERIOD_S, PARAMETER_NAMES);
     if (!(c.tilt_settle_time >= 0.0) || c.tilt_settle_time > 10.0)
       throw ConfigError("parameter ~tilt/settle_time must lie in [0, 10] s");
     if (!(c.tilt_tolerance_rad > 0.0) || c.tilt_tolerance_rad > 0.2)
@@ -798,7 +807,8 @@ SweepPlan UrgTiltScanNode::planFromGoal(const SweepGoal& goal) const
     if (!config_.tilt_rate_set)
       p.rate_rad_s = 0.0;  // derived from this goal's spacing
   }
-  return validateSweepPlan(p, config_.tilt_limit_min, config_.tilt_limit_max, scan_period_s_, "sweep goal: ");
+  return validateSweepPlan(p, config_.tilt_limit_min, config_.tilt_limit_max, scan_period_s_,
+                           {"sweep goal: ", "tilt_min_rad..tilt_max_rad", "spacing_rad", "~tilt/rate_rad_s"});
 }
 
 void UrgTiltScanNode::onSweepGoal(SweepServer::GoalHandle gh)
@@ -939,7 +949,7 @@ void UrgTiltScanNode::sweepLoop()
     try
     {
       if (!for_goal)
-        plan = validateSweepPlan(plan, config_.tilt_limit_min, config_.tilt_limit_max, scan_period_s_, "tilt sweep: ");
+        plan = validateSweepPlan(plan, config_.tilt_limit_min, config_.tilt_limit_max, scan_period_s_, PARAMETER_NAMES);
       ok = runSweep(plan, descending, info);
     }
     catch (const std::exception& e)

@@ -45,6 +45,18 @@ class BadConfig(unittest.TestCase):
     def test_tilt_step_not_positive(self):
         self.expect_refused('~tilt/step', '_tilt/enabled:=true', '_tilt/step:=0.0')
 
+    def test_tilt_mode_unknown(self):
+        self.expect_refused('stop_and_scan or continuous', '_tilt/enabled:=true', '_tilt/mode:=nodding')
+
+    def test_tilt_rate_not_positive(self):
+        self.expect_refused('~tilt/rate_rad_s', '_tilt/enabled:=true', '_tilt/mode:=continuous',
+                            '_tilt/rate_rad_s:=-0.1')
+
+    def test_spacing_finer_than_the_rate_delivers(self):
+        # 0.1 rad/s at 10 scans/s puts lines 0.01 rad apart: 0.005 rad cannot be delivered.
+        self.expect_refused('finer than the sensor delivers', '_tilt/enabled:=true', '_tilt/mode:=continuous',
+                            '_tilt/rate_rad_s:=0.1', '_tilt/step:=0.005')
+
 
 if __name__ == '__main__':
     rosunit.unitrun('rover_turn_assist', 'urg_bad_config', BadConfig)

@@ -187,7 +187,7 @@ TEST_F(UrgSweepAction, BadGoalsAreRejectedWithOneClearReasonAndTheNodeKeepsServi
   reject(g, "limits");
   g = rover_turn_assist::SweepGoal();
   g.spacing_rad = -0.01;
-  reject(g, "step");
+  reject(g, "spacing_rad");
   g = rover_turn_assist::SweepGoal();
   g.mode = "nodding";
   reject(g, "stop_and_scan or continuous");

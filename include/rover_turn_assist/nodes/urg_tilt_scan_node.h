@@ -47,11 +47,17 @@ struct SweepPlan
   double rate_rad_s = 0.0;         ///< continuous: servo rate; 0 = step_rad per scan period
 };
 
+/// How a plan's values are called where they came from (parameters or a sweep goal).
+struct SweepPlanNames
+{
+  std::string prefix;  ///< e.g. "parameter " or "sweep goal: "
+  std::string range, step, rate;
+};
+
 /// Check a sweep plan against the tilt joint's limits and the sensor's scan period; fills in a
-/// derived rate. @throw ConfigError with one line naming the bad value (prefix names the source,
-/// e.g. "parameter ~tilt/" or "sweep goal: ").
+/// derived rate. @throw ConfigError with one line naming the bad value.
 SweepPlan validateSweepPlan(SweepPlan plan, double limit_min_rad, double limit_max_rad, double scan_period_s,
-                            const std::string& prefix);
+                            const SweepPlanNames& names);
 
 /// "stop_and_scan" / "continuous". @throw ConfigError for any other name.
 TiltMode tiltModeFromName(const std::string& name);

@@ -3,8 +3,10 @@
 // continuous nodding, through the whole mapper with the default chain and thresholds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/mapper.h"
@@ -175,4 +177,52 @@ TEST(Coverage, KnowledgeLayerSeparatesMeasuredInterpolatedAndBetweenLines)
   EXPECT_GT(interpolated, measured) << "most 1 cm cells between lines are filled near the rover";
   EXPECT_EQ(mismatched, 0);
   EXPECT_GT(between, 0.5 * 50 * 100) << "2-2.5 m ahead: lines 20-30 cm apart, beyond fill_gaps' 15 cm";
+}
+
+// Box tops after one sweep from the start at the same spacing, the servo stopped per scan and
+// moving throughout: the same error against the true top (every ray projected at its own tilt).
+// From 0.35 m up only the sill's top (8 cm high, 1.4 m away) is seen well from the start
+// (measured: 0.4 mm stopping, 0.3 mm moving); the taller boxes' tops hardly at all.
+TEST(Coverage, ContinuousBoxTopsAsAccurateAsStopAndScan)
+{
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(SRC + "/urdf/outdoor_merlin.urdf");
+  const auto world = sim::World::load("box_field", vehicle);
+  std::map<std::string, double> median[2];
+  for (const bool continuous : {false, true})
+  {
+    const Coverage c = sweepCoverage("box_field", {0, 0, 0}, 0.25 * DEG, continuous);
+    const auto& f = c.out.map.layer(layer::FILTERED);
+    const GridGeometry& g = c.out.map.geometry();
+    for (const auto& box : world->scene().boxes)
+    {
+      const double top = box.z_base_m + box.size_z_m;
+      const double cb = std::cos(box.yaw_rad), sb = std::sin(box.yaw_rad);
+      std::vector<double> err;
+      for (int cy = 0; cy < g.height; ++cy)
+        for (int cx = 0; cx < g.width; ++cx)
+        {
+          const double dx = g.cellCenterX(cx) - box.center_x_m, dy = g.cellCenterY(cy) - box.center_y_m;
+          const double lx = cb * dx + sb * dy, ly = -sb * dx + cb * dy;
+          if (std::fabs(lx) > box.size_x_m / 2 - 0.02 || std::fabs(ly) > box.size_y_m / 2 - 0.02)
+            continue;
+          const float h = f[static_cast<std::size_t>(cy) * g.width + cx];
+          if (std::isfinite(h))
+            err.push_back(std::fabs(h - top));
+        }
+      if (err.size() < 100)
+        continue;  // the top is hardly seen from the start (block_a: 30 grazing cells)
+      std::sort(err.begin(), err.end());
+      median[continuous][box.name] = err[err.size() / 2];
+      std::printf("%-13s %-8s: %3zu top cells, median error %.4f m\n", continuous ? "continuous" : "stop_and_scan",
+                  box.name.c_str(), err.size(), err[err.size() / 2]);
+    }
+  }
+  ASSERT_FALSE(median[0].empty());
+  for (const auto& [name, stop] : median[0])
+  {
+    ASSERT_TRUE(median[1].count(name)) << name << ": top seen stopping but not moving";
+    EXPECT_LE(stop, 0.01) << name;
+    EXPECT_LE(median[1][name], 0.01) << name;
+    EXPECT_LE(median[1][name], stop + 0.002) << name;
+  }
 }
