@@ -598,13 +598,19 @@ bool UrgTiltScanNode::waitForJointStateAfter(const ros::Time& t, std::unique_loc
   return true;
 }
 
-bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
+bool UrgTiltScanNode::moveTo(double angle_rad, std::unique_lock<std::mutex>& lock)
 {
   const ros::Time commanded = ros::Time::now();
   if (!commandTilt(angle_rad))
     return false;
-  std::unique_lock<std::mutex> lock(mutex_);
-  if (!waitForAngle(angle_rad, commanded, lock))
+  lock.lock();
+  return waitForAngle(angle_rad, commanded, lock);
+}
+
+bool UrgTiltScanNode::takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan)
+{
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  if (!moveTo(angle_rad, lock))
     return false;
   const ros::Time settled = joint_received_ + ros::Duration(config_.tilt_settle_time);
   // The scan's first ray must follow settling even allowing for the clock mapping's error.
@@ -636,11 +642,8 @@ bool UrgTiltScanNode::runContinuousSweep(const SweepPlan& plan, bool descending,
   const auto expected = static_cast<std::uint32_t>(std::floor(duration / scan_period_s_)) + 1;
   reportProgress(0, expected, duration);
   {
-    const ros::Time commanded = ros::Time::now();
-    if (!commandTilt(from))
-      return false;
-    std::unique_lock<std::mutex> lock(mutex_);
-    if (!waitForAngle(from, commanded, lock))
+    std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+    if (!moveTo(from, lock))
       return false;
   }
   if (!sleepFor(config_.tilt_settle_time) || !sweepActive())

@@ -15,6 +15,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "wait_for.h"
+
 namespace
 {
 struct TruthScan
@@ -105,22 +107,10 @@ protected:
     }
   }
 
-  // Bounded wait; @return true if pred() became true within timeout_s of wall time.
   template <typename Pred>
   bool waitFor(double timeout_s, Pred pred)
   {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-    while (ros::WallTime::now() < end && ros::ok())
-    {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (pred())
-          return true;
-      }
-      ros::WallDuration(0.02).sleep();
-    }
-    std::lock_guard<std::mutex> lock(mutex_);
-    return pred();
+    return rover_turn_assist::test::waitFor(mutex_, timeout_s, pred);
   }
 
   long diagValue(const std::string& key)

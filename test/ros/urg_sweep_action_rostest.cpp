@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <mutex>
 
+#include "wait_for.h"
+
 namespace
 {
 using Client = actionlib::SimpleActionClient<rover_turn_assist::SweepAction>;
@@ -58,18 +60,7 @@ protected:
   template <typename Pred>
   bool waitFor(double timeout_s, Pred pred)
   {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-    while (ros::WallTime::now() < end && ros::ok())
-    {
-      {
-        std::lock_guard<std::mutex> l(mutex_);
-        if (pred())
-          return true;
-      }
-      ros::WallDuration(0.02).sleep();
-    }
-    std::lock_guard<std::mutex> l(mutex_);
-    return pred();
+    return rover_turn_assist::test::waitFor(mutex_, timeout_s, pred);
   }
   double latestTilt()
   {

@@ -157,6 +157,8 @@ private:
   bool runContinuousSweep(const SweepPlan& plan, bool descending, SweepInfo& info);
   bool commandTilt(double angle_rad);
   bool waitForAngle(double angle_rad, const ros::Time& commanded, std::unique_lock<std::mutex>& lock);
+  // Command the angle and wait for it; lock (on mutex_, not held) is held on return.
+  bool moveTo(double angle_rad, std::unique_lock<std::mutex>& lock);
   bool takeScanAt(double angle_rad, sensor_msgs::LaserScan& scan);
   bool waitForJointStateAfter(const ros::Time& t, std::unique_lock<std::mutex>& lock, const ros::WallTime& deadline);
   bool startSweep(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
