@@ -69,13 +69,19 @@ TEST(ElevationMarsYard, RocksAreLethalAndOpenGroundIsNot)
     if (o.top < max_step_m + 0.02 || std::hypot(o.x, o.y) > 4.5 || std::fabs(std::atan2(o.y, o.x)) > 1.9)
       continue;
     int known = 0, lethal = 0;
-    for (double x = o.x - o.radius; x <= o.x + o.radius; x += res)
-      for (double y = o.y - o.radius; y <= o.y + o.radius; y += res)
+    const double to_laser = std::atan2(-o.y, 0.45 - o.x);  // the laser is 0.45 m ahead of the start
+    for (double x = o.x - o.radius - 0.05; x <= o.x + o.radius + 0.05; x += res)
+      for (double y = o.y - o.radius - 0.05; y <= o.y + o.radius + 0.05; y += res)
       {
-        // The rock and a 5 cm rim: the laser sees the face, displaced by range noise, mixed
-        // pixels and the range calibration (urg_tilt_scan's gain 0.9867 against the simulator's
-        // exact ranges: 4 cm short at 3 m), and at most a few cells of the top.
-        if (std::hypot(x - o.x, y - o.y) > o.radius + 0.05)
+        // The rock and a 5 cm rim on the side facing the laser: the laser sees the face,
+        // displaced towards it by range noise, mixed pixels and the range calibration
+        // (urg_tilt_scan's gain 0.9867 against the simulator's exact ranges: 4 cm short at 3 m),
+        // and at most a few cells of the top. Beside and behind the rock the rim is floor, which a
+        // dense sweep sees right up to the rock's foot.
+        const double d = std::hypot(x - o.x, y - o.y);
+        if (d > o.radius + 0.05)
+          continue;
+        if (d > o.radius && std::cos(std::atan2(y - o.y, x - o.x) - to_laser) < 0.7)
           continue;
         const int v = value(x, y);
         if (v < 0)
