@@ -27,8 +27,8 @@ bool executor_connected          # execute_maneuver's server is up
 uint8 refusal_code               # the last goal's maneuver_refusal error_code (0: the last goal got a preview, or none refused)
 string refusal_reason            # its reason in plain words
 uint8 SWEEP_IDLE=0
-uint8 SWEEP_REQUESTED=1          # start_sweep accepted, no sweep finished since
-uint8 SWEEP_RUNNING=2            # scans of the sweep are arriving
+uint8 SWEEP_REQUESTED=1          # a sweep goal was sent (action `sweep`), no feedback yet
+uint8 SWEEP_RUNNING=2            # the sweep action reports its scans
 uint8 sweep_state
 uint32 sweep_id                  # the last completed sweep (SweepInfo.sweep_id; 0: none seen)
 uint32 sweep_scans_done          # scans of the running sweep so far

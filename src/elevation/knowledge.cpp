@@ -6,15 +6,6 @@
 
 namespace rover_turn_assist::elevation
 {
-void markMeasured(ElevationMap& map)
-{
-  const auto& count = map.layer(layer::COUNT);
-  auto& knowledge = map.add(layer::KNOWLEDGE, static_cast<float>(Knowledge::NEVER_SEEN));
-  for (std::size_t i = 0; i < count.size(); ++i)
-    if (count[i] > 0.0f)
-      knowledge[i] = static_cast<float>(Knowledge::MEASURED);
-}
-
 std::int8_t knowledgeValue(Knowledge knowledge)
 {
   switch (knowledge)

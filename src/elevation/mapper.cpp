@@ -2,11 +2,20 @@
 
 #include <malloc.h>
 
+#include "rover_turn_assist/elevation/gap_fill.h"
 #include "rover_turn_assist/elevation/knowledge.h"
 #include "rover_turn_assist/elevation/traversability.h"
 
 namespace rover_turn_assist::elevation
 {
+namespace
+{
+// Unknown cells between measured ones this close (along a row, column or diagonal) count as
+// "between scan lines" rather than never seen: 1 m is four times the line spacing of a 1 deg
+// sweep at 2.25 m, so the operator sees where a finer spacing would fill the map.
+constexpr double BETWEEN_LINES_MAX_M = 1.0;
+}  // namespace
+
 void keepFreedMemory()
 {
 #ifdef __GLIBC__
@@ -52,9 +61,12 @@ Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<
   Output out;
   out.map = grid_.toMap();
   out.map.frame_id = frame_id;
-  // Here a sweep becomes the map: every later step that fills or keeps a cell says so in this layer.
-  markMeasured(out.map);
   chain_.apply(out.map);
+  const std::vector<float>& heights =
+      out.map.has(layer::FILTERED) ? out.map.layer(layer::FILTERED) : out.map.layer(layer::ELEVATION);
+  // Why each cell is known; later steps that fill or keep a cell say so in this layer.
+  out.map.add(layer::KNOWLEDGE, knowledgeLayer(out.map.geometry(), out.map.layer(layer::COUNT), heights,
+                                               BETWEEN_LINES_MAX_M, config_.traversability.max_step_m));
   out.traversability = robot ? computeTraversability(out.map, config_.traversability, config_.assumed_free, *robot)
                              : computeTraversability(out.map, config_.traversability);
   out.knowledge = knowledgeGrid(out.map);

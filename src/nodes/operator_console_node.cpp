@@ -109,7 +109,7 @@ OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh
   progress_pub_ = nh_.advertise<visualization_msgs::Marker>("operator_console/progress", 10, true);
   execution_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("operator_console/execution", 1, true);
   plan_client_ = nh_.serviceClient<rover_turn_assist::PlanManeuver>("plan_maneuver");
-  sweep_client_ = nh_.serviceClient<std_srvs::Trigger>("start_sweep");
+  sweep_client_ = std::make_unique<actionlib::SimpleActionClient<rover_turn_assist::SweepAction>>(nh_, "sweep", false);
   action_client_ = std::make_unique<ActionClient>(nh_, "execute_maneuver", false);
   // The operator (and a script) should know before confirming whether a preview can be executed.
   executor_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { watchExecutor(); });
@@ -445,28 +445,39 @@ teleop::Decision OperatorConsoleNode::replan(const std::string& method)
 
 teleop::Decision OperatorConsoleNode::requestSweep()
 {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_REQUESTED;
-    publishStatus("requesting a new sweep");
-  }
-  std_srvs::Trigger srv;
-  const bool called = sweep_client_.call(srv);
+  // Right after start-up the action client may not have met the driver yet (the spinner's other
+  // threads keep connecting it meanwhile).
+  sweep_client_->waitForServer(ros::Duration(server_wait_s_));
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!called)
+  if (!sweep_client_->isServerConnected())
   {
-    publishStatus("sweep request failed: start_sweep is not available");
-    return {false, "start_sweep is not available"};
+    publishStatus("sweep request failed: the sweep action is not available");
+    return {false, "the sweep action is not available"};
   }
-  if (srv.response.success)
-  {
-    sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_RUNNING;
-    sweep_scans_done_ = 0;
-    sweep_progress_ = 0.0;
-  }
-  publishStatus(std::string(srv.response.success ? "sweep started" : "sweep refused") +
-                (srv.response.message.empty() ? "" : ": " + srv.response.message));
-  return {srv.response.success != 0, srv.response.message};
+  // The driver's default sweep; progress shows above the rover and in the status, the outcome in the status.
+  sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_REQUESTED;
+  sweep_scans_done_ = sweep_scans_total_ = 0;
+  sweep_progress_ = 0.0;
+  sweep_client_->sendGoal(
+      rover_turn_assist::SweepGoal(),
+      [this](const actionlib::SimpleClientGoalState& state, const rover_turn_assist::SweepResultConstPtr& result) {
+        std::lock_guard<std::mutex> l(mutex_);
+        const std::string why = result ? result->message : state.getText();
+        sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
+        publishProgressText(state == actionlib::SimpleClientGoalState::SUCCEEDED ? "sweep done" : "sweep " + state.toString());
+        publishStatus("sweep " + state.toString() + (why.empty() ? "" : ": " + why));
+      },
+      actionlib::SimpleActionClient<rover_turn_assist::SweepAction>::SimpleActiveCallback(),
+      [this](const rover_turn_assist::SweepFeedbackConstPtr& f) {
+        std::lock_guard<std::mutex> l(mutex_);
+        sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_RUNNING;
+        sweep_scans_done_ = f->scans_done;
+        sweep_scans_total_ = f->scans_expected;
+        sweep_progress_ = f->scans_expected > 0 ? std::min(1.0, static_cast<double>(f->scans_done) / f->scans_expected) : 0.0;
+        publishProgressText(teleop::sweepProgressText(f->scans_done, f->scans_expected));
+      });
+  publishStatus("sweep requested");
+  return {true, "sweep requested"};
 }
 
 bool OperatorConsoleNode::onExecuteService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
@@ -596,6 +607,7 @@ void OperatorConsoleNode::publishStatus(const std::string& message, bool log_inf
   s.sweep_state = sweep_state_;
   s.sweep_id = sweep_id_;
   s.sweep_scans_done = sweep_scans_done_;
+  s.sweep_scans_total = sweep_scans_total_;
   s.sweep_progress = sweep_progress_;
   s.message = message;
   status_pub_.publish(s);

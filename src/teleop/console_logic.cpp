@@ -143,4 +143,11 @@ double remainingS(double progress, double duration_s)
 {
   return (1.0 - clampProgress(progress)) * duration_s;
 }
+
+std::string sweepProgressText(std::uint32_t scans_done, std::uint32_t scans_expected)
+{
+  const double fraction = scans_expected > 0 ? std::min(1.0, static_cast<double>(scans_done) / scans_expected) : 0.0;
+  return "sweep " + std::to_string(scans_done) + "/" + std::to_string(scans_expected) + ", " +
+         std::to_string(static_cast<int>(std::lround(fraction * 100.0))) + " %";
+}
 }  // namespace rover_turn_assist::teleop

@@ -7,9 +7,7 @@
 
 namespace rover_turn_assist::elevation
 {
-/// Sets layer::KNOWLEDGE from what a sweep's binning left: MEASURED where points fell in the cell
-/// (layer::COUNT > 0), NEVER_SEEN elsewhere. @throw DataError if the map has no COUNT layer.
-void markMeasured(ElevationMap& map);
+/// layer::KNOWLEDGE itself is made by knowledgeLayer() (gap_fill.h) after the filter chain.
 
 /// Occupancy value of a Knowledge in the `ground_knowledge` grid, chosen so that rviz's Map
 /// display with the "costmap" colour scheme draws every value in its own colour (legend in

@@ -23,6 +23,7 @@
 #include "rover_turn_assist/Maneuver.h"
 #include "rover_turn_assist/ManeuverRefusal.h"
 #include "rover_turn_assist/OperatorStatus.h"
+#include "rover_turn_assist/SweepAction.h"
 #include "rover_turn_assist/SweepInfo.h"
 #include "rover_turn_assist/teleop/console_logic.h"
 
@@ -92,7 +93,7 @@ private:
   ros::ServiceServer cancel_srv_;
   ros::ServiceServer sweep_srv_;
   ros::ServiceClient plan_client_;
-  ros::ServiceClient sweep_client_;
+  std::unique_ptr<actionlib::SimpleActionClient<rover_turn_assist::SweepAction>> sweep_client_;
   std::unique_ptr<ActionClient> action_client_;
   ros::WallTimer executor_timer_;
   std::unique_ptr<interactive_markers::InteractiveMarkerServer> markers_;
@@ -115,7 +116,7 @@ private:
   std::string refusal_reason_;
   std::uint8_t sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
   std::uint32_t sweep_id_ = 0;
-  std::uint32_t sweep_scans_done_ = 0;
+  std::uint32_t sweep_scans_done_ = 0, sweep_scans_total_ = 0;
   double sweep_progress_ = 0.0;
   bool executor_connected_ = false;  ///< execute_maneuver's server, as last seen by watchExecutor()
   bool executor_warned_ = false;

@@ -95,4 +95,7 @@ std::string progressText(std::uint32_t segment_index, std::size_t segment_count,
                          double remaining_s = -1.0);
 /// Driving time left of a maneuver of duration_s once progress (clamped to [0, 1]) of it is driven [s].
 double remainingS(double progress, double duration_s);
+
+/// "sweep 23/51, 45 %": scans of a tilt sweep published so far of those it takes.
+std::string sweepProgressText(std::uint32_t scans_done, std::uint32_t scans_expected);
 }  // namespace rover_turn_assist::teleop

@@ -19,24 +19,15 @@ el::ElevationMap map3x2()
   g.origin_y_m = 2.0;
   el::ElevationMap m(g);
   m.frame_id = "odom";
-  m.add(el::layer::COUNT) = {0, 3, 0, 1, 0, 0};
+  const float seen = static_cast<float>(el::Knowledge::MEASURED), unseen = static_cast<float>(el::Knowledge::NEVER_SEEN);
+  m.add(el::layer::KNOWLEDGE) = {unseen, seen, unseen, seen, unseen, unseen};
   return m;
 }
 }  // namespace
 
-TEST(Knowledge, CellsWithPointsAreMeasuredTheRestNeverSeen)
-{
-  auto m = map3x2();
-  el::markMeasured(m);
-  const auto& k = m.layer(el::layer::KNOWLEDGE);
-  const float seen = static_cast<float>(el::Knowledge::MEASURED), unseen = static_cast<float>(el::Knowledge::NEVER_SEEN);
-  EXPECT_EQ(k, (std::vector<float>{unseen, seen, unseen, seen, unseen, unseen}));
-}
-
 TEST(Knowledge, GridKeepsTheGeometryAndGivesEveryValueItsOwnColour)
 {
   auto m = map3x2();
-  el::markMeasured(m);
   m.layer(el::layer::KNOWLEDGE)[4] = static_cast<float>(el::Knowledge::INTERPOLATED);
   m.layer(el::layer::KNOWLEDGE)[5] = 42.0f;  // not a Knowledge
   const auto g = el::knowledgeGrid(m);
@@ -73,6 +64,5 @@ TEST(Knowledge, MissingLayersAreDataErrors)
   el::GridGeometry g;
   g.width = g.height = 1;
   el::ElevationMap m(g);
-  EXPECT_THROW(el::markMeasured(m), rover_turn_assist::DataError);
   EXPECT_THROW(el::knowledgeGrid(m), rover_turn_assist::DataError);
 }

@@ -9,6 +9,7 @@ using rover_turn_assist::teleop::ConsoleState;
 using rover_turn_assist::teleop::Outcome;
 using rover_turn_assist::teleop::progressText;
 using rover_turn_assist::teleop::remainingS;
+using rover_turn_assist::teleop::sweepProgressText;
 
 namespace
 {
@@ -122,6 +123,9 @@ TEST(ConsoleLogic, ProgressTextIsOneBasedAndClamped)
   EXPECT_DOUBLE_EQ(remainingS(0.25, 40.0), 30.0);
   EXPECT_DOUBLE_EQ(remainingS(1.5, 40.0), 0.0);
   EXPECT_DOUBLE_EQ(remainingS(std::nan(""), 40.0), 40.0);
+  EXPECT_EQ(sweepProgressText(23, 51), "sweep 23/51, 45 %");
+  EXPECT_EQ(sweepProgressText(205, 201), "sweep 205/201, 100 %");  // a slow servo: more scans than expected
+  EXPECT_EQ(sweepProgressText(0, 0), "sweep 0/0, 0 %");
 }
 
 TEST(ConsoleLogic, NewGoalWithdrawsThePreviewButNotTheRunningManeuver)
