@@ -263,6 +263,28 @@ int main(int argc, char** argv)
                           std::string(stages) + "; messages " + std::to_string(bytes / 1000000) +
                     " MB (7 layers + grid); allocator as in the node (keepFreedMemory)"));
 
+  // Shadows: rays from a laser at the rover's over the whole grid, against traversability on the
+  // same map (each starts from a copy of it).
+  {
+    const elevation::ElevationMap base = mapper.compute("odom").map;
+    const Eigen::Vector3d laser(0.45, 0.0, 0.35);
+    elevation::ElevationMap a, b;
+    ShadowStats found;
+    const auto ms = timeInterleaved({[&] {
+                                       a = base;
+                                       found = classifyShadows(a, laser, config.shadows);
+                                     },
+                                     [&] {
+                                       b = base;
+                                       computeTraversability(b, config.traversability);
+                                     }},
+                                    20);
+    results.push_back(entry("shadow classification over 800x800 (rays every half cell)", ms[0],
+                            "traversability on the same map", median(ms[1]), "<= 1 x traversability",
+                            std::to_string(found.shadowed) + " shadowed, " + std::to_string(found.bounded) +
+                                " bounded cells"));
+  }
+
   const nlohmann::json doc = {{"area", "elevation"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
   std::ofstream(output) << doc.dump(2) << "\n";
   std::cout << doc.dump(2) << "\n";

@@ -7,6 +7,7 @@ rta_core_library(rover_turn_assist_elevation
   src/elevation/filters.cpp
   src/elevation/gap_fill.cpp
   src/elevation/traversability.cpp
+  src/elevation/shadow.cpp
   src/elevation/config.cpp
   src/elevation/pcd_reader.cpp
   src/elevation/map_io.cpp
@@ -24,6 +25,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/elevation/filters_test.cpp
     test/unit/elevation/traversability_test.cpp
     test/unit/elevation/traversability_areas_test.cpp
+    test/unit/elevation/shadow_test.cpp
     test/unit/elevation/gap_fill_test.cpp
     test/unit/elevation/io_test.cpp
     test/unit/elevation/config_test.cpp)
@@ -39,6 +41,8 @@ endif()
 # Scene tests need the simulated world (build with RTA_AREAS including sim).
 if(CATKIN_ENABLE_TESTING AND TARGET rover_turn_assist_sim)
   rta_add_gtest(elevation_scene_test SOURCES test/unit/elevation/scene_test.cpp
+    LIBS rover_turn_assist_elevation rover_turn_assist_sim)
+  rta_add_gtest(elevation_shadow_scene_test SOURCES test/unit/elevation/shadow_scene_test.cpp
     LIBS rover_turn_assist_elevation rover_turn_assist_sim)
 endif()
 

@@ -63,6 +63,12 @@ elevation_mapper:
   max_roughness_m: 0.03
   slope_window_m: 0.05
   unknown_value: -1             # traversability of cells without data (-1 unknown, or 0..100)
+  # Laser shadows (docs/elevation.md): hidden ground lies below the ray that passed over it; a
+  # shadow shorter than the gap the wheels bridge (URDF wheel radius, sinking <= max_step_m:
+  # 0.14 m) whose bound rises <= max_step_m is traversable by bound at bounded_cost.
+  shadow_bounds: true
+  shadow_min_height_m: 0.01     # a run is a shadow if the horizon passes this far above the far ground
+  bounded_cost: 30              # below the planner's and customiser's lethal_threshold (50)
   # The tilting laser never sees the ground under the rover nor the strip ahead of its nose up
   # to where its lowest rays meet the ground; their unknown cells count as free (docs/elevation.md).
   assume_footprint_free: true

@@ -94,6 +94,15 @@ double VehicleGeometry::circumscribedRadiusM() const
 
 double VehicleGeometry::footprintCircleRadiusM() const { return std::hypot(0.5 * lengthM(), footprint_half_width_m); }
 
+double VehicleGeometry::crossableGapM(double max_sink_m) const
+{
+  const double r = wheel_radius_m;
+  const double sink = std::min({max_sink_m, ground_clearance_m, r});
+  if (!(sink > 0.0))
+    return 0.0;
+  return 2.0 * std::sqrt(2.0 * r * sink - sink * sink);
+}
+
 Eigen::Isometry3d VehicleGeometry::laserPose(double tilt_rad) const
 {
   return T_base_tilt_base * T_tilt_base_tilt0 * Eigen::Isometry3d(Eigen::AngleAxisd(tilt_rad, tilt_axis)) *

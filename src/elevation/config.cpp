@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+
 #include "rover_turn_assist/common/errors.h"
 
 namespace rover_turn_assist::elevation
@@ -13,7 +15,8 @@ const std::vector<std::string>& mapperConfigKeys()
       "point_noise_m",     "min_variance_m2",  "max_variance_m2",   "multi_height_noise_m2",
       "vertical_spread_m", "vertical_std_m",   "interval_join_m",   "overhang_margin_m", "max_step_m",
       "step_window_m",     "max_slope_rad",    "max_roughness_m",   "slope_window_m",   "unknown_value",   "ceiling_window_m", "overhang_search_m",
-      "assume_footprint_free", "assume_blind_zone_free", "assumed_free_margin_m"};
+      "assume_footprint_free", "assume_blind_zone_free", "assumed_free_margin_m", "shadow_bounds",
+      "shadow_min_height_m", "bounded_cost"};
   return keys;
 }
 
@@ -49,6 +52,14 @@ MapperConfig mapperConfigFromParams(const ParamMap& p, const common::VehicleGeom
   t.interval_join_m = g.interval_join_m;
   t.ceiling_window_m = p.getDouble("ceiling_window_m", t.ceiling_window_m, 1e-3, 10.0);
   t.unknown_value = static_cast<int>(p.getInt("unknown_value", t.unknown_value, -1, 100));
+  t.bounded_cost = static_cast<int>(p.getInt("bounded_cost", t.bounded_cost, 0, 99));
+  ShadowConfig& sh = c.shadows;
+  sh.enabled = p.getBool("shadow_bounds", sh.enabled);
+  sh.min_occluder_m = p.getDouble("shadow_min_height_m", sh.min_occluder_m, 0.0, 10.0);
+  // The rover crosses hidden ground no higher than it climbs and below its chassis; a hidden hole
+  // is bridged if the wheels sink into it no deeper than the step they climb out of.
+  sh.max_rise_m = std::min(t.max_step_m, vehicle.ground_clearance_m);
+  sh.crossable_gap_m = vehicle.crossableGapM(t.max_step_m);
   c.assumed_free = assumedFreeBoxes(vehicle, p.getBool("assume_footprint_free", true),
                                     p.getBool("assume_blind_zone_free", true),
                                     p.getDouble("assumed_free_margin_m", 0.03, 0.0, 1.0));
@@ -56,6 +67,7 @@ MapperConfig mapperConfigFromParams(const ParamMap& p, const common::VehicleGeom
   {
     g.validate();
     t.validate();
+    sh.validate();
   }
   catch (const ConfigError& e)
   {

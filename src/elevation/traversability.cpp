@@ -264,36 +264,14 @@ CeilingPatch closeCeilings(const std::vector<CeilingCell>& cells, int w, int h, 
 void clearAssumedFree(const GridGeometry& g, const std::vector<float>& hgt, const std::vector<RobotBox>& boxes,
                       const RobotPose& pose, common::OccupancyGrid& grid)
 {
-  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   for (const RobotBox& b : boxes)
-  {
-    // Bounding box of the placed rectangle in cells.
-    double lo_x = INF, hi_x = -INF, lo_y = INF, hi_y = -INF;
-    for (double bx : {b.min_x_m, b.max_x_m})
-      for (double by : {b.min_y_m, b.max_y_m})
-      {
-        const double wx = pose.x_m + c * bx - s * by, wy = pose.y_m + s * bx + c * by;
-        lo_x = std::min(lo_x, wx);
-        hi_x = std::max(hi_x, wx);
-        lo_y = std::min(lo_y, wy);
-        hi_y = std::max(hi_y, wy);
-      }
-    const int x0 = std::max(0, static_cast<int>(std::floor((lo_x - g.origin_x_m) / g.resolution_m)));
-    const int x1 = std::min(g.width - 1, static_cast<int>(std::floor((hi_x - g.origin_x_m) / g.resolution_m)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((lo_y - g.origin_y_m) / g.resolution_m)));
-    const int y1 = std::min(g.height - 1, static_cast<int>(std::floor((hi_y - g.origin_y_m) / g.resolution_m)));
-    for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx)
-      {
-        const std::size_t i = static_cast<std::size_t>(cy) * g.width + cx;
-        if (std::isfinite(hgt[i]))
-          continue;
-        const double dx = g.cellCenterX(cx) - pose.x_m, dy = g.cellCenterY(cy) - pose.y_m;
-        const double rx = c * dx + s * dy, ry = -s * dx + c * dy;
-        if (rx >= b.min_x_m && rx <= b.max_x_m && ry >= b.min_y_m && ry <= b.max_y_m)
-          grid.data[i] = 0;
-      }
-  }
+    common::forEachCellInRect(g.origin_x_m, g.origin_y_m, g.resolution_m, g.width, g.height,
+                              {b.min_x_m, b.max_x_m, b.min_y_m, b.max_y_m}, pose.x_m, pose.y_m, pose.yaw_rad,
+                              [&](int cx, int cy) {
+                                const std::size_t i = static_cast<std::size_t>(cy) * g.width + cx;
+                                if (!std::isfinite(hgt[i]))
+                                  grid.data[i] = 0;
+                              });
 }
 }  // namespace
 
@@ -339,6 +317,8 @@ void TraversabilityConfig::validate() const
   positive(gap_clearance_m, "gap_clearance_m");
   positive(ceiling_window_m, "ceiling_window_m");
   positive(interval_join_m, "interval_join_m");
+  if (bounded_cost < 0 || bounded_cost > 99)
+    throw ConfigError("traversability: bounded_cost = " + std::to_string(bounded_cost) + " must be in 0..99");
   if (unknown_value != common::OccupancyGrid::UNKNOWN && (unknown_value < 0 || unknown_value > 100))
     throw ConfigError("traversability: unknown_value = " + std::to_string(unknown_value) + " must be -1 or 0..100");
 }
@@ -447,6 +427,14 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
       else if (static_cast<int>(cls[c]) != static_cast<int>(CellClass::GAP))  // keep "drivable under an overhang"
         cls[c] = static_cast<float>(CellClass::TRAVERSABLE);
     }
+  }
+  if (map.has(layer::KNOWLEDGE))
+  {
+    const std::vector<float>& knowledge = map.layer(layer::KNOWLEDGE);
+    const float bounded = static_cast<float>(Knowledge::BOUNDED);
+    for (std::size_t i = 0; i < n; ++i)
+      if (knowledge[i] == bounded && !std::isfinite(hgt[i]))
+        grid.data[i] = static_cast<std::int8_t>(config.bounded_cost);
   }
   clearAssumedFree(g, hgt, assumed_free, pose, grid);
   return grid;

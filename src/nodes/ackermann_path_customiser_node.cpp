@@ -99,6 +99,10 @@ AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros
   config.max_turn_pieces = param(pnh_, "max_turn_pieces", config.max_turn_pieces);
   config.max_subdivision_depth = param(pnh_, "max_subdivision_depth", config.max_subdivision_depth);
   planner_ = std::make_unique<mv::ManeuverPlanner>(vehicle, config);
+  grid_ = std::make_unique<common::FootprintFreeGrid>(
+      common::BodyRect{vehicle.footprint_min_x_m, vehicle.footprint_max_x_m, -vehicle.footprint_half_width_m,
+                       vehicle.footprint_half_width_m},
+      0.0);
 
   base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
   default_method_ = param<std::string>(pnh_, "default_method", "auto");
@@ -142,6 +146,16 @@ void AckermannPathCustomiserNode::diagnose(diagnostic_updater::DiagnosticStatusW
   status.add("requests without a maneuver", failures_);
   status.add("grids rejected", bad_grids_);
   status.add("last error", last_error_);
+  status.add("footprint cells marked free", footprint_cells_freed_);
+}
+
+void AckermannPathCustomiserNode::followRover(const mv::Pose2& pose)
+{
+  if (grid_->update(pose.x_m, pose.y_m, pose.yaw_rad))
+  {
+    planner_->setMap(grid_->grid());
+    footprint_cells_freed_ = grid_->lastChanged();
+  }
 }
 
 void AckermannPathCustomiserNode::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg)
@@ -163,7 +177,11 @@ void AckermannPathCustomiserNode::onGrid(const nav_msgs::OccupancyGrid::ConstPtr
   grid.data = msg->data;
   try
   {
-    planner_->setMap(grid);
+    if (!grid.consistent())
+      throw DataError(std::to_string(grid.data.size()) + " values for " + std::to_string(grid.width) + " x " +
+                      std::to_string(grid.height) + " cells");
+    grid_->setReceived(grid);
+    planner_->setMap(grid_->grid());
     grid_frame_ = grid.frame_id;
   }
   catch (const std::exception& e)
@@ -279,24 +297,30 @@ AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::plan(
     return true;
   };
   mv::Pose2 start, goal;
+  std::string pose_error;
+  try
+  {
+    // Where the rover stands now: its footprint there is free whatever the age of the grid.
+    // A given start does not wait for the pose.
+    const auto T = tf_buffer_.lookupTransform(grid_frame_, base_frame_, ros::Time(0),
+                                              start_msg ? ros::Duration(0) : timeout);
+    start = {T.transform.translation.x, T.transform.translation.y, tf2::getYaw(T.transform.rotation)};
+    followRover(start);
+  }
+  catch (const tf2::TransformException& e)
+  {
+    pose_error = "no current pose (" + grid_frame_ + " -> " + base_frame_ + "): " + e.what();
+  }
   if (start_msg)
   {
     if (!toGrid(*start_msg, Response::START_INVALID, "start", start))
       return o;
   }
-  else
+  else if (!pose_error.empty())
   {
-    try
-    {
-      const auto T = tf_buffer_.lookupTransform(grid_frame_, base_frame_, ros::Time(0), timeout);
-      start = {T.transform.translation.x, T.transform.translation.y, tf2::getYaw(T.transform.rotation)};
-    }
-    catch (const tf2::TransformException& e)
-    {
-      o.error_code = Response::NO_POSE;
-      o.message = "no current pose (" + grid_frame_ + " -> " + base_frame_ + "): " + e.what();
-      return o;
-    }
+    o.error_code = Response::NO_POSE;
+    o.message = pose_error;
+    return o;
   }
   if (!toGrid(goal_msg, Response::GOAL_INVALID, "goal", goal))
     return o;

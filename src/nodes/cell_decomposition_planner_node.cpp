@@ -57,12 +57,16 @@ visualization_msgs::Marker lineMarker(const std::string& ns, int type, double wi
 
 PlannerNodeConfig loadPlannerNodeConfig(const ros::NodeHandle& pnh)
 {
-  rejectUnknownParams(pnh, {"radius_margin_m", "unknown_is_obstacle", "lethal_threshold", "transform_timeout_s"});
+  rejectUnknownParams(pnh,
+                      {"radius_margin_m", "unknown_is_obstacle", "lethal_threshold", "transform_timeout_s", "base_frame"});
   PlannerNodeConfig c;
   readParam(pnh, "radius_margin_m", c.radius_margin_m);
   readParam(pnh, "unknown_is_obstacle", c.unknown_is_obstacle);
   readParam(pnh, "lethal_threshold", c.lethal_threshold);
   readParam(pnh, "transform_timeout_s", c.transform_timeout_s);
+  readParam(pnh, "base_frame", c.base_frame);
+  if (c.base_frame.empty())
+    throw ConfigError("~base_frame must not be empty");
   if (!std::isfinite(c.radius_margin_m) || c.radius_margin_m < 0.0 || c.radius_margin_m > 10.0)
     throw ConfigError("~radius_margin_m: " + std::to_string(c.radius_margin_m) + " not in [0, 10] m");
   if (c.lethal_threshold < 1 || c.lethal_threshold > 100)
@@ -83,6 +87,12 @@ CellDecompositionPlannerNode::CellDecompositionPlannerNode(ros::NodeHandle nh, r
   pc.unknown_is_obstacle = config_.unknown_is_obstacle;
   pc.lethal_threshold = config_.lethal_threshold;
   planner_ = std::make_unique<planning::CellDecompositionPlanner>(pc);
+  // The disc at the footprint centre pokes out of the footprint's sides by the radius margin:
+  // unknown cells there are marked free too.
+  map_ = std::make_unique<common::FootprintFreeGrid>(
+      common::BodyRect{geometry.footprint_min_x_m, geometry.footprint_max_x_m, -geometry.footprint_half_width_m,
+                       geometry.footprint_half_width_m},
+      config_.radius_margin_m);
 
   path_pub_ = nh_.advertise<nav_msgs::Path>("holonomic_path", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("decomposition", 1, true);
@@ -113,8 +123,12 @@ void CellDecompositionPlannerNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr
     grid.data = msg->data;
     if (grid.frame_id.empty())
       throw DataError("map: header.frame_id is empty");
+    if (!grid.consistent())
+      throw DataError("map: " + std::to_string(grid.data.size()) + " data values for " +
+                      std::to_string(grid.width) + " x " + std::to_string(grid.height) + " cells");
     map_frame_ = grid.frame_id;
-    planner_->setMap(grid);
+    map_->setReceived(grid);
+    followRover(true);
     ++maps_accepted_;
     map_problem_.clear();
     publishMarkers(nullptr);
@@ -122,10 +136,30 @@ void CellDecompositionPlannerNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr
   catch (const std::exception& e)
   {
     // A rejected map replaces the old one: planning on a stale map would be worse than refusing.
+    planner_ = std::make_unique<planning::CellDecompositionPlanner>(planner_->config());
     ++maps_rejected_;
     map_problem_ = std::string("the last map on traversability was rejected: ") + e.what();
     ROS_WARN_THROTTLE(5.0, "cell_decomposition_planner: %s", map_problem_.c_str());
   }
+}
+
+void CellDecompositionPlannerNode::followRover(bool new_map)
+{
+  bool changed = new_map;
+  try
+  {
+    const auto T = tf_buffer_.lookupTransform(map_frame_, config_.base_frame, ros::Time(0));
+    changed |= map_->update(T.transform.translation.x, T.transform.translation.y, tf2::getYaw(T.transform.rotation));
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_WARN_THROTTLE(10.0, "cell_decomposition_planner: footprint not marked free at the current pose, no %s -> %s: %s",
+                      map_frame_.c_str(), config_.base_frame.c_str(), e.what());
+  }
+  if (!changed)
+    return;
+  planner_->setMap(map_->grid());
+  footprint_cells_freed_ = map_->lastChanged();
 }
 
 bool CellDecompositionPlannerNode::toMapFrame(const geometry_msgs::PoseStamped& in, geometry_msgs::PoseStamped& out,
@@ -160,6 +194,7 @@ bool CellDecompositionPlannerNode::onPlan(PlanHolonomic::Request& req, PlanHolon
     }
     else
     {
+      followRover(false);
       geometry_msgs::PoseStamped start, goal;
       std::string error;
       if (!toMapFrame(req.start, start, error))
@@ -293,5 +328,6 @@ void CellDecompositionPlannerNode::diagnose(diagnostic_updater::DiagnosticStatus
   status.add("plans ok", plans_ok_);
   status.add("plans failed", plans_failed_);
   status.add("internal errors", callback_errors_);
+  status.add("footprint cells marked free", footprint_cells_freed_);
 }
 }  // namespace rover_turn_assist::nodes

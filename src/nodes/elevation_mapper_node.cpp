@@ -364,6 +364,23 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   }
   if (follow_robot_ && robot)
     mapper_->moveTo(robot->x_m, robot->y_m);
+  // Where the laser stood during the sweep (the rover stands still while it sweeps): the shadows
+  // are cast from there. Without it unknown cells stay unknown.
+  std::optional<Eigen::Vector3d> laser;
+  try
+  {
+    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, msg.header.stamp, ros::Duration(0.1));
+    const auto& r = tf.transform.rotation;
+    const auto& t = tf.transform.translation;
+    const Eigen::Isometry3d T_map_base(Eigen::Translation3d(t.x, t.y, t.z) * Eigen::Quaterniond(r.w, r.x, r.y, r.z));
+    laser = elevation::boundingLaserOrigin(vehicle_, T_map_base);
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ++shadow_skips_;
+    ROS_WARN_THROTTLE(10.0, "elevation_mapper: shadows not bounded, no %s -> %s at the sweep's stamp: %s",
+                      fixed_frame_.c_str(), robot_frame_.c_str(), e.what());
+  }
   // A cloud without a single point in the map would wipe it (replace mode): refuse it first.
   const auto g = mapper_->grid().geometry();
   std::size_t inside = 0, finite = 0;
@@ -380,7 +397,7 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
     throw DataError("none of the " + std::to_string(n) + " points (" + std::to_string(finite) +
                     " finite) lies inside the map");
   last_stats_ = mapper_->integrate(pts);
-  elevation::Mapper::Output out = mapper_->compute(fixed_frame_, robot);
+  elevation::Mapper::Output out = mapper_->compute(fixed_frame_, robot, laser);
   last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const ros::Time stamp = msg.header.stamp;
@@ -460,5 +477,11 @@ void ElevationMapperNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   stat.add("points outside", last_stats_.outside);
   stat.add("cells rejected by the gate", last_stats_.cells_rejected);
   stat.add("update time [s]", last_update_s_);
+  stat.add("sweeps without shadow bounds", shadow_skips_);
+  if (last_)
+  {
+    stat.add("shadowed cells", last_->shadows.shadowed);
+    stat.add("bounded cells", last_->shadows.bounded);
+  }
 }
 }  // namespace rover_turn_assist::nodes

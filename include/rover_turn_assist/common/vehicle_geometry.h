@@ -33,6 +33,12 @@ struct VehicleGeometry
   double circumscribedRadiusM() const;
   /// Radius of the smallest circle about the footprint centre that contains the footprint.
   double footprintCircleRadiusM() const;
+  /// Widest hole (gap between two supporting edges, along the direction of travel) the rover
+  /// drives over without touching its bottom and sinking no more than max_sink_m: a wheel of
+  /// radius r resting on both edges of a gap g sinks s = r - sqrt(r^2 - g^2/4) between them, so
+  /// g = 2 sqrt(2 r s - s^2) with s = min(max_sink_m, ground_clearance_m, r) (the chassis sinks as
+  /// much and must stay above the edges). 0 if max_sink_m <= 0. Assumes rigid edges and wheels.
+  double crossableGapM(double max_sink_m) const;
   /// Pose of the laser in base_link for a given tilt angle (REP-103, active transform):
   /// T_base_tilt_base * T_tilt_base_tilt0 * R(tilt_axis, tilt_rad) * T_tilt_laser.
   Eigen::Isometry3d laserPose(double tilt_rad) const;

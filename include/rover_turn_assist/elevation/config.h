@@ -8,6 +8,7 @@
 #include "rover_turn_assist/elevation/elevation_grid.h"
 #include "rover_turn_assist/elevation/filters.h"
 #include "rover_turn_assist/elevation/param_map.h"
+#include "rover_turn_assist/elevation/shadow.h"
 #include "rover_turn_assist/elevation/traversability.h"
 
 namespace YAML
@@ -26,6 +27,8 @@ struct MapperConfig
   /// Robot-frame areas whose unknown cells count as free (assume_footprint_free,
   /// assume_blind_zone_free, assumed_free_margin_m; see assumedFreeBoxes).
   std::vector<RobotBox> assumed_free;
+  /// shadow_bounds, shadow_min_height_m; the rise and gap limits come from max_step_m and the URDF.
+  ShadowConfig shadows;
 };
 
 /// Keys of the elevation_mapper section (see docs/elevation.md).

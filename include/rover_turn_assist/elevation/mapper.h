@@ -7,6 +7,7 @@
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/elevation_grid.h"
 #include "rover_turn_assist/elevation/filters.h"
+#include "rover_turn_assist/elevation/shadow.h"
 
 namespace rover_turn_assist::elevation
 {
@@ -38,10 +39,15 @@ public:
   {
     ElevationMap map;
     common::OccupancyGrid traversability;
+    ShadowStats shadows;  ///< zero without the laser origin
   };
-  /// Snapshot, filter and classify; with the robot's pose (in frame_id) the configured
-  /// assumed-free areas are placed there. @throw DataError if a filter lacks a layer.
-  Output compute(const std::string& frame_id, const std::optional<RobotPose>& robot = std::nullopt) const;
+  /// Snapshot (with layer::KNOWLEDGE: MEASURED where the grid holds points, else NEVER_SEEN),
+  /// filter and classify; with the robot's pose (in frame_id) the configured assumed-free areas
+  /// are placed there; with the laser origin of the sweep (boundingLaserOrigin) the shadows are
+  /// classified and bounded (classifyShadows) before traversability. @throw DataError if a
+  /// filter lacks a layer.
+  Output compute(const std::string& frame_id, const std::optional<RobotPose>& robot = std::nullopt,
+                 const std::optional<Eigen::Vector3d>& laser = std::nullopt) const;
 
   const ElevationGrid& grid() const { return grid_; }
   const MapperConfig& config() const { return config_; }

@@ -30,6 +30,9 @@ struct TraversabilityConfig
   double ceiling_window_m = 0.10;  ///< closing radius: gaps up to twice this between a ceiling's samples are covered
   double interval_join_m = 0.10;   ///< height gaps up to this are one surface (GridConfig's)
   int unknown_value = common::OccupancyGrid::UNKNOWN;  ///< what cells without data become (-1, 0..100)
+  /// Cost of Knowledge::BOUNDED cells (hidden in a shadow, traversable by the height bound),
+  /// 0..99; below the planner's lethal_threshold they are planned through.
+  int bounded_cost = 30;
 
   /// @throw ConfigError naming the first bad field.
   void validate() const;
@@ -59,7 +62,8 @@ std::vector<RobotBox> assumedFreeBoxes(const common::VehicleGeometry& vehicle, b
 /// Compute the grid from layer::FILTERED (layer::ELEVATION if there is no filtered layer) and
 /// layer::CLASS; GAP cells use their floor (already in elevation). FROM_ABOVE cells (and cells
 /// without a class, e.g. filled holes) that end up below lethal become CellClass::TRAVERSABLE;
-/// GAP cells keep their class. Unknown cells inside assumed_free (boxes placed at pose) get
+/// GAP cells keep their class. Unknown cells that layer::KNOWLEDGE (if present) marks BOUNDED get
+/// bounded_cost. Unknown cells inside assumed_free (boxes placed at pose) get
 /// cost 0 instead of unknown_value; seen cells keep their cost.
 /// @return a grid with the map's geometry and frame, identity orientation.
 /// @throw DataError if the map lacks the elevation or class layer.

@@ -14,6 +14,7 @@
 
 #include "rover_turn_assist/Maneuver.h"
 #include "rover_turn_assist/PlanManeuver.h"
+#include "rover_turn_assist/common/footprint_free_grid.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
 
 namespace rover_turn_assist::nodes
@@ -49,6 +50,9 @@ private:
                                                    std::string& note);
   void publish(const Maneuver& maneuver, const maneuvers::Path& path);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// The footprint at the rover's pose (grid frame) is free: mark it, and give the planner the
+  /// marked grid if that changed it (a new grid is marked at the last pose when it arrives).
+  void followRover(const maneuvers::Pose2& pose);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -59,6 +63,8 @@ private:
   double holonomic_timeout_s_ = 5.0;
   double marker_step_m_ = 0.25;
   std::unique_ptr<maneuvers::ManeuverPlanner> planner_;
+  std::unique_ptr<common::FootprintFreeGrid> grid_;
+  int footprint_cells_freed_ = 0;  ///< by the latest marking at the rover's pose
   std::string grid_frame_;
   uint32_t next_id_ = 1;
   unsigned failures_ = 0;      ///< requests without a maneuver (bad input, no path, internal errors)

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "rover_turn_assist/PlanHolonomic.h"
+#include "rover_turn_assist/common/footprint_free_grid.h"
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
 
 namespace rover_turn_assist::nodes
@@ -23,6 +24,7 @@ struct PlannerNodeConfig
   bool unknown_is_obstacle = true;   ///< unknown cells (-1) and the outside of the map are obstacles
   int lethal_threshold = 50;         ///< occupancy >= this is an obstacle, 1..100
   double transform_timeout_s = 0.2;  ///< wait for tf when start/goal are not in the map frame
+  std::string base_frame = "base_link";  ///< the rover: its footprint at the latest pose is free
 };
 
 /// Read and validate the private parameters; unknown private keys are rejected.
@@ -49,10 +51,14 @@ private:
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   void publishMarkers(const planning::HolonomicPath* path);
   bool toMapFrame(const geometry_msgs::PoseStamped& in, geometry_msgs::PoseStamped& out, std::string& error);
+  /// Mark the footprint free at the rover's latest pose (tf) and rebuild the decomposition if that
+  /// or a new map changed the grid; without a pose the footprint stays where it was last marked.
+  void followRover(bool new_map);
 
   ros::NodeHandle nh_, pnh_;
   PlannerNodeConfig config_;
   std::unique_ptr<planning::CellDecompositionPlanner> planner_;
+  std::unique_ptr<common::FootprintFreeGrid> map_;
   std::string map_frame_;
   std::string map_problem_ = "nothing received on traversability yet";
   tf2_ros::Buffer tf_buffer_;
@@ -63,6 +69,7 @@ private:
   visualization_msgs::MarkerArray decomposition_markers_;  // cells and graph of the current map
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;
+  int footprint_cells_freed_ = 0;  ///< by the latest marking at the rover's pose
   unsigned maps_accepted_ = 0, maps_rejected_ = 0, plans_ok_ = 0, plans_failed_ = 0, callback_errors_ = 0;
 };
 }  // namespace rover_turn_assist::nodes

@@ -83,5 +83,6 @@ private:
   elevation::BinningStats last_stats_;
   double last_update_s_ = 0.0;
   std::string last_error_;
+  std::size_t shadow_skips_ = 0;  ///< sweeps without the laser origin (no shadow bounds)
 };
 }  // namespace rover_turn_assist::nodes

@@ -92,3 +92,16 @@ TEST(VehicleGeometry, LaserMustHangOnAFixedJointFromTheTiltLink)
                                         "<child link=\"laser\"/></joint>")),
                ConfigError);
 }
+
+TEST(VehicleGeometry, CrossableGapFromTheWheelRadius)
+{
+  const auto g = vehicleGeometryFromUrdfFile(URDF);
+  // Wheel radius 0.075 m, sinking at most the 0.05 m step: 2 sqrt(2 * 0.075 * 0.05 - 0.05^2).
+  EXPECT_NEAR(g.crossableGapM(0.05), 2.0 * std::sqrt(0.005), 1e-12);
+  // A wheel resting on both edges of the gap sinks exactly the allowed depth.
+  const double gap = g.crossableGapM(0.03), r = g.wheel_radius_m;
+  EXPECT_NEAR(r - std::sqrt(r * r - gap * gap / 4.0), 0.03, 1e-12);
+  // The chassis (0.10 m clearance) and the wheel diameter cap the sink.
+  EXPECT_NEAR(g.crossableGapM(1.0), 2.0 * r, 1e-12);
+  EXPECT_EQ(g.crossableGapM(0.0), 0.0);
+}

@@ -8,13 +8,13 @@
 
 namespace rover_turn_assist::elevation::test
 {
-/// Sweep the tilt from the lower to the upper URDF limit in tilt_step_rad steps; each scan has
-/// the URG's 682 steps (44..725 of 1024 per turn). Range noise is Gaussian [m].
-inline std::vector<Point3f> sceneSweep(const sim::World& world, const sim::Pose2& pose, double tilt_step_rad,
-                                       double range_noise_m, unsigned seed)
+/// Sweep the tilt from the lower to the upper URDF limit in tilt_step_rad steps from base_link at
+/// T_world_base; each scan has the URG's 682 steps (44..725 of 1024 per turn). Range noise is
+/// Gaussian [m].
+inline std::vector<Point3f> sceneSweepFrom(const sim::World& world, const Eigen::Isometry3d& T_world_base,
+                                           double tilt_step_rad, double range_noise_m, unsigned seed)
 {
   const common::VehicleGeometry& v = world.geometry();
-  const Eigen::Isometry3d T_world_base = world.baseTransform(pose);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, range_noise_m);
   std::vector<Point3f> pts;
@@ -34,5 +34,12 @@ inline std::vector<Point3f> sceneSweep(const sim::World& world, const sim::Pose2
     }
   }
   return pts;
+}
+
+/// The same with the rover standing on the scene's ground at pose.
+inline std::vector<Point3f> sceneSweep(const sim::World& world, const sim::Pose2& pose, double tilt_step_rad,
+                                       double range_noise_m, unsigned seed)
+{
+  return sceneSweepFrom(world, world.baseTransform(pose), tilt_step_rad, range_noise_m, seed);
 }
 }  // namespace rover_turn_assist::elevation::test
