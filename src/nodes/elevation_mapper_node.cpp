@@ -365,22 +365,28 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   if (follow_robot_ && robot)
     mapper_->moveTo(robot->x_m, robot->y_m);
   // Where the laser stood during the sweep (the rover stands still while it sweeps): the shadows
-  // are cast from there. Without it unknown cells stay unknown.
+  // are cast from there, at the cloud's stamp or, if tf no longer (or not yet) holds that time,
+  // the latest pose. Without either, unknown cells stay unknown.
   std::optional<Eigen::Vector3d> laser;
-  try
+  for (const ros::Time& when : {msg.header.stamp, ros::Time(0)})
   {
-    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, msg.header.stamp, ros::Duration(0.1));
-    const auto& r = tf.transform.rotation;
-    const auto& t = tf.transform.translation;
-    const Eigen::Isometry3d T_map_base(Eigen::Translation3d(t.x, t.y, t.z) * Eigen::Quaterniond(r.w, r.x, r.y, r.z));
-    laser = elevation::boundingLaserOrigin(vehicle_, T_map_base);
+    try
+    {
+      const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, when, ros::Duration(0.1));
+      const auto& r = tf.transform.rotation;
+      const auto& t = tf.transform.translation;
+      const Eigen::Isometry3d T_map_base(Eigen::Translation3d(t.x, t.y, t.z) * Eigen::Quaterniond(r.w, r.x, r.y, r.z));
+      laser = elevation::boundingLaserOrigin(vehicle_, T_map_base);
+      break;
+    }
+    catch (const tf2::TransformException& e)
+    {
+      ROS_WARN_THROTTLE(10.0, "elevation_mapper: no %s -> %s at %s for the shadows: %s", fixed_frame_.c_str(),
+                        robot_frame_.c_str(), when.isZero() ? "the latest time" : "the sweep's stamp", e.what());
+    }
   }
-  catch (const tf2::TransformException& e)
-  {
+  if (!laser)
     ++shadow_skips_;
-    ROS_WARN_THROTTLE(10.0, "elevation_mapper: shadows not bounded, no %s -> %s at the sweep's stamp: %s",
-                      fixed_frame_.c_str(), robot_frame_.c_str(), e.what());
-  }
   // A cloud without a single point in the map would wipe it (replace mode): refuse it first.
   const auto g = mapper_->grid().geometry();
   std::size_t inside = 0, finite = 0;
