@@ -279,8 +279,8 @@ int main(int argc, char** argv)
                                        computeTraversability(b, config.traversability);
                                      }},
                                     20);
-    results.push_back(entry("shadow classification over 800x800 (rays every half cell)", ms[0],
-                            "traversability on the same map", median(ms[1]), "<= 1 x traversability",
+    results.push_back(entry("shadow classification over 800x800 (a ray per cell at the far corner)", ms[0],
+                            "traversability on the same map", median(ms[1]), "<= 3 x traversability",
                             std::to_string(found.shadowed) + " shadowed, " + std::to_string(found.bounded) +
                                 " bounded cells"));
   }

@@ -1,6 +1,8 @@
-# Mars yard with pebbles (issue 23): mars_yard plus pebbles 3 .. 4.5 cm high (below the 5 cm step
-# and the 0.10 m chassis clearance, so the rover may drive over them) scattered 0.5 .. 2 m around
-# the start; each casts a laser shadow 5 .. 15 cm long. Everything else as in mars_yard:
+# Mars yard with pebbles (issue 23): mars_yard plus six pebbles 3 .. 4.5 cm high (below the 5 cm
+# step and the 0.10 m chassis clearance) 1 .. 2.7 m from the start, each casting a laser shadow
+# 5 .. 20 cm long; they stand at least 0.55 m apart and off the lane straight ahead, so that the
+# planner (whose disc keeps 0.27 m from a pebble's lethal edge) finds ways between them.
+# Everything else as in mars_yard:
 # a 10 m x 10 m heightmap (mars_yard_height.pgm, 0.05 m pixels, 16 bit; how it was
 # made: docs/sim.md) with
 # - a slope rising 0.30 m between x = 4 m and x = 6 m (8.5 deg) to a plateau,
@@ -22,13 +24,12 @@ rover:
 cylinders:
   - {name: pebble_1, center: [1.6, -0.6], radius_m: 0.06, height_m: 0.05, z_base_m: -0.02}
   - {name: pebble_2, center: [2.2, 0.4],  radius_m: 0.08, height_m: 0.07, z_base_m: -0.02}
-  - {name: pebble_3, center: [1.05, 0.35],  radius_m: 0.04, height_m: 0.06,  z_base_m: -0.02}
-  - {name: pebble_4, center: [1.35, -0.25], radius_m: 0.05, height_m: 0.055, z_base_m: -0.02}
-  - {name: pebble_5, center: [0.85, -0.65], radius_m: 0.03, height_m: 0.05,  z_base_m: -0.02}
-  - {name: pebble_6, center: [1.8, 0.15],   radius_m: 0.05, height_m: 0.065, z_base_m: -0.02}
-  - {name: pebble_7, center: [1.5, 0.7],    radius_m: 0.04, height_m: 0.06,  z_base_m: -0.02}
-  - {name: pebble_8, center: [2.0, -0.35],  radius_m: 0.06, height_m: 0.06,  z_base_m: -0.02}
-  - {name: pebble_9, center: [0.7, 0.6],    radius_m: 0.03, height_m: 0.05,  z_base_m: -0.02}
+  - {name: pebble_3, center: [1.15, 0.55],  radius_m: 0.04, height_m: 0.06,  z_base_m: -0.02}
+  - {name: pebble_4, center: [0.95, -0.55], radius_m: 0.05, height_m: 0.055, z_base_m: -0.02}
+  - {name: pebble_5, center: [1.35, -1.0],  radius_m: 0.03, height_m: 0.05,  z_base_m: -0.02}
+  - {name: pebble_6, center: [2.0, 0.95],   radius_m: 0.05, height_m: 0.065, z_base_m: -0.02}
+  - {name: pebble_7, center: [1.5, 1.05],   radius_m: 0.04, height_m: 0.06,  z_base_m: -0.02}
+  - {name: pebble_8, center: [2.7, -0.4],   radius_m: 0.06, height_m: 0.06,  z_base_m: -0.02}
   - {name: rock_1,   center: [2.0, -1.5], radius_m: 0.15, height_m: 0.18, z_base_m: -0.02}
   - {name: rock_2,   center: [3.2, 0.2],  radius_m: 0.20, height_m: 0.30, z_base_m: -0.02}
   - {name: rock_3,   center: [1.0, 2.0],  radius_m: 0.12, height_m: 0.14, z_base_m: -0.02}

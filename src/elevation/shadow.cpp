@@ -73,7 +73,7 @@ ShadowStats classifyShadows(ElevationMap& map, const Eigen::Vector3d& laser, con
   for (double x : {g.origin_x_m, g.origin_x_m + g.width * res})
     for (double y : {g.origin_y_m, g.origin_y_m + g.height * res})
       reach = std::max(reach, std::hypot(x - laser.x(), y - laser.y()));
-  const double ds = 0.5 * res;
+  const double ds = res;
   const int rays = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * reach / ds)));
   const int samples = static_cast<int>(std::ceil(reach / ds));
   std::vector<RunCell> run;

@@ -50,7 +50,7 @@ struct ShadowStats
 
 /// Classify the unknown cells of the height layer (layer::FILTERED, else layer::ELEVATION) as
 /// seen from laser (map frame), with the highest point of each measured cell (layer::MAX if
-/// present) as where the ray went: rays from the laser over the grid, one per half cell at the map's
+/// present) as where the ray went: rays from the laser over the grid, one per cell at the map's
 /// far corner. A cell of a shadow run gets Knowledge::SHADOWED in layer::KNOWLEDGE, or Knowledge::BOUNDED with its bound in
 /// layer::SHADOW_BOUND when every ray through it finds its run bounded: a measured cell P beyond,
 /// the shadow proper (from F to where the horizon meets P's height) and the rest of the run (the
