@@ -5,7 +5,8 @@ target_link_libraries(rover_turn_assist_common ${urdfdom_LIBRARIES} util)
 target_compile_definitions(rover_turn_assist_common PUBLIC RTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(CATKIN_ENABLE_TESTING)
-  rta_add_gtest(common_unit_test SOURCES test/unit/common/vehicle_geometry_test.cpp test/unit/common/serial_port_test.cpp LIBS rover_turn_assist_common)
+  rta_add_gtest(common_unit_test SOURCES test/unit/common/vehicle_geometry_test.cpp test/unit/common/serial_port_test.cpp
+    test/unit/common/footprint_free_grid_test.cpp LIBS rover_turn_assist_common)
 endif()
 
 # The parameter helpers of every node (ROS layer: typed reads, unknown keys, robot_description).
