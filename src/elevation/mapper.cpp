@@ -29,18 +29,21 @@ Mapper::Mapper(const MapperConfig& config, FilterChain chain, double center_x_m,
   : config_(config), chain_(std::move(chain)), grid_(config.grid, center_x_m, center_y_m)
 {
   config_.traversability.validate();
+  config_.shadows.validate();
 }
 
 Mapper::Mapper(const MapperConfig& config, FilterChain chain, const GridGeometry& geometry)
   : config_(config), chain_(std::move(chain)), grid_(config.grid, geometry)
 {
   config_.traversability.validate();
+  config_.shadows.validate();
 }
 
 void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
 {
   config.grid.validate();
   config.traversability.validate();
+  config.shadows.validate();
   const GridConfig& a = config_.grid;
   const GridConfig& b = config.grid;
   const bool same_grid = a.resolution_m == b.resolution_m && a.length_x_m == b.length_x_m &&
@@ -56,7 +59,8 @@ void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
   chain_ = std::move(chain);
 }
 
-Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<RobotPose>& robot) const
+Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<RobotPose>& robot,
+                               const std::optional<Eigen::Vector3d>& laser) const
 {
   Output out;
   out.map = grid_.toMap();
@@ -64,9 +68,12 @@ Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<
   chain_.apply(out.map);
   const std::vector<float>& heights =
       out.map.has(layer::FILTERED) ? out.map.layer(layer::FILTERED) : out.map.layer(layer::ELEVATION);
-  // Why each cell is known; later steps that fill or keep a cell say so in this layer.
+  // Why each cell is known (measured, filled by the chain, between scan lines, never seen); the
+  // shadow classification then explains the unknown cells behind measured surfaces.
   out.map.add(layer::KNOWLEDGE, knowledgeLayer(out.map.geometry(), out.map.layer(layer::COUNT), heights,
                                                BETWEEN_LINES_MAX_M, config_.traversability.max_step_m));
+  if (laser)
+    out.shadows = classifyShadows(out.map, *laser, config_.shadows);
   out.traversability = robot ? computeTraversability(out.map, config_.traversability, config_.assumed_free, *robot)
                              : computeTraversability(out.map, config_.traversability);
   out.knowledge = knowledgeGrid(out.map);

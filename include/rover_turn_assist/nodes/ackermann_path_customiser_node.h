@@ -16,6 +16,7 @@
 #include "rover_turn_assist/Maneuver.h"
 #include "rover_turn_assist/ManeuverRefusal.h"
 #include "rover_turn_assist/PlanManeuver.h"
+#include "rover_turn_assist/common/footprint_free_grid.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
 
 namespace rover_turn_assist::nodes
@@ -62,6 +63,9 @@ private:
   visualization_msgs::Marker goalText(const geometry_msgs::PoseStamped& goal, const std::string& text, float r,
                                       float g, float b) const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// The footprint at the rover's pose (grid frame) is free: mark it, and give the planner the
+  /// marked grid if that changed it (a new grid is marked at the last pose when it arrives).
+  void followRover(const maneuvers::Pose2& pose);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -72,6 +76,8 @@ private:
   double holonomic_timeout_s_ = 5.0;
   double marker_step_m_ = 1.0;
   std::unique_ptr<maneuvers::ManeuverPlanner> planner_;
+  std::unique_ptr<common::FootprintFreeGrid> grid_;
+  int footprint_cells_freed_ = 0;  ///< by the latest marking at the rover's pose
   std::string grid_frame_;
   uint32_t next_id_ = 1;
   unsigned failures_ = 0;      ///< requests without a maneuver (bad input, no path, internal errors)
