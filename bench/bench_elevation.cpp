@@ -149,6 +149,39 @@ int main(int argc, char** argv)
   results.push_back(entry("bin 62k points into 800x800 (mean, Welford, min/max, classes)", bin_ms,
                           "naive sum/count binning with clearing", median(bin[1]), "<= 2 ms"));
 
+  // Memory (issue 17): the fused snapshot ages every kept cell and says what it knows of it; the
+  // odometry marks the footprint it drives over.
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
+  GridConfig fused_config = gc;
+  fused_config.fuse_sweeps = true;
+  ElevationGrid fused(fused_config, g);
+  for (int k = 0; k < 10; ++k)
+  {
+    const float dx = 0.2f * k;
+    fused.updateOdometry({dx, 0.0, 0.0, 1e-4 * (k + 1), 4e-4 * (k + 1)});
+    std::vector<Point3f> moved = pts;
+    for (auto& p : moved)
+      p.x += dx;
+    fused.integrate(moved);
+  }
+  const auto snapshots = timeInterleaved({[&] { fused.toMap(); }, [&] { grid.toMap(); }}, 20);
+  results.push_back(entry("fused snapshot after 10 sweeps from 10 poses (ageing, knowledge)", snapshots[0],
+                          "replace-mode snapshot of one sweep", median(snapshots[1]), "<= 3 x the anchor",
+                          "every kept cell's motion variance and knowledge; the anchor visits the last sweep's cells"));
+  const RobotBox footprint = assumedFreeBoxes(vehicle, true, false, 0.0).front();
+  int step = 0;
+  const auto marking = timeInterleaved(
+      {[&] {
+         // A new pose each time (1 cm, 1 deg), so every call writes the footprint's cells.
+         ++step;
+         fused.updateOdometry({0.01 * (step % 100), 0.0, 0.0175 * (step % 7), 1e-3, 4e-3});
+         fused.markDrivenOver(footprint);
+       },
+       [&] { grid.integrate(pts); }});
+  results.push_back(entry("driven-over marking of the footprint (0.62 x 0.44 m at 1 cm)", marking[0],
+                          "bin 62k points (one sweep)", median(marking[1]), "<= 0.1 x the anchor",
+                          "once per half cell driven; odometry comes every 20 ms"));
+
   // Filters on a NaN-free 800 x 800 map; OpenCV single-threaded like ours, on the same data,
   // each anchor timed in turn with its filter.
   elevation::ElevationMap m(g);
@@ -217,7 +250,6 @@ int main(int argc, char** argv)
   }
 
   // Full update: bin + two filters + traversability + the two map messages.
-  const auto vehicle = common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
   const MapperConfig config = loadMapperConfigFile(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml", vehicle);
   Mapper mapper(config, FilterChain({{"cas", "certainty", ParamMap()}, {"smooth", "weighted_convolution", ParamMap()}}), g);
   std::size_t bytes = 0;

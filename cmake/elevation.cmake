@@ -26,7 +26,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/elevation/traversability_areas_test.cpp
     test/unit/elevation/gap_fill_test.cpp
     test/unit/elevation/io_test.cpp
-    test/unit/elevation/config_test.cpp)
+    test/unit/elevation/config_test.cpp
+    test/unit/elevation/memory_test.cpp)
   rta_add_gtest(elevation_unit_test SOURCES ${RTA_ELEVATION_TEST_SOURCES} LIBS rover_turn_assist_elevation)
   target_include_directories(elevation_unit_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(elevation_unit_test ${PCL_LIBRARIES})

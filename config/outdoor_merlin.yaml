@@ -45,7 +45,9 @@ elevation_mapper:
   resolution_m: 0.01            # thesis 3.2: 1 cm cells
   length_x_m: 8.0               # node: map extent around the rover
   length_y_m: 8.0
-  fuse_sweeps: false            # false: each sweep replaces the map (thesis); true: inverse-variance fusion
+  fuse_sweeps: true             # sweeps from every pose fuse in odom and are remembered (false: each replaces the map, thesis)
+  max_remembered_sigma_m: 0.10  # forget a remembered / driven-over cell once the odometry's growth since puts it this far off (1 sigma)
+  mark_driven_over: true        # the footprint along the driven path is known free (docs/elevation.md)
   mahalanobis_threshold: 2.5    # fusion gate (elevation_mapping)
   point_noise_m: 0.028          # URG-04LX range noise (libpointmatcher model)
   min_variance_m2: 9.0e-6

@@ -13,7 +13,8 @@ const std::vector<std::string>& mapperConfigKeys()
       "point_noise_m",     "min_variance_m2",  "max_variance_m2",   "multi_height_noise_m2",
       "vertical_spread_m", "vertical_std_m",   "interval_join_m",   "overhang_margin_m", "max_step_m",
       "step_window_m",     "max_slope_rad",    "max_roughness_m",   "slope_window_m",   "unknown_value",   "ceiling_window_m", "overhang_search_m",
-      "assume_footprint_free", "assume_blind_zone_free", "assumed_free_margin_m"};
+      "assume_footprint_free", "assume_blind_zone_free", "assumed_free_margin_m", "max_remembered_sigma_m",
+      "mark_driven_over"};
   return keys;
 }
 
@@ -39,6 +40,9 @@ MapperConfig mapperConfigFromParams(const ParamMap& p, const common::VehicleGeom
     throw ConfigError("elevation_mapper: the vehicle height from the URDF must be positive");
   g.gap_clearance_m = vehicle.height_m + c.overhang_margin_m;
   g.overhang_search_m = p.getDouble("overhang_search_m", g.overhang_search_m, 0.0, 10.0);
+  g.max_remembered_sigma_m = p.getDouble("max_remembered_sigma_m", g.max_remembered_sigma_m, 1e-3, 10.0);
+  c.mark_driven_over = p.getBool("mark_driven_over", c.mark_driven_over);
+  c.footprint = assumedFreeBoxes(vehicle, true, false, 0.0).front();
   TraversabilityConfig& t = c.traversability;
   t.max_step_m = p.getDouble("max_step_m", t.max_step_m, 1e-3, 10.0);
   t.step_window_m = p.getDouble("step_window_m", t.step_window_m, 1e-3, 10.0);

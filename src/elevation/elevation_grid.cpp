@@ -48,6 +48,7 @@ void GridConfig::validate() const
     throw ConfigError("elevation grid: vertical_std_m must be >= 0");
   requirePositive(interval_join_m, "interval_join_m");
   requirePositive(gap_clearance_m, "gap_clearance_m");
+  requirePositive(max_remembered_sigma_m, "max_remembered_sigma_m");
 }
 
 ElevationGrid::ElevationGrid(const GridConfig& config, double center_x_m, double center_y_m) : config_(config)
@@ -219,8 +220,11 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
 
   // Replace mode needs no clearing: toMap() reads only the cells in last_touched_, and each is
   // written whole here.
+  for (std::uint32_t s : last_touched_)
+    cells_[s].measured_now = false;
   last_touched_.clear();
   const double point_var = config_.point_noise_m * config_.point_noise_m;
+  const double bound_var = config_.max_remembered_sigma_m * config_.max_remembered_sigma_m;
   for (std::size_t b = 0, e; b < points_.size(); b = e)
   {
     const std::uint32_t s = points_[b].cell;
@@ -251,7 +255,39 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     classifySweepCell(z, n, gap_floor, ceiling, cls);
     const double meas_var = std::clamp(point_var / n, config_.min_variance_m2, config_.max_variance_m2);
 
-    if (!config_.fuse_sweeps || cells_[s].count == 0)
+    // Fusion: the estimate's variance as it stands now, grown by the motion since it was measured.
+    double var = 0.0;
+    bool fresh = !config_.fuse_sweeps || cells_[s].count == 0;
+    if (!fresh)
+    {
+      const int cx = positiveMod(static_cast<int>(s % g.width) - offset_x_, g.width);
+      const int cy = positiveMod(static_cast<int>(s / g.width) - offset_y_, g.height);
+      const double motion =
+          motionVariance(g.cellCenterX(cx), g.cellCenterY(cy), cells_[s].seen_pos_sigma, cells_[s].seen_yaw_sigma);
+      fresh = motion > bound_var;  // forgotten: nothing to fuse with
+      var = cells_[s].est_var + motion;
+    }
+    const double h = cells_[s].h;
+    if (!fresh && std::fabs(mean - h) / std::sqrt(var) > config_.mahalanobis_threshold)
+    {
+      if (mean < h)
+      {
+        // Lower than the estimate: grow its uncertainty instead of averaging two surfaces, so a
+        // persistent change is fused after a few sweeps (elevation_mapping's rule).
+        cells_[s].est_var = static_cast<float>(std::min(cells_[s].est_var + config_.multi_height_noise_m2,
+                                                        config_.max_variance_m2));
+        ++stats.cells_rejected;
+        continue;
+      }
+      // Higher: a rock placed since, or a remembered cell that drifted. Missing an obstacle is
+      // worse than forgetting free ground, so the new sweep wins.
+      fresh = true;
+      ++stats.cells_overridden;
+    }
+    cells_[s].measured_now = true;
+    cells_[s].seen_pos_sigma = pos_sigma_;
+    cells_[s].seen_yaw_sigma = yaw_sigma_;
+    if (fresh)
     {
       cells_[s].h = static_cast<float>(mean);
       cells_[s].est_var = static_cast<float>(meas_var);
@@ -264,16 +300,6 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
       cells_[s].ceiling = ceiling;
       cells_[s].cls = cls;
       ++stats.cells_updated;
-      continue;
-    }
-    const double h = cells_[s].h;
-    const double var = cells_[s].est_var;
-    if (std::fabs(mean - h) / std::sqrt(var) > config_.mahalanobis_threshold)
-    {
-      // Disagreement with the estimate: grow its uncertainty instead of averaging two surfaces,
-      // so a persistent change is fused after a few sweeps (elevation_mapping's rule).
-      cells_[s].est_var = static_cast<float>(std::min(var + config_.multi_height_noise_m2, config_.max_variance_m2));
-      ++stats.cells_rejected;
       continue;
     }
     cells_[s].h = static_cast<float>((var * mean + meas_var * h) / (var + meas_var));
@@ -292,6 +318,94 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
     ++stats.cells_updated;
   }
   return stats;
+}
+
+bool ElevationGrid::updateOdometry(const OdometrySample& o)
+{
+  if (!std::isfinite(o.x_m) || !std::isfinite(o.y_m) || !std::isfinite(o.yaw_rad) || !std::isfinite(o.position_var_m2) ||
+      !std::isfinite(o.yaw_var_rad2) || o.position_var_m2 < 0.0 || o.yaw_var_rad2 < 0.0)
+    return false;
+  // Dead reckoning's variances only grow; lower ones are a new odometry whose frame has jumped.
+  if (o.position_var_m2 < odometry_.position_var_m2 * (1.0 - 1e-6) || o.yaw_var_rad2 < odometry_.yaw_var_rad2 * (1.0 - 1e-6))
+    allocate();
+  odometry_ = o;
+  pos_sigma_ = static_cast<float>(std::sqrt(o.position_var_m2));
+  yaw_sigma_ = static_cast<float>(std::sqrt(o.yaw_var_rad2));
+  return true;
+}
+
+inline double ElevationGrid::motionVariance(double x_m, double y_m, float position_sigma_then, float yaw_sigma_then) const
+{
+  const double dx = x_m - odometry_.x_m, dy = y_m - odometry_.y_m;
+  const double dp = std::max(0.0f, pos_sigma_ - position_sigma_then), dh = std::max(0.0f, yaw_sigma_ - yaw_sigma_then);
+  return dp * dp + dh * dh * (dx * dx + dy * dy);
+}
+
+void ElevationGrid::markDrivenOver(const RobotBox& footprint)
+{
+  if (!config_.fuse_sweeps)
+    return;
+  const auto& g = geometry_;
+  const double c = std::cos(odometry_.yaw_rad), sn = std::sin(odometry_.yaw_rad);
+  // The footprint's circumscribed square around the pose, in cells.
+  const double reach = std::max({std::hypot(footprint.min_x_m, footprint.min_y_m), std::hypot(footprint.min_x_m, footprint.max_y_m),
+                                 std::hypot(footprint.max_x_m, footprint.min_y_m), std::hypot(footprint.max_x_m, footprint.max_y_m)});
+  int x0, y0, x1, y1;
+  g.worldToCell(odometry_.x_m - reach, odometry_.y_m - reach, x0, y0);
+  g.worldToCell(odometry_.x_m + reach, odometry_.y_m + reach, x1, y1);
+  x0 = std::max(x0, 0);
+  y0 = std::max(y0, 0);
+  x1 = std::min(x1, g.width - 1);
+  y1 = std::min(y1, g.height - 1);
+  for (int cy = y0; cy <= y1; ++cy)
+    for (int cx = x0; cx <= x1; ++cx)
+    {
+      const double dx = g.cellCenterX(cx) - odometry_.x_m, dy = g.cellCenterY(cy) - odometry_.y_m;
+      const double rx = c * dx + sn * dy, ry = -sn * dx + c * dy;
+      const double inset = std::min({rx - footprint.min_x_m, footprint.max_x_m - rx, ry - footprint.min_y_m, footprint.max_y_m - ry});
+      if (inset <= 0.0)
+        continue;
+      Cell& cell = cells_[storageIndex(cx, cy)];
+      // Keep the older marking while it still lies deeper inside, after its own uncertainty.
+      if (std::isfinite(cell.drove_pos_sigma) &&
+          1e-3 * cell.drove_inset_mm - std::sqrt(motionVariance(g.cellCenterX(cx), g.cellCenterY(cy), cell.drove_pos_sigma,
+                                                                cell.drove_yaw_sigma)) > inset)
+        continue;
+      cell.drove_pos_sigma = pos_sigma_;
+      cell.drove_yaw_sigma = yaw_sigma_;
+      cell.drove_inset_mm = static_cast<std::uint16_t>(std::min(65535.0, std::floor(inset * 1e3)));
+    }
+}
+
+Knowledge ElevationGrid::knowledgeOf(const Cell& c, double x_m, double y_m, double& motion_var,
+                                     double& height_motion_var) const
+{
+  const double bound_var = config_.max_remembered_sigma_m * config_.max_remembered_sigma_m;
+  // The heights are kept while their own motion variance is within the bound (also the latest
+  // sweep's, once the rover has driven on far enough).
+  height_motion_var = NaNf;
+  if (c.count > 0)
+  {
+    const double mv = motionVariance(x_m, y_m, c.seen_pos_sigma, c.seen_yaw_sigma);
+    if (mv <= bound_var)
+      height_motion_var = mv;
+  }
+  if (std::isfinite(c.drove_pos_sigma) &&
+      (c.count == 0 || c.drove_pos_sigma + c.drove_yaw_sigma > c.seen_pos_sigma + c.seen_yaw_sigma))
+  {
+    // Driving over is the newer evidence; it holds while the cell still lies inside the footprint
+    // after the uncertainty the motion since has added.
+    const double mv = motionVariance(x_m, y_m, c.drove_pos_sigma, c.drove_yaw_sigma);
+    if (mv <= bound_var && std::sqrt(mv) < 1e-3 * c.drove_inset_mm)
+    {
+      motion_var = mv;
+      return Knowledge::DRIVEN_OVER;
+    }
+  }
+  if (std::isnan(height_motion_var))
+    return Knowledge::NEVER_SEEN;
+  motion_var = height_motion_var;
+  return c.measured_now ? Knowledge::MEASURED : Knowledge::REMEMBERED;
 }
 
 void ElevationGrid::moveTo(double center_x_m, double center_y_m)
@@ -349,12 +463,14 @@ ElevationMap ElevationGrid::toMap() const
     CEIL,
     CLS,
     ELEV,
+    MOTION,
+    KNOW,
     LAYERS
   };
   const std::string* names[LAYERS] = {&layer::MEAN,      &layer::VARIANCE,          &layer::COUNT,
                                       &layer::MIN,       &layer::MAX,               &layer::ESTIMATE_VARIANCE,
                                       &layer::GAP_FLOOR, &layer::CEILING,           &layer::CLASS,
-                                      &layer::ELEVATION};
+                                      &layer::ELEVATION, &layer::MOTION_VARIANCE,   &layer::KNOWLEDGE};
   const int w = geometry_.width, h = geometry_.height;
   const std::size_t W = static_cast<std::size_t>(w);
   // Row by row: a row of every layer is filled and written while it is in cache, then appended
@@ -365,14 +481,19 @@ ElevationMap ElevationGrid::toMap() const
   std::vector<float> row(LAYERS * W);
   auto at = [&](Layer l, int cx) -> float& { return row[l * W + static_cast<std::size_t>(cx)]; };
   bool any_gap = false;
-  auto write = [&](const Cell& c, int cx) {
+  // height_motion_var: the motion variance of the cell's heights, NaN = no heights kept.
+  auto write = [&](const Cell& c, int cx, Knowledge knowledge, double motion_var, double height_motion_var) {
+    at(MOTION, cx) = static_cast<float>(motion_var);
+    at(KNOW, cx) = static_cast<float>(knowledge);
+    if (std::isnan(height_motion_var))
+      return;
     const std::uint32_t n = c.count;
     at(MEAN, cx) = c.h;
     at(VARIANCE, cx) = n > 1 ? static_cast<float>(c.pts_m2 / (n - 1)) : 0.0f;
     at(COUNT, cx) = static_cast<float>(n);
     at(MIN, cx) = c.min;
     at(MAX, cx) = c.max;
-    at(EST, cx) = c.est_var;
+    at(EST, cx) = static_cast<float>(c.est_var + height_motion_var);
     at(GAP, cx) = c.gap_floor;
     at(CEIL, cx) = c.ceiling;
     at(CLS, cx) = c.cls;
@@ -392,7 +513,8 @@ ElevationMap ElevationGrid::toMap() const
   for (int cy = 0; cy < h; ++cy)
   {
     for (int l = 0; l < LAYERS; ++l)
-      std::fill_n(row.begin() + l * W, W, l == COUNT ? 0.0f : NaNf);
+      std::fill_n(row.begin() + l * W, W,
+                  l == COUNT ? 0.0f : l == KNOW ? static_cast<float>(Knowledge::NEVER_SEEN) : NaNf);
     if (!config_.fuse_sweeps)
     {
       // Replace mode: only the last sweep's cells hold data, so visit just those of this row.
@@ -400,12 +522,23 @@ ElevationMap ElevationGrid::toMap() const
       for (auto it = std::lower_bound(last_touched_.begin(), last_touched_.end(), first);
            it != last_touched_.end() && *it < first + W; ++it)
         if (cells_[*it].count > 0)  // not cleared by a move since
-          write(cells_[*it], positiveMod(static_cast<int>(*it - first) - offset_x_, w));
+          write(cells_[*it], positiveMod(static_cast<int>(*it - first) - offset_x_, w), Knowledge::MEASURED, 0.0,
+                0.0);
     }
     else
+    {
+      const double y_m = geometry_.cellCenterY(cy);
       for (int cx = 0; cx < w; ++cx)
-        if (cells_[storageIndex(cx, cy)].count > 0)
-          write(cells_[storageIndex(cx, cy)], cx);
+      {
+        const Cell& c = cells_[storageIndex(cx, cy)];
+        if (c.count == 0 && !std::isfinite(c.drove_pos_sigma))
+          continue;
+        double motion_var = 0.0, height_motion_var = 0.0;
+        const Knowledge k = knowledgeOf(c, geometry_.cellCenterX(cx), y_m, motion_var, height_motion_var);
+        if (k != Knowledge::NEVER_SEEN)  // forgotten cells stay unknown
+          write(c, cx, k, motion_var, height_motion_var);
+      }
+    }
     for (int l = 0; l < LAYERS; ++l)
       data[l].insert(data[l].end(), row.begin() + l * W, row.begin() + (l + 1) * W);
   }

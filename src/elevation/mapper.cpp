@@ -2,6 +2,8 @@
 
 #include <malloc.h>
 
+#include <cmath>
+
 #include "rover_turn_assist/elevation/traversability.h"
 
 namespace rover_turn_assist::elevation
@@ -44,6 +46,23 @@ void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
     grid_.updateThresholds(b);
   config_ = config;
   chain_ = std::move(chain);
+}
+
+bool Mapper::updateOdometry(const OdometrySample& odometry)
+{
+  if (!grid_.updateOdometry(odometry))
+    return false;
+  if (!config_.mark_driven_over)
+    return true;
+  // Odometry comes at tens of hertz; a new marking is worth it once the rover moved half a
+  // cell or turned by as much at the footprint's corners.
+  const double step = 0.5 * config_.grid.resolution_m;
+  if (last_marked_ && std::hypot(odometry.x_m - last_marked_->x_m, odometry.y_m - last_marked_->y_m) < step &&
+      std::fabs(std::remainder(odometry.yaw_rad - last_marked_->yaw_rad, 2.0 * M_PI)) * 0.5 < step)
+    return true;
+  grid_.markDrivenOver(config_.footprint);
+  last_marked_ = odometry;
+  return true;
 }
 
 Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<RobotPose>& robot) const

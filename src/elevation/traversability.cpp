@@ -449,6 +449,14 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
     }
   }
   clearAssumedFree(g, hgt, assumed_free, pose, grid);
+  if (map.has(layer::KNOWLEDGE))
+  {
+    // The rover stood there: free, whatever an older sweep remembered.
+    const std::vector<float>& knowledge = map.layer(layer::KNOWLEDGE);
+    for (std::size_t i = 0; i < n; ++i)
+      if (knowledge[i] == static_cast<float>(Knowledge::DRIVEN_OVER))
+        grid.data[i] = 0;
+  }
   return grid;
 }
 }  // namespace rover_turn_assist::elevation

@@ -263,6 +263,7 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
   diagnostics_.add("elevation map", this, &ElevationMapperNode::diagnose);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
   cloud_sub_ = nh_.subscribe("sweep_cloud", 2, &ElevationMapperNode::cloudCallback, this);
+  odom_sub_ = nh_.subscribe("odom", 10, &ElevationMapperNode::odomCallback, this);
   ROS_INFO("elevation_mapper: %d x %d cells at %.3f m in %s, %zu filters", mapper_->grid().geometry().width,
            mapper_->grid().geometry().height, s.mapper.grid.resolution_m, fixed_frame_.c_str(), s.filters.size());
 }
@@ -351,17 +352,7 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   }
 
   // Where the rover stands now: the map follows it and its footprint and blind zone are placed there.
-  std::optional<elevation::RobotPose> robot;
-  try
-  {
-    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
-    robot = elevation::RobotPose{tf.transform.translation.x, tf.transform.translation.y, tf2::getYaw(tf.transform.rotation)};
-  }
-  catch (const tf2::TransformException& e)
-  {
-    ROS_WARN_THROTTLE(10.0, "elevation_mapper: map not moved, no assumed-free areas, no %s -> %s: %s",
-                      fixed_frame_.c_str(), robot_frame_.c_str(), e.what());
-  }
+  const std::optional<elevation::RobotPose> robot = robotPose();
   if (follow_robot_ && robot)
     mapper_->moveTo(robot->x_m, robot->y_m);
   // A cloud without a single point in the map would wipe it (replace mode): refuse it first.
@@ -393,6 +384,50 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   if (mesh_pub_.getNumSubscribers() > 0)
     mesh_pub_.publish(toMesh(out.map, height, mesh_cell_stride_, stamp));
   last_ = std::move(out);
+}
+
+std::optional<elevation::RobotPose> ElevationMapperNode::robotPose()
+{
+  try
+  {
+    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
+    return elevation::RobotPose{tf.transform.translation.x, tf.transform.translation.y,
+                                tf2::getYaw(tf.transform.rotation)};
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_WARN_THROTTLE(10.0, "elevation_mapper: map not moved, no assumed-free or driven-over areas, no %s -> %s: %s",
+                      fixed_frame_.c_str(), robot_frame_.c_str(), e.what());
+    return std::nullopt;
+  }
+}
+
+void ElevationMapperNode::odomCallback(const nav_msgs::OdometryConstPtr& msg)
+{
+  ++odometry_;
+  try
+  {
+    // The odometry's own pose when it is in the map frame, else the robot's pose from tf.
+    std::optional<elevation::RobotPose> pose;
+    if (msg->header.frame_id == fixed_frame_)
+      pose = elevation::RobotPose{msg->pose.pose.position.x, msg->pose.pose.position.y,
+                                  tf2::getYaw(msg->pose.pose.orientation)};
+    else
+      pose = robotPose();
+    if (!pose)
+      return;
+    const auto& cov = msg->pose.covariance;
+    elevation::OdometrySample sample{pose->x_m, pose->y_m, pose->yaw_rad, std::max(cov[0], cov[7]), cov[35]};
+    if (follow_robot_)
+      mapper_->moveTo(sample.x_m, sample.y_m);
+    if (!mapper_->updateOdometry(sample))
+      fault("odom ignored: non-finite pose or covariance");
+    odometry_sigma_m_ = std::sqrt(std::max(0.0, sample.position_var_m2));
+  }
+  catch (const std::exception& e)
+  {
+    fault(std::string("odom: ") + e.what());
+  }
 }
 
 bool ElevationMapperNode::saveMap(rover_turn_assist::SaveMap::Request& req, rover_turn_assist::SaveMap::Response& res)
@@ -459,6 +494,9 @@ void ElevationMapperNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   stat.add("points non-finite", last_stats_.non_finite);
   stat.add("points outside", last_stats_.outside);
   stat.add("cells rejected by the gate", last_stats_.cells_rejected);
+  stat.add("cells overridden by a higher sweep", last_stats_.cells_overridden);
+  stat.add("odometry messages", odometry_);
+  stat.add("odometry position sigma [m]", odometry_sigma_m_);
   stat.add("update time [s]", last_update_s_);
 }
 }  // namespace rover_turn_assist::nodes

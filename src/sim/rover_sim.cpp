@@ -203,9 +203,20 @@ struct RoverSim::Impl
       unplug(device == "urg" ? urg_link : c167_link, seconds, t);
       return;
     }
+    double x = 0.0, y = 0.0, radius = 0.0, height = 0.0;
+    if (verb == "place_rock" && (in >> x >> y >> radius >> height) && !(in >> extra) && std::isfinite(x) &&
+        std::isfinite(y) && radius > 0.0 && height > 0.0)
+    {
+      // Sunk 2 cm into the ground like the scenes' rocks, so no ray passes under its edge.
+      const double z = world->groundHeight(x, y) - 0.02;
+      world->addCylinder({"placed_rock", x, y, radius, height + 0.02, z});
+      std::cerr << "rover_sim: rock placed at (" << x << ", " << y << "), radius " << radius << " m, " << height
+                << " m high" << std::endl;
+      return;
+    }
     // A typo on the control FIFO must not kill a running test's simulator: report and go on.
     std::cerr << "rover_sim: control fifo: unknown command '" << line
-              << "' (expected 'unplug urg|c167 SECONDS' or 'quit')" << std::endl;
+              << "' (expected 'unplug urg|c167 SECONDS', 'place_rock X Y RADIUS_M HEIGHT_M' or 'quit')" << std::endl;
   }
 
   void readFifo(double t)

@@ -346,6 +346,14 @@ std::unique_ptr<World> World::load(const std::string& name_or_path, const common
 }
 
 const Scene& World::scene() const { return impl_->scene; }
+
+void World::addCylinder(const CylinderSpec& c)
+{
+  if (!std::isfinite(c.center_x_m) || !std::isfinite(c.center_y_m) || !std::isfinite(c.z_base_m) ||
+      !(c.radius_m > 0.0) || !(c.height_m > 0.0) || !std::isfinite(c.radius_m) || !std::isfinite(c.height_m))
+    throw ConfigError("world: cylinder '" + c.name + "' needs a finite centre and base, positive radius and height");
+  impl_->scene.cylinders.push_back(c);
+}
 const common::VehicleGeometry& World::geometry() const { return impl_->geometry; }
 double World::groundHeight(double x_m, double y_m) const { return impl_->ground(x_m, y_m); }
 double World::supportHeight(double x_m, double y_m) const { return impl_->support(x_m, y_m); }

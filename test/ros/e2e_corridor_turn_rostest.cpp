@@ -8,44 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "rover_turn_assist/nodes/operator_script.h"
+#include "truth_file.h"
 
-namespace
-{
-struct TruthRow
-{
-  double t_s = 0.0;
-  rover_turn_assist::teleop::Pose2D pose;
-  long collisions = 0;
-};
-
-// Truth file: '#' header, then "t x y yaw z pitch roll tilt speed steering collisions" per 20 ms.
-std::vector<TruthRow> readTruth(const std::string& path)
-{
-  std::vector<TruthRow> rows;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.empty() || line[0] == '#')
-      continue;
-    std::istringstream fields(line);
-    std::vector<double> v;
-    double x = 0.0;
-    while (fields >> x)
-      v.push_back(x);
-    if (v.size() < 11)
-      continue;  // the line being written when we read
-    rows.push_back({v[0], {v[1], v[2], v[3]}, static_cast<long>(v.back())});
-  }
-  return rows;
-}
-}  // namespace
+using rover_turn_assist::test::readTruth;
 
 TEST(EndToEnd, CorridorTurnReachesTheReversedHeadingWithoutCollision)
 {

@@ -26,6 +26,10 @@ struct MapperConfig
   /// Robot-frame areas whose unknown cells count as free (assume_footprint_free,
   /// assume_blind_zone_free, assumed_free_margin_m; see assumedFreeBoxes).
   std::vector<RobotBox> assumed_free;
+  /// Fusion: mark the cells under the footprint (URDF chassis box) along the driven path as
+  /// driven over (mark_driven_over).
+  bool mark_driven_over = true;
+  RobotBox footprint;
 };
 
 /// Keys of the elevation_mapper section (see docs/elevation.md).

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rover_turn_assist/elevation/elevation_map.h"
+#include "rover_turn_assist/elevation/traversability.h"
 
 namespace rover_turn_assist::elevation
 {
@@ -34,10 +35,24 @@ struct GridConfig
   double interval_join_m = 0.10;        ///< sorted heights closer than this form one interval
   double gap_clearance_m = 0.5;         ///< a gap taller than this is an overhang (rover height + margin)
   double overhang_search_m = 0.10;      ///< a cell floating more than gap_clearance above the floor this close to a GAP cell is one too
+  /// Fusion: a remembered or driven-over cell whose horizontal uncertainty relative to the rover
+  /// (grown by the odometry since it was measured or driven over) exceeds this is forgotten.
+  double max_remembered_sigma_m = 0.10;
   std::size_t max_cells = 16u * 1024u * 1024u;  ///< refuse grids larger than this (memory guard)
 
   /// @throw ConfigError naming the first bad field.
   void validate() const;
+};
+
+/// The odometry now (nav_msgs/Odometry): the pose in the map frame and the variances its dead
+/// reckoning has accumulated since it started. The growth of their standard deviations between
+/// two instants is the uncertainty of the motion in between (dead reckoning's errors, scale and
+/// heading bias, are systematic: they add up linearly with the distance driven).
+struct OdometrySample
+{
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+  double position_var_m2 = 0.0;  ///< larger of the x and y variances
+  double yaw_var_rad2 = 0.0;
 };
 
 /// What happened to the points of one integrate() call.
@@ -47,7 +62,8 @@ struct BinningStats
   std::size_t non_finite = 0;   ///< NaN or infinite coordinates (skipped)
   std::size_t outside = 0;      ///< outside the grid (skipped)
   std::size_t cells_updated = 0;
-  std::size_t cells_rejected = 0;  ///< fusion: sweep mean failed the Mahalanobis gate
+  std::size_t cells_rejected = 0;  ///< fusion: sweep mean failed the Mahalanobis gate (lower than the estimate)
+  std::size_t cells_overridden = 0;  ///< fusion: sweep mean above the gate, replaced the estimate
 };
 
 /// Per-cell statistics in a circular buffer. Not thread-safe.
@@ -63,9 +79,25 @@ public:
 
   /// Bin one sweep (points in the map frame). Replace mode: cells hit by the sweep get the
   /// thesis average of its points, every other cell becomes empty. Fusion mode: the sweep's cell
-  /// mean (variance point_noise^2 / n) is fused into the estimate if it passes the gate.
+  /// mean (variance point_noise^2 / n) is fused into the estimate (its variance grown by the
+  /// motion since, see motionVariance) if it passes the gate; a mean above the gate replaces the
+  /// estimate (something appeared, or the remembered cell drifted: the obstacle wins), one below
+  /// it grows the estimate's variance. Cells beyond max_remembered_sigma_m start afresh.
   /// Non-finite and outside points are skipped and counted.
   BinningStats integrate(const std::vector<Point3f>& points);
+
+  /// The odometry's latest pose and accumulated variances, which age every remembered cell.
+  /// Variances lower than the previous sample mean the odometry restarted (its frame jumped):
+  /// everything remembered is forgotten. Non-finite samples are ignored. @return false then.
+  bool updateOdometry(const OdometrySample& odometry);
+  /// Fusion mode: the cells under footprint placed at the latest odometry pose were driven over
+  /// (the rover stands there). Each keeps how far inside the footprint it lies; toMap() counts
+  /// it while that inset exceeds its grown horizontal uncertainty. No-op in replace mode.
+  void markDrivenOver(const RobotBox& footprint);
+  /// Horizontal variance [m^2] of a cell at (x, y) stamped with the odometry's standard
+  /// deviations then: (growth of the position sigma since)^2 + (growth of the heading sigma
+  /// since x the distance to the rover now)^2 (a heading error swings far cells more).
+  double motionVariance(double x_m, double y_m, float position_sigma_then, float yaw_sigma_then) const;
 
   /// Move the grid so that (x, y) [m] is near its centre. Kept cells are not copied; cells
   /// that leave are cleared, cells that enter are empty. Cost O(cells that change).
@@ -79,7 +111,11 @@ public:
   GridGeometry geometry() const;
   const GridConfig& config() const { return config_; }
   /// Unwrapped snapshot with layers mean, variance, count, min, max, estimate_variance,
-  /// gap_floor, ceiling, class and elevation (see elevation_map.h). A cell whose points all
+  /// gap_floor, ceiling, class, elevation, motion_variance and knowledge (see elevation_map.h;
+  /// knowledge: MEASURED for the last sweep's cells, in fusion mode REMEMBERED for earlier ones
+  /// and DRIVEN_OVER where driving over is the newer evidence, else NEVER_SEEN). Fusion: remembered
+  /// cells beyond max_remembered_sigma_m are left out; estimate_variance includes the motion
+  /// variance (a horizontal error on a slope up to 45 deg is as large in height). A cell whose points all
   /// float more than gap_clearance above the lowest floor within overhang_search_m, next to a
   /// cell with a seen gap, becomes GAP too (the laser sees a bar's face and the floor under it
   /// in different cells).
@@ -105,14 +141,25 @@ private:
     double pts_m2 = 0.0;
     float h = NAN, est_var = NAN, min = NAN, max = NAN, gap_floor = NAN, ceiling = NAN;
     std::uint32_t count = 0;
+    float seen_pos_sigma = 0.0f, seen_yaw_sigma = 0.0f;  ///< odometry sigmas when last measured
+    float drove_pos_sigma = NAN, drove_yaw_sigma = NAN;  ///< odometry sigmas when last driven over, NaN = never
+    std::uint16_t drove_inset_mm = 0;  ///< how far inside the footprint it lay then
     std::int8_t cls = -1;  ///< CellClass, -1 = empty
+    bool measured_now = false;  ///< in the last sweep
   };
+  static_assert(sizeof(Cell) == 64, "one cache line per cell");
   /// A point of the sweep by its cell (storage index).
   struct CellPoint
   {
     std::uint32_t cell;
     float z;
   };
+  /// A kept cell's knowledge now and the motion variance of that evidence; height_motion_var is
+  /// the motion variance of its heights, NaN if they are forgotten or it has none.
+  Knowledge knowledgeOf(const Cell& c, double x_m, double y_m, double& motion_var, double& height_motion_var) const;
+
+  OdometrySample odometry_;
+  float pos_sigma_ = 0.0f, yaw_sigma_ = 0.0f;  ///< the odometry's standard deviations now (as cells store them)
   std::vector<Cell> cells_;  ///< replace mode: only the cells in last_touched_ are current
   std::vector<std::uint32_t> last_touched_;  ///< the last sweep's cells, ascending
   /// Sweep scratch, sized by the largest sweep so far.

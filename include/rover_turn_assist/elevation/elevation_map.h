@@ -23,6 +23,7 @@ inline const std::string CEILING = "ceiling";             ///< [m] bottom of the
 inline const std::string ELEVATION = "elevation";         ///< [m] class-aware height: mean, max (vertical) or gap_floor (gap)
 inline const std::string FILTERED = "filtered";           ///< [m] elevation after the filter chain
 inline const std::string CLASS = "class";                 ///< CellClass as a float, NaN = no data
+inline const std::string MOTION_VARIANCE = "motion_variance";  ///< [m^2] horizontal uncertainty grown by the motion since measured (fusion)
 inline const std::string KNOWLEDGE = "knowledge";         ///< Knowledge as a float: where a cell's height comes from
 }  // namespace layer
 

@@ -33,6 +33,9 @@ public:
 
   BinningStats integrate(const std::vector<Point3f>& points) { return grid_.integrate(points); }
   void moveTo(double x_m, double y_m) { grid_.moveTo(x_m, y_m); }
+  /// The odometry now (see ElevationGrid::updateOdometry); with mark_driven_over and fusion, the
+  /// footprint at its pose is marked driven over. @return false for a sample ignored as non-finite.
+  bool updateOdometry(const OdometrySample& odometry);
 
   struct Output
   {
@@ -51,5 +54,6 @@ private:
   MapperConfig config_;
   FilterChain chain_;
   ElevationGrid grid_;
+  std::optional<OdometrySample> last_marked_;  ///< pose of the last driven-over marking
 };
 }  // namespace rover_turn_assist::elevation

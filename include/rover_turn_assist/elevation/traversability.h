@@ -60,7 +60,8 @@ std::vector<RobotBox> assumedFreeBoxes(const common::VehicleGeometry& vehicle, b
 /// layer::CLASS; GAP cells use their floor (already in elevation). FROM_ABOVE cells (and cells
 /// without a class, e.g. filled holes) that end up below lethal become CellClass::TRAVERSABLE;
 /// GAP cells keep their class. Unknown cells inside assumed_free (boxes placed at pose) get
-/// cost 0 instead of unknown_value; seen cells keep their cost.
+/// cost 0 instead of unknown_value; seen cells keep their cost. Cells whose layer::KNOWLEDGE (if
+/// present) is DRIVEN_OVER get cost 0.
 /// @return a grid with the map's geometry and frame, identity orientation.
 /// @throw DataError if the map lacks the elevation or class layer.
 common::OccupancyGrid computeTraversability(ElevationMap& map, const TraversabilityConfig& config,

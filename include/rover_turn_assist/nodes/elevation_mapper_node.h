@@ -2,6 +2,7 @@
 /// @file elevation_mapper_node: sweep clouds -> elevation map, traversability grid, 3-D view.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
@@ -39,7 +40,7 @@ sensor_msgs::PointCloud2 toCloud(const elevation::ElevationMap& map, const std::
 visualization_msgs::Marker toMesh(const elevation::ElevationMap& map, const std::string& layer, int stride,
                                   const ros::Time& stamp);
 
-/// Subscribes `sweep_cloud`; publishes `elevation_map`, `traversability` (latched),
+/// Subscribes `sweep_cloud` and `odom` (ages the fused map, marks the driven path); publishes `elevation_map`, `traversability` (latched),
 /// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`. Parameters:
 /// docs/elevation.md. Single-threaded: every callback runs on the global queue.
 class ElevationMapperNode
@@ -58,6 +59,9 @@ private:
   Settings readSettings() const;
   void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg);
   void processCloud(const sensor_msgs::PointCloud2& msg);
+  void odomCallback(const nav_msgs::OdometryConstPtr& msg);
+  /// Latest robot_frame pose in fixed_frame from tf, nothing (throttled warning) without one.
+  std::optional<elevation::RobotPose> robotPose();
   bool saveMap(rover_turn_assist::SaveMap::Request& req, rover_turn_assist::SaveMap::Response& res);
   bool reloadConfig(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
@@ -74,12 +78,13 @@ private:
   std::optional<elevation::Mapper::Output> last_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Subscriber cloud_sub_;
+  ros::Subscriber cloud_sub_, odom_sub_;
   ros::Publisher map_pub_, trav_pub_, cloud_pub_, mesh_pub_;
   ros::ServiceServer save_srv_, reload_srv_;
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;
-  std::size_t clouds_ = 0, faults_ = 0, reloads_ = 0;
+  std::size_t clouds_ = 0, faults_ = 0, reloads_ = 0, odometry_ = 0;
+  double odometry_sigma_m_ = 0.0;  ///< the latest odometry's position standard deviation
   elevation::BinningStats last_stats_;
   double last_update_s_ = 0.0;
   std::string last_error_;

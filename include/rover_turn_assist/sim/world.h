@@ -11,7 +11,7 @@
 
 namespace rover_turn_assist::sim
 {
-/// A scene plus the rover's shape. Immutable after construction, so concurrent const calls are safe.
+/// A scene plus the rover's shape. Changed only by addCylinder(); concurrent const calls are safe.
 class World : public Terrain
 {
 public:
@@ -28,6 +28,9 @@ public:
   static std::unique_ptr<World> load(const std::string& name_or_path, const common::VehicleGeometry& geometry);
 
   const Scene& scene() const;
+  /// Place one more cylinder (a rock put down while the simulation runs). Not thread-safe with
+  /// the queries. @throw ConfigError for a non-positive or non-finite size or centre.
+  void addCylinder(const CylinderSpec& cylinder);
   const common::VehicleGeometry& geometry() const;
 
   /// True if the chassis footprint at pose overlaps a box or cylinder whose z extent overlaps the

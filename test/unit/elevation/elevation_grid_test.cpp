@@ -98,14 +98,20 @@ TEST(ElevationGrid, FusesSweepsByInverseVarianceAndGatesOutliers)
   EXPECT_NEAR(m.at(layer::MEAN, 5, 0), expected, 1e-6);
   EXPECT_NEAR(m.at(layer::ESTIMATE_VARIANCE, 5, 0), 4e-4 * 2e-4 / 6e-4, 1e-9);
   EXPECT_EQ(m.at(layer::COUNT, 5, 0), 3.0f);
-  // 0.5 m away is far beyond 2.5 sigma: not fused, the estimate's variance grows instead.
+  // 0.5 m below is far beyond 2.5 sigma: not fused, the estimate's variance grows instead.
   const float var_before = m.at(layer::ESTIMATE_VARIANCE, 5, 0);
-  const BinningStats s = grid.integrate({{0.05f, 1.05f, 0.60f}});
+  const BinningStats s = grid.integrate({{0.05f, 1.05f, -0.40f}});
   EXPECT_EQ(s.cells_rejected, 1u);
   m = grid.toMap();
   EXPECT_NEAR(m.at(layer::MEAN, 5, 0), expected, 1e-6);
   EXPECT_NEAR(m.at(layer::ESTIMATE_VARIANCE, 5, 0), var_before + 1e-4, 1e-9);
   EXPECT_EQ(m.at(layer::COUNT, 5, 0), 3.0f);
+  // 0.5 m above: something is there now; the new sweep replaces the estimate.
+  const BinningStats above = grid.integrate({{0.05f, 1.05f, 0.60f}});
+  EXPECT_EQ(above.cells_overridden, 1u);
+  m = grid.toMap();
+  EXPECT_FLOAT_EQ(m.at(layer::MEAN, 5, 0), 0.60f);
+  EXPECT_EQ(m.at(layer::COUNT, 5, 0), 1.0f);
 }
 
 TEST(ElevationGrid, MoveKeepsCellsAtTheirWorldPosition)

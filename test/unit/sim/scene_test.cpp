@@ -38,7 +38,7 @@ const std::string MINIMAL = "rover: {start_pose: [1, 2, 90]}\n";
 TEST(Scene, ShippedScenesLoadAndBuildWorlds)
 {
   const auto g = geometry();
-  for (const char* name : {"flat_floor", "corridor_turn", "mars_yard", "overhang", "box_field"})
+  for (const char* name : {"flat_floor", "corridor_turn", "dead_end_long", "mars_yard", "overhang", "box_field"})
   {
     SCOPED_TRACE(name);
     const auto world = World::load(name, g);

@@ -8,6 +8,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/sim/world.h"
 
@@ -130,6 +131,19 @@ TEST(RayCaster, CylinderSideAndCap)
   EXPECT_NEAR(w.castRay({3.2, 0.1, 3.0}, {0, 0, -1}, 5.0, inc), 2.0, 1e-12);
   EXPECT_NEAR(inc, 0.0, 1e-9);
   EXPECT_LT(w.castRay({0, 0, 1.1}, {1, 0, 0}, 5.0, inc), 0.0);     // over it
+}
+
+TEST(RayCaster, APlacedCylinderIsSeenAndCollides)
+{
+  World w(flat(), geometry());
+  double inc = 0.0;
+  EXPECT_LT(w.castRay({0, 0, 0.1}, {1, 0, 0}, 5.0, inc), 0.0);
+  EXPECT_FALSE(w.footprintCollides({3.0, 0.0, 0.0}));
+  w.addCylinder(cylinder(3.0, 0.0, 0.2, 0.3, -0.02));
+  EXPECT_NEAR(w.castRay({0, 0, 0.1}, {1, 0, 0}, 5.0, inc), 2.8, 1e-12);
+  EXPECT_TRUE(w.footprintCollides({3.0, 0.0, 0.0}));
+  EXPECT_THROW(w.addCylinder(cylinder(NAN, 0.0, 0.2, 0.3)), ConfigError);
+  EXPECT_THROW(w.addCylinder(cylinder(1.0, 0.0, 0.0, 0.3)), ConfigError);
 }
 
 TEST(RayCaster, RampTopRisesLinearly)
