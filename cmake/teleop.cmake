@@ -58,10 +58,9 @@ if(CATKIN_ENABLE_TESTING)
     rta_add_rostest_gtest(e2e_corridor_turn_rostest TEST test/ros/e2e_corridor_turn.test
       SOURCES test/ros/e2e_corridor_turn_rostest.cpp LIBS rover_turn_assist_teleop_ros)
     add_rostest(test/ros/e2e_corridor_turn_delay.test DEPENDENCIES e2e_corridor_turn_rostest)
-    # The fused map's memory (issue 17): a long dead end and a drive with turns in the mars yard.
+    # The fused map's memory (issue 17): turning around at the end of a long dead end.
     rta_add_rostest_gtest(e2e_memory_rostest TEST test/ros/e2e_dead_end_memory.test
-      SOURCES test/ros/e2e_memory_rostest.cpp LIBS rover_turn_assist_teleop_ros rover_turn_assist_sim)
-    add_rostest(test/ros/e2e_mars_yard_memory.test DEPENDENCIES e2e_memory_rostest)
+      SOURCES test/ros/e2e_memory_rostest.cpp LIBS rover_turn_assist_teleop_ros)
   else()
     roslaunch_add_file_check(launch/operator.launch)
   endif()

@@ -268,7 +268,9 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
       var = cells_[s].est_var + motion;
     }
     const double h = cells_[s].h;
-    if (!fresh && std::fabs(mean - h) / std::sqrt(var) > config_.mahalanobis_threshold)
+    // The gate weighs the difference by both variances: a noisy single point from far away must
+    // not pass for something new over a well-measured cell.
+    if (!fresh && std::fabs(mean - h) / std::sqrt(var + meas_var) > config_.mahalanobis_threshold)
     {
       if (mean < h)
       {

@@ -80,7 +80,8 @@ public:
   /// Bin one sweep (points in the map frame). Replace mode: cells hit by the sweep get the
   /// thesis average of its points, every other cell becomes empty. Fusion mode: the sweep's cell
   /// mean (variance point_noise^2 / n) is fused into the estimate (its variance grown by the
-  /// motion since, see motionVariance) if it passes the gate; a mean above the gate replaces the
+  /// motion since, see motionVariance) if |difference| / sqrt(both variances) passes the gate;
+  /// a mean above the gate replaces the
   /// estimate (something appeared, or the remembered cell drifted: the obstacle wins), one below
   /// it grows the estimate's variance. Cells beyond max_remembered_sigma_m start afresh.
   /// Non-finite and outside points are skipped and counted.
