@@ -2,6 +2,8 @@
 
 #include <malloc.h>
 
+#include <cmath>
+
 #include "rover_turn_assist/elevation/gap_fill.h"
 #include "rover_turn_assist/elevation/knowledge.h"
 #include "rover_turn_assist/elevation/traversability.h"
@@ -59,6 +61,23 @@ void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
   chain_ = std::move(chain);
 }
 
+bool Mapper::updateOdometry(const OdometrySample& odometry)
+{
+  if (!grid_.updateOdometry(odometry))
+    return false;
+  if (!config_.mark_driven_over)
+    return true;
+  // Odometry comes at tens of hertz; a new marking is worth it once the rover moved half a
+  // cell or turned by as much at the footprint's corners.
+  const double step = 0.5 * config_.grid.resolution_m;
+  if (last_marked_ && std::hypot(odometry.x_m - last_marked_->x_m, odometry.y_m - last_marked_->y_m) < step &&
+      std::fabs(std::remainder(odometry.yaw_rad - last_marked_->yaw_rad, 2.0 * M_PI)) * 0.5 < step)
+    return true;
+  grid_.markDrivenOver(config_.footprint);
+  last_marked_ = odometry;
+  return true;
+}
+
 Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<RobotPose>& robot,
                                const std::optional<Eigen::Vector3d>& laser) const
 {
@@ -70,8 +89,14 @@ Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<
       out.map.has(layer::FILTERED) ? out.map.layer(layer::FILTERED) : out.map.layer(layer::ELEVATION);
   // Why each cell is known (measured, filled by the chain, between scan lines, never seen); the
   // shadow classification then explains the unknown cells behind measured surfaces.
-  out.map.add(layer::KNOWLEDGE, knowledgeLayer(out.map.geometry(), out.map.layer(layer::COUNT), heights,
-                                               BETWEEN_LINES_MAX_M, config_.traversability.max_step_m));
+  std::vector<float> knowledge = knowledgeLayer(out.map.geometry(), out.map.layer(layer::COUNT), heights,
+                                                BETWEEN_LINES_MAX_M, config_.traversability.max_step_m);
+  // The grid knows what this sweep did not see: remembered and driven-over cells keep their word.
+  const std::vector<float>& kept = out.map.layer(layer::KNOWLEDGE);
+  for (std::size_t i = 0; i < knowledge.size(); ++i)
+    if (kept[i] == static_cast<float>(Knowledge::REMEMBERED) || kept[i] == static_cast<float>(Knowledge::DRIVEN_OVER))
+      knowledge[i] = kept[i];
+  out.map.add(layer::KNOWLEDGE, std::move(knowledge));
   if (laser)
     out.shadows = classifyShadows(out.map, *laser, config_.shadows);
   out.traversability = robot ? computeTraversability(out.map, config_.traversability, config_.assumed_free, *robot)

@@ -29,6 +29,10 @@ struct MapperConfig
   std::vector<RobotBox> assumed_free;
   /// shadow_bounds, shadow_min_height_m; the rise and gap limits come from max_step_m and the URDF.
   ShadowConfig shadows;
+  /// Fusion: mark the cells under the footprint (URDF chassis box) along the driven path as
+  /// driven over (mark_driven_over).
+  bool mark_driven_over = true;
+  RobotBox footprint;
 };
 
 /// Keys of the elevation_mapper section (see docs/elevation.md).
