@@ -195,10 +195,14 @@ TEST_F(ElevationMapperTest, ASubscriberThatComesAfterTheSweepGetsTheMapAndItsVie
       "elevation_cloud", 1, [&](const sensor_msgs::PointCloud2ConstPtr& m) { cloud = m; });
   auto mesh_sub = late.subscribe<visualization_msgs::Marker>(
       "elevation_mesh", 1, [&](const visualization_msgs::MarkerConstPtr& m) { mesh = m; });
-  ASSERT_TRUE(waitFor([&] { return map && cloud && mesh; })) << "map " << !!map << " cloud " << !!cloud << " mesh " << !!mesh;
+  // The 18 MB map may still be on its way to this process when the small grid has arrived: an
+  // older latched map can come first; the one of the last sweep must follow.
+  const auto last = [&](const auto& m) { return m && m->header.stamp == trav_->header.stamp; };
+  ASSERT_TRUE(waitFor([&] { return last(map) && last(cloud) && last(mesh); }))
+      << "map " << !!map << " cloud " << !!cloud << " mesh " << !!mesh << " (of the last sweep: " << last(map)
+      << last(cloud) << last(mesh) << ")";
   EXPECT_GT(cloud->width * cloud->height, 0u);
   EXPECT_GT(mesh->points.size(), 0u);
-  EXPECT_EQ(map->header.stamp, trav_->header.stamp);
 }
 
 int main(int argc, char** argv)
