@@ -5,6 +5,7 @@ set(RTA_FUZZ_ELEVATION_CORE
     ${RTA_ROOT}/src/elevation/elevation_grid.cpp ${RTA_ROOT}/src/elevation/elevation_map.cpp
     ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ROOT}/src/elevation/filters.cpp
     ${RTA_ROOT}/src/elevation/gap_fill.cpp ${RTA_ROOT}/src/elevation/param_map.cpp
+    ${RTA_ROOT}/src/elevation/shadow.cpp ${RTA_ROOT}/src/elevation/knowledge.cpp
     ${RTA_ROOT}/src/common/vehicle_geometry.cpp)
 rta_fuzz_target(elevation_pcd_fuzz
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_pcd_fuzz.cpp ${RTA_ROOT}/src/elevation/pcd_reader.cpp
