@@ -128,8 +128,10 @@ TEST(ShadowScene, FourCentimetreStoneMakesNoGoalBehindItUnplannable)
     const auto& k = with.out.map.layer(layer::KNOWLEDGE);
     for (std::size_t i = 0; i < k.size(); ++i)
       if (k[i] == static_cast<float>(Knowledge::BOUNDED))
+      {
         ASSERT_TRUE(with.out.traversability.data[i] == with.config.traversability.bounded_cost ||
                     with.out.traversability.data[i] == 0);  // or in an assumed-free area
+      }
   }
 }
 
