@@ -635,11 +635,25 @@ visualization_msgs::Marker AckermannPathCustomiserNode::goalText(const geometry_
                                                                  float b) const
 {
   auto m = marker(goalHeader(goal), "goal_note", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.0, r, g, b, 1.0f);
-  m.scale.z = 0.2;
+  m.scale.z = 0.15;
   m.pose.position.x = std::isfinite(goal.pose.position.x) ? goal.pose.position.x : 0.0;
   m.pose.position.y = std::isfinite(goal.pose.position.y) ? goal.pose.position.y : 0.0;
   m.pose.position.z = 0.6;
-  m.text = text;
+  // A reason on one line runs out of the operator's view (about 8 m wide at the default
+  // camera distance): break it into lines of at most TEXT_LINE_CHARS at the spaces.
+  constexpr std::size_t TEXT_LINE_CHARS = 28;
+  std::string line;
+  std::istringstream words(text);
+  for (std::string word; words >> word;)
+  {
+    if (!line.empty() && line.size() + 1 + word.size() > TEXT_LINE_CHARS)
+    {
+      m.text += (m.text.empty() ? "" : "\n") + line;
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  m.text += (m.text.empty() ? "" : "\n") + line;
   return m;
 }
 }  // namespace rover_turn_assist::nodes

@@ -110,9 +110,11 @@ class Refusals(unittest.TestCase):
         self.assertTrue(math.isfinite(r.planning_time_s) and r.planning_time_s > 0.0)
         # The marker at the goal says why (its red is checked on screen by rviz_goal_refusal.test);
         # nothing of an earlier preview is left in the same array.
-        text = ('refused: ' + r.reason).encode()
-        self.wait(lambda: any(text in a for a in self.markers), 'no refusal marker with the reason')
-        array = [a for a in self.markers if text in a][-1]
+        # (The marker breaks the reason into lines: compare without spaces and line breaks.)
+        flat = lambda b: b.replace(b' ', b'').replace(b'\n', b'')
+        text = flat(('refused: ' + r.reason).encode())
+        self.wait(lambda: any(text in flat(a) for a in self.markers), 'no refusal marker with the reason')
+        array = [a for a in self.markers if text in flat(a)][-1]
         self.assertIn(b'refusal_footprint', array)
         for preview_ns in (b'path_forward', b'path_reverse', b'footprint_goal', b'footprints', b'summary'):
             self.assertNotIn(preview_ns, array)
