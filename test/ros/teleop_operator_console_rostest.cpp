@@ -354,9 +354,15 @@ TEST(OperatorConsole, CommandsAndServicesForScripts)
   auto cancel = nh.serviceClient<std_srvs::Trigger>("operator_console/cancel");
   ASSERT_TRUE(sweep.waitForExistence(ros::Duration(10.0)));
   std_srvs::Trigger call;
-  // The console's sweep action client connects on its own time: ask until it has.
-  ASSERT_TRUE(spinUntil([&] { return sweep.call(call) && call.response.success; })) << call.response.message;
-  ASSERT_TRUE(spinUntil([&] { return rover.sweeps() == 1; }));
+  // The console's sweep action client connects on its own time, and may still believe in the
+  // server of an earlier test's fake rover (a goal sent then is lost): ask until a goal arrives.
+  ASSERT_TRUE(spinUntil([&] {
+    if (rover.sweeps() > 0)
+      return true;
+    if (sweep.call(call) && call.response.success)
+      spinUntil([&] { return rover.sweeps() > 0; }, 2.0);
+    return rover.sweeps() > 0;
+  })) << call.response.message;
 
   ASSERT_TRUE(execute.call(call));
   EXPECT_FALSE(call.response.success) << "executing without a preview";
