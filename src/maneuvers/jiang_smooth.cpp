@@ -1,0 +1,599 @@
+#include "rover_turn_assist/maneuvers/jiang_smooth.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "rover_turn_assist/common/errors.h"
+
+namespace rover_turn_assist::maneuvers
+{
+namespace
+{
+constexpr double TWO_PI = 2.0 * M_PI;
+// Waypoints closer than this are one point [m].
+constexpr double SAME_POINT_M = 1e-6;
+// Steering never drops below this: a transfer always has some radius (0.5 km for the rover) [rad].
+constexpr double MIN_STEERING_RAD = 1e-3;
+// Laid configurations closer than this to the start or goal are dropped: the transfer to them
+// would have to change heading on the spot [m].
+constexpr double MIN_CONFIG_GAP_M = 0.05;
+
+// Angle in [0, 2 pi), with values a rounding error below 2 pi snapped to 0 (no spurious full loops).
+double mod2pi(double a)
+{
+  a = std::fmod(a, TWO_PI);
+  if (a < 0.0)
+    a += TWO_PI;
+  return a > TWO_PI - 1e-9 ? 0.0 : a;
+}
+
+bool finite(const Pose2& p)
+{
+  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
+}
+
+bool samePose(const Pose2& a, const Pose2& b)
+{
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) < 1e-6 && std::abs(wrapAngle(a.yaw_rad - b.yaw_rad)) < 1e-6;
+}
+
+// One Dubins word in units of the turning radius: turn[i] = +1 left, -1 right, 0 straight.
+struct Word
+{
+  std::array<int, 3> turn;
+  std::array<double, 3> length;
+};
+
+// The six Dubins words (Shkel & Lumelsky's closed forms, as in A. Walker's dubins.c) between
+// normalised configurations: distance d and headings a, b relative to the chord. Infeasible
+// words are left out; every word is checked by integration before use.
+std::vector<Word> dubinsWords(double d, double a, double b)
+{
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b), cab = std::cos(a - b);
+  std::vector<Word> words;
+  const double lsl = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb);
+  if (lsl >= 0.0)
+  {
+    const double th = std::atan2(cb - ca, d + sa - sb);
+    words.push_back({{1, 0, 1}, {mod2pi(th - a), std::sqrt(lsl), mod2pi(b - th)}});
+  }
+  const double rsr = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sb - sa);
+  if (rsr >= 0.0)
+  {
+    const double th = std::atan2(ca - cb, d - sa + sb);
+    words.push_back({{-1, 0, -1}, {mod2pi(a - th), std::sqrt(rsr), mod2pi(th - b)}});
+  }
+  const double lsr = -2.0 + d * d + 2.0 * cab + 2.0 * d * (sa + sb);
+  if (lsr >= 0.0)
+  {
+    const double p = std::sqrt(lsr);
+    const double th = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, p);
+    words.push_back({{1, 0, -1}, {mod2pi(th - a), p, mod2pi(th - b)}});
+  }
+  const double rsl = -2.0 + d * d + 2.0 * cab - 2.0 * d * (sa + sb);
+  if (rsl >= 0.0)
+  {
+    const double p = std::sqrt(rsl);
+    const double th = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, p);
+    words.push_back({{-1, 0, 1}, {mod2pi(a - th), p, mod2pi(b - th)}});
+  }
+  const double rlr = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb)) / 8.0;
+  if (std::abs(rlr) <= 1.0)
+  {
+    const double p = mod2pi(TWO_PI - std::acos(rlr));
+    const double t = mod2pi(a - std::atan2(ca - cb, d - sa + sb) + p / 2.0);
+    words.push_back({{-1, 1, -1}, {t, p, mod2pi(a - b - t + p)}});
+  }
+  const double lrl = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sb - sa)) / 8.0;
+  if (std::abs(lrl) <= 1.0)
+  {
+    const double p = mod2pi(TWO_PI - std::acos(lrl));
+    const double t = mod2pi(-a - std::atan2(ca - cb, d + sa - sb) + p / 2.0);
+    words.push_back({{1, -1, 1}, {t, p, mod2pi(b - a - t + p)}});
+  }
+  return words;
+}
+
+// Every Dubins word from `from` to `to` at radius r, as paths driven in `gear`: forward words
+// directly; reverse ones are the forward words from `to` back to `from`, retraced backwards.
+// Sorted by length (ties keep the word order: deterministic).
+std::vector<Path> dubinsPaths(const VehicleModel& v, const Pose2& from, const Pose2& to, double r, int gear)
+{
+  const Pose2& a = gear > 0 ? from : to;
+  const Pose2& b = gear > 0 ? to : from;
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  const double chord = std::atan2(dy, dx);
+  std::vector<Path> out;
+  for (const Word& w : dubinsWords(std::hypot(dx, dy) / r, mod2pi(a.yaw_rad - chord), mod2pi(b.yaw_rad - chord)))
+  {
+    std::array<int, 3> turn = w.turn;
+    std::array<double, 3> len = w.length;
+    if (gear < 0)
+    {
+      std::reverse(turn.begin(), turn.end());
+      std::reverse(len.begin(), len.end());
+    }
+    PathBuilder pb(from, v.wheelbase_m);
+    for (int i = 0; i < 3; ++i)
+      pb.drive(turn[i] / r, gear * len[i] * r);
+    // The closed forms are only trusted where they end at the target.
+    if (pb.path().empty() ? samePose(from, to) : samePose(pb.pose(), to))
+      out.push_back(pb.path());
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Path& x, const Path& y) { return x.lengthM() < y.lengthM(); });
+  return out;
+}
+
+// First free path of a length-sorted list; empty if none.
+Path firstFree(const FootprintChecker& checker, const std::vector<Path>& candidates)
+{
+  for (const Path& p : candidates)
+    if (!p.empty() && checker.pathFree(p))
+      return p;
+  return {};
+}
+
+bool hasReverse(const Path& p)
+{
+  return std::any_of(p.segments.begin(), p.segments.end(), [](const Segment& s) { return s.direction < 0; });
+}
+
+// Kind by the thesis' definition: reverse motion -> reversal; else the sign of the curvature
+// (the path's second derivative) along it decides.
+TransferKind classify(const Path& p)
+{
+  if (hasReverse(p))
+    return TransferKind::Reversal;
+  int sign = 0;
+  for (const Segment& s : p.segments)
+  {
+    const int k = s.curvature_1pm > 0.0 ? 1 : s.curvature_1pm < 0.0 ? -1 : 0;
+    if (k == 0 || s.length_m <= 0.0)
+      continue;
+    if (sign != 0 && k != sign)
+      return TransferKind::Indirect;
+    sign = k;
+  }
+  return TransferKind::Direct;
+}
+
+// A reversal between two configurations: full-lock swings in alternating gears (each turning the
+// heading the same way, as in a K-turn), each as long as the footprint stays free (at most half a
+// turn), until a Dubins path at full lock in either gear reaches the target from the current
+// pose or from a quarter, half or three quarters along the next swing. Both turning senses and
+// both first gears are tried; the fewest cusps, then the shortest, wins. Empty if none works.
+Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, const Pose2& from, const Pose2& to,
+                      int max_swings)
+{
+  const double rho = v.min_radius_m, step = checker.sampleStepM();
+  Path best;
+  auto consider = [&](const Path& head, const Path& finish) {
+    if (finish.empty())
+      return false;
+    PathBuilder pb(from, v.wheelbase_m);
+    pb.append(head).append(finish);
+    const Path& p = pb.path();
+    if (!hasReverse(p))
+      return false;  // a forward path is not a reversal (and the forward words were refused)
+    if (best.empty() || p.cusps() < best.cusps() || (p.cusps() == best.cusps() && p.lengthM() < best.lengthM()))
+      best = p;
+    return true;
+  };
+  // Both gears' shortest free finish count (a forward one only after reverse motion).
+  auto finishFrom = [&](const PathBuilder& head) {
+    bool found = false;
+    for (int gear : {-1, 1})
+      found = consider(head.path(), firstFree(checker, dubinsPaths(v, head.pose(), to, rho, gear))) || found;
+    return found;
+  };
+  for (int sense : {1, -1})
+    for (int first_gear : {-1, 1})
+    {
+      PathBuilder head(from, v.wheelbase_m);
+      int gear = first_gear;
+      for (int swing = 0; swing <= max_swings; ++swing)
+      {
+        if (finishFrom(head) || swing == max_swings)
+          break;
+        // heading change = curvature * signed distance = sense * length / rho in either gear
+        const double curvature = sense * gear / rho;
+        const int max_steps = static_cast<int>(std::floor(M_PI * rho / step));
+        int free_steps = 0;
+        while (free_steps < max_steps && !checker.collides(integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
+          ++free_steps;
+        if (free_steps < 2)
+          break;  // wedged: this variant cannot swing
+        const double length = free_steps * step;
+        bool done = false;
+        for (double frac : {0.25, 0.5, 0.75})
+        {
+          PathBuilder part = head;
+          part.drive(curvature, gear * frac * length);
+          if ((done = finishFrom(part)))
+            break;
+        }
+        if (done)
+          break;
+        head.drive(curvature, gear * length);
+        gear = -gear;
+      }
+    }
+  return best;
+}
+
+// The holonomic path as a polyline with arc lengths and the free width sampled along it.
+class HolonomicPath
+{
+public:
+  HolonomicPath(const VehicleModel& v, const FootprintChecker& checker, const Waypoints& wp) : v_(v)
+  {
+    for (const Point2d& p : wp)
+      if (pts_.empty() || std::hypot(p.x_m - pts_.back().x_m, p.y_m - pts_.back().y_m) > SAME_POINT_M)
+        pts_.push_back(p);
+    s_.push_back(0.0);
+    for (std::size_t i = 0; i + 1 < pts_.size(); ++i)
+      s_.push_back(s_.back() + std::hypot(pts_[i + 1].x_m - pts_[i].x_m, pts_[i + 1].y_m - pts_[i].y_m));
+    // Beyond the swept width at full lock D_min no longer limits the steering.
+    const double cap = sweptWidthM(v, v.max_steering_rad) + checker.grid().resolution_m;
+    spacing_ = checker.grid().resolution_m;
+    for (std::size_t i = 0; i + 1 < pts_.size(); ++i)
+    {
+      const double heading = legHeading(i);
+      const int n = std::max(1, static_cast<int>(std::ceil((s_[i + 1] - s_[i]) / spacing_)));
+      for (int j = 0; j <= n; ++j)
+      {
+        const Pose2 p = at(s_[i] + (s_[i + 1] - s_[i]) * j / n);
+        samples_.push_back({s_[i] + (s_[i + 1] - s_[i]) * j / n, p.x_m, p.y_m,
+                            freeWidthM(checker, p.x_m, p.y_m, -std::sin(heading), std::cos(heading), cap)});
+      }
+    }
+    if (samples_.empty())  // start and goal at one point
+      samples_.push_back({0.0, pts_[0].x_m, pts_[0].y_m,
+                          freeWidthM(checker, pts_[0].x_m, pts_[0].y_m, 0.0, 1.0, cap)});
+  }
+
+  struct Sample
+  {
+    double s_m, x_m, y_m, width_m;
+  };
+  const std::vector<Sample>& samples() const { return samples_; }
+  const std::vector<Point2d>& points() const { return pts_; }
+  double pointS(std::size_t i) const { return s_[i]; }
+  double length() const { return s_.back(); }
+  std::size_t legs() const { return pts_.size() - 1; }
+  double legHeading(std::size_t i) const
+  {
+    return std::atan2(pts_[i + 1].y_m - pts_[i].y_m, pts_[i + 1].x_m - pts_[i].x_m);
+  }
+
+  // Pose on the path at arc length s, heading along its leg (the later leg at a corner).
+  Pose2 at(double s) const
+  {
+    if (legs() == 0)
+      return {pts_[0].x_m, pts_[0].y_m, 0.0};
+    std::size_t i = 0;
+    while (i + 1 < legs() && s >= s_[i + 1])
+      ++i;
+    const double t = std::clamp((s - s_[i]) / std::max(s_[i + 1] - s_[i], SAME_POINT_M), 0.0, 1.0);
+    return {pts_[i].x_m + t * (pts_[i + 1].x_m - pts_[i].x_m), pts_[i].y_m + t * (pts_[i + 1].y_m - pts_[i].y_m),
+            legHeading(i)};
+  }
+
+  // Smallest free width sampled in [s0, s1] (widened by half a spacing so that one sample always counts).
+  double minWidth(double s0, double s1) const
+  {
+    double w = std::numeric_limits<double>::infinity();
+    for (const Sample& x : samples_)
+      if (x.s_m >= s0 - 0.5 * spacing_ && x.s_m <= s1 + 0.5 * spacing_)
+        w = std::min(w, x.width_m);
+    return w;
+  }
+
+  // Steering limit of the stretch [s0, s1]: the thesis' inequality at its narrowest sample.
+  double steering(double s0, double s1) const
+  {
+    return std::max(MIN_STEERING_RAD, largestSteeringRad(v_, minWidth(s0, s1)));
+  }
+
+private:
+  const VehicleModel& v_;
+  std::vector<Point2d> pts_;
+  std::vector<double> s_;
+  double spacing_ = 0.0;
+  std::vector<Sample> samples_;
+};
+
+// true if the point lies in the footprint at the pose (there the rover stands already).
+bool inFootprint(const VehicleModel& v, const Pose2& pose, double x, double y)
+{
+  const double dx = x - pose.x_m, dy = y - pose.y_m;
+  const double along = dx * std::cos(pose.yaw_rad) + dy * std::sin(pose.yaw_rad);
+  const double across = -dx * std::sin(pose.yaw_rad) + dy * std::cos(pose.yaw_rad);
+  return along >= v.footprint_min_x_m && along <= v.footprint_max_x_m && std::abs(across) <= v.footprint_half_width_m;
+}
+
+std::string poseText(const Pose2& p)
+{
+  std::ostringstream m;
+  m.precision(3);
+  m << "(" << p.x_m << ", " << p.y_m << ", " << p.yaw_rad * 180.0 / M_PI << " deg)";
+  return m.str();
+}
+
+class Construction
+{
+public:
+  Construction(const VehicleModel& v, const FootprintChecker& checker, const HolonomicPath& path, const JiangConfig& c)
+    : v_(v), checker_(checker), path_(path), config_(c)
+  {
+  }
+
+  // Step 3: start, for each corner the tangent points of the arc the corner's steering limit
+  // allows (on both legs, headings along them), goal.
+  std::vector<JiangConfiguration> lay(const Pose2& start, const Pose2& goal) const
+  {
+    std::vector<JiangConfiguration> q{{start, 0.0, 0.0, 0.0}};
+    for (std::size_t k = 1; k < path_.legs(); ++k)
+    {
+      const double turn = std::abs(wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1)));
+      if (turn < 1e-6)
+        continue;
+      const double sk = path_.pointS(k);
+      const double reach = 0.5 * std::min(sk - path_.pointS(k - 1), path_.pointS(k + 1) - sk);
+      // The window of the arc grows with its radius and the radius with the window's narrowest
+      // width: a few rounds reach the fixed point (the radius never shrinks).
+      double tangent = 0.0;
+      for (int round = 0, last = -1; round < 4; ++round)
+      {
+        const double radius = radiusFor(path_.steering(sk - tangent, sk + tangent));
+        tangent = std::min(reach, turn < M_PI - 1e-6 ? radius * std::tan(0.5 * turn) : reach);
+        const int now = static_cast<int>(std::lround(tangent * 1e6));
+        if (now == last)
+          break;
+        last = now;
+      }
+      for (double s : {sk - tangent, sk + tangent})
+      {
+        Pose2 p = path_.at(s);
+        if (s < sk)
+          p.yaw_rad = path_.legHeading(k - 1);
+        if (s <= MIN_CONFIG_GAP_M || s >= path_.length() - MIN_CONFIG_GAP_M || checker_.collides(p))
+          continue;
+        if (q.size() > 1 && samePose(q.back().pose, p))
+          continue;
+        q.push_back({p, s, 0.0, 0.0});
+      }
+    }
+    q.push_back({goal, path_.length(), 0.0, 0.0});
+    return q;
+  }
+
+  // Step 4 between a and b: a forward (direct or indirect) transfer at the stretch's steering
+  // limit; else halve the stretch at the path's midpoint; else a reversal.
+  // a and b by value: q grows (and may move) while they are used. Precondition: q.back() is a.
+  bool connect(const JiangConfiguration a, const JiangConfiguration b, int depth, std::vector<JiangConfiguration>& q,
+               std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers) const
+  {
+    const double steering = path_.steering(a.path_s_m, b.path_s_m);
+    Path p = forwardTransfer(v_, checker_, a.pose, b.pose, radiusFor(steering));
+    if (p.empty() && depth < config_.max_subdivision_depth &&
+        b.path_s_m - a.path_s_m > 2.0 * checker_.grid().resolution_m)
+    {
+      const double s = 0.5 * (a.path_s_m + b.path_s_m);
+      const JiangConfiguration mid{path_.at(s), s, 0.0, 0.0};
+      if (!checker_.collides(mid.pose))
+      {
+        const std::size_t nq = q.size(), np = pieces.size();
+        if (connect(a, mid, depth + 1, q, pieces, transfers) && connect(mid, b, depth + 1, q, pieces, transfers))
+          return true;
+        q.resize(nq);
+        pieces.resize(np);
+        transfers.resize(np);
+      }
+    }
+    double used = steering;
+    if (p.empty())
+    {
+      p = reversalTransfer(v_, checker_, a.pose, b.pose, config_.max_reversal_swings);
+      used = v_.max_steering_rad;
+    }
+    if (p.empty())
+      return false;
+    transfers.push_back({q.size() - 1, q.size(), classify(p), used, p.lengthM(), p.cusps()});
+    q.push_back(b);
+    pieces.push_back(p);
+    return true;
+  }
+
+  double radiusFor(double steering) const { return std::max(v_.min_radius_m, v_.wheelbase_m / std::tan(steering)); }
+
+private:
+  const VehicleModel& v_;
+  const FootprintChecker& checker_;
+  const HolonomicPath& path_;
+  const JiangConfig& config_;
+};
+
+JiangResult fail(JiangResult r, const std::string& reason)
+{
+  r.ok = false;
+  r.path = {};
+  r.message = "jiang: " + reason;
+  return r;
+}
+}  // namespace
+
+const char* toString(TransferKind kind)
+{
+  switch (kind)
+  {
+    case TransferKind::Direct:
+      return "direct";
+    case TransferKind::Indirect:
+      return "indirect";
+    case TransferKind::Reversal:
+      return "reversal";
+  }
+  return "?";
+}
+
+void validate(const JiangConfig& c)
+{
+  if (c.max_subdivision_depth < 0 || c.max_subdivision_depth > 8)
+    throw ConfigError("jiang: max_subdivision_depth must be in 0..8");
+  if (c.max_reversal_swings < 1 || c.max_reversal_swings > 64)
+    throw ConfigError("jiang: max_reversal_swings must be in 1..64");
+}
+
+double sweptWidthM(const VehicleModel& v, double steering_rad)
+{
+  const double b = v.footprint_half_width_m;
+  if (steering_rad <= 0.0)
+    return 2.0 * b;
+  const double l = std::max(v.footprint_max_x_m, -v.footprint_min_x_m);
+  const double r = v.wheelbase_m / std::tan(steering_rad);
+  return std::hypot(r + b, l) - (r - b);
+}
+
+double largestSteeringRad(const VehicleModel& v, double d_min_m)
+{
+  const double b = v.footprint_half_width_m;
+  if (!(d_min_m > 2.0 * b))
+    return -1.0;
+  if (sweptWidthM(v, v.max_steering_rad) < d_min_m)
+    return v.max_steering_rad;
+  // sqrt((R + b)^2 + l^2) - (R - b) < D  <=>  R > (l^2 + 2 b D - D^2) / (2 (D - 2 b))  (D > 2b, R > b)
+  const double l = std::max(v.footprint_max_x_m, -v.footprint_min_x_m);
+  const double radius = (l * l + 2.0 * b * d_min_m - d_min_m * d_min_m) / (2.0 * (d_min_m - 2.0 * b));
+  // The inequality is strict: a hair wider than the bound.
+  return std::atan(v.wheelbase_m / (std::max(radius, b) * (1.0 + 1e-9) + 1e-9));
+}
+
+double freeWidthM(const FootprintChecker& checker, double x_m, double y_m, double nx, double ny, double cap_m)
+{
+  const auto& g = checker.grid();
+  const double step = 0.5 * g.resolution_m;
+  double width = 0.0;
+  for (double side : {1.0, -1.0})
+  {
+    double d = 0.0;
+    for (; d < cap_m; d += step)
+    {
+      int cx, cy;
+      g.worldToCell(x_m + side * d * nx, y_m + side * d * ny, cx, cy);
+      if (checker.blocked(cx, cy))
+        break;
+    }
+    width += std::min(d, cap_m);
+  }
+  return width;
+}
+
+Path forwardTransfer(const VehicleModel& v, const FootprintChecker& checker, const Pose2& from, const Pose2& to,
+                     double radius_m)
+{
+  if (samePose(from, to))
+    return {};
+  return firstFree(checker, dubinsPaths(v, from, to, std::max(radius_m, v.min_radius_m), 1));
+}
+
+JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, const Pose2& start, const Pose2& goal,
+                        const Waypoints& holonomic, const JiangConfig& config)
+{
+  validate(config);
+  if (!finite(start) || !finite(goal))
+    throw DataError("jiang: start and goal must be finite");
+  if (holonomic.size() < 2)
+    throw DataError("jiang: a holonomic path needs at least 2 points");
+  for (const Point2d& p : holonomic)
+    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m))
+      throw DataError("jiang: holonomic waypoints must be finite");
+  JiangResult r;
+  if (checker.collides(start))
+    return fail(r, "the start footprint collides");
+  if (checker.collides(goal))
+    return fail(r, "the goal footprint collides");
+
+  // Step 2: local free-space evaluation. Straight motion needs D_min - 2b > 0 wherever the rover
+  // is not standing already (the start and goal footprints were checked exactly).
+  const HolonomicPath path(v, checker, holonomic);
+  const double width = 2.0 * v.footprint_half_width_m;
+  for (const auto& x : path.samples())
+    if (x.width_m <= width && !inFootprint(v, start, x.x_m, x.y_m) && !inFootprint(v, goal, x.x_m, x.y_m))
+    {
+      std::ostringstream m;
+      m.precision(3);
+      m << "local free space " << x.width_m << " m <= rover width " << width << " m at (" << x.x_m << ", " << x.y_m
+        << ")";
+      return fail(r, m.str());
+    }
+
+  // Steps 3 and 4.
+  const Construction construction(v, checker, path, config);
+  const auto laid = construction.lay(start, goal);
+  std::vector<Path> pieces;
+  r.report.configurations.push_back(laid.front());
+  for (std::size_t i = 0; i + 1 < laid.size(); ++i)
+    if (!construction.connect(r.report.configurations.back(), laid[i + 1], 0, r.report.configurations, pieces,
+                              r.report.transfers))
+      return fail(r, "no direct, indirect or reversal transfer from " + poseText(laid[i].pose) + " to " +
+                         poseText(laid[i + 1].pose));
+
+  // Each configuration's steering angle from the narrowest width halfway to its neighbours.
+  auto& q = r.report.configurations;
+  for (std::size_t i = 0; i < q.size(); ++i)
+  {
+    const double s0 = i == 0 ? q[i].path_s_m : 0.5 * (q[i - 1].path_s_m + q[i].path_s_m);
+    const double s1 = i + 1 == q.size() ? q[i].path_s_m : 0.5 * (q[i].path_s_m + q[i + 1].path_s_m);
+    q[i].d_min_m = path.minWidth(s0, s1);
+    q[i].steering_rad = path.steering(s0, s1);
+  }
+
+  PathBuilder out(start, v.wheelbase_m);
+  for (const Path& p : pieces)
+    out.append(p);
+  r.path = out.path();
+  if (r.path.empty() && !samePose(start, goal))
+    return fail(r, "no transfer reaches the goal");
+  // Joining can merge segments, which moves the samples: the joined path is checked once more.
+  if (!r.path.empty() && (!checker.pathFree(r.path) || !samePose(r.path.endPose(), goal)))
+    return fail(r, "the joined transfers collide or miss the goal");
+  int count[3] = {0, 0, 0};
+  for (const auto& t : r.report.transfers)
+    ++count[static_cast<int>(t.kind)];
+  std::ostringstream m;
+  m << "jiang: " << count[0] << " direct, " << count[1] << " indirect, " << count[2] << " reversal, "
+    << r.path.cusps() << " cusps";
+  r.message = m.str();
+  r.ok = true;
+  return r;
+}
+
+JiangResult jiangSmoothAlternatives(const VehicleModel& v, const FootprintChecker& checker, const Pose2& start,
+                                    const Pose2& goal, const std::vector<Waypoints>& holonomic_paths,
+                                    const JiangConfig& config)
+{
+  JiangResult r;
+  r.message = "jiang: no holonomic path";
+  std::string reasons;
+  for (std::size_t i = 0; i < holonomic_paths.size(); ++i)
+  {
+    r = jiangSmooth(v, checker, start, goal, holonomic_paths[i], config);
+    r.holonomic_index = i;
+    const std::string which = "holonomic path " + std::to_string(i + 1) + "/" + std::to_string(holonomic_paths.size());
+    if (r.ok)
+    {
+      r.message = "jiang: " + which + ", " + r.message.substr(7);
+      return r;
+    }
+    reasons += (reasons.empty() ? "" : "; ") + which + ": " + r.message.substr(7);
+  }
+  if (!reasons.empty())
+    r.message = "jiang: " + reasons;
+  return r;
+}
+}  // namespace rover_turn_assist::maneuvers
