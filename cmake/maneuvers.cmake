@@ -21,6 +21,12 @@ if(TARGET rover_turn_assist_planning)
   target_compile_options(bench_maneuvers PRIVATE -O3)
   target_link_libraries(bench_maneuvers rover_turn_assist_maneuvers rover_turn_assist_planning)
   target_compile_definitions(bench_maneuvers PRIVATE RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
+  # Jiang et al.'s construction beside today's methods (issue 21).
+  add_executable(bench_maneuvers_jiang bench/bench_maneuvers_jiang.cpp)
+  rta_source_dir(bench_maneuvers_jiang)
+  target_compile_options(bench_maneuvers_jiang PRIVATE -O3)
+  target_link_libraries(bench_maneuvers_jiang rover_turn_assist_maneuvers rover_turn_assist_planning)
+  target_compile_definitions(bench_maneuvers_jiang PRIVATE RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
 endif()
 
 add_library(rover_turn_assist_customiser_node src/nodes/ackermann_path_customiser_node.cpp)

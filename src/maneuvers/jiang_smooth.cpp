@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <sstream>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/maneuvers/reeds_shepp.h"
 
 namespace rover_turn_assist::maneuvers
 {
@@ -21,6 +23,8 @@ constexpr double MIN_STEERING_RAD = 1e-3;
 // Laid configurations closer than this to the start or goal are dropped: the transfer to them
 // would have to change heading on the spot [m].
 constexpr double MIN_CONFIG_GAP_M = 0.05;
+// Laid configurations a forward transfer may skip to (bounds the tries per configuration).
+constexpr std::size_t LOOK_AHEAD = 8;
 
 // Angle in [0, 2 pi), with values a rounding error below 2 pi snapped to 0 (no spurious full loops).
 double mod2pi(double a)
@@ -163,8 +167,8 @@ TransferKind classify(const Path& p)
 
 // A reversal between two configurations: full-lock swings in alternating gears (each turning the
 // heading the same way, as in a K-turn), each as long as the footprint stays free (at most half a
-// turn), until a Dubins path at full lock in either gear reaches the target from the current
-// pose or from a quarter, half or three quarters along the next swing. Both turning senses and
+// turn), until a Dubins path at full lock in either gear or the Reeds-Shepp curve reaches the
+// target from the current pose or from a quarter, half or three quarters along the next swing. Both turning senses and
 // both first gears are tried; the fewest cusps, then the shortest, wins. Empty if none works.
 Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, const Pose2& from, const Pose2& to,
                       int max_swings)
@@ -183,12 +187,13 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
       best = p;
     return true;
   };
-  // Both gears' shortest free finish count (a forward one only after reverse motion).
+  // Both gears' shortest free Dubins finish and the Reeds-Shepp curve (itself a reversal where it
+  // has a cusp) count; a forward finish only after reverse motion.
   auto finishFrom = [&](const PathBuilder& head) {
     bool found = false;
     for (int gear : {-1, 1})
       found = consider(head.path(), firstFree(checker, dubinsPaths(v, head.pose(), to, rho, gear))) || found;
-    return found;
+    return consider(head.path(), firstFree(checker, {reedsSheppPath(v, head.pose(), to, rho)})) || found;
   };
   for (int sense : {1, -1})
     for (int first_gear : {-1, 1})
@@ -358,10 +363,11 @@ public:
       }
       for (double s : {sk - tangent, sk + tangent})
       {
+        // Along its leg; where that collides (corners hug obstacles), the corner's bisector.
+        const double leg = s < sk ? path_.legHeading(k - 1) : path_.legHeading(k);
+        const double bisector = path_.legHeading(k - 1) + 0.5 * wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1));
         Pose2 p = path_.at(s);
-        if (s < sk)
-          p.yaw_rad = path_.legHeading(k - 1);
-        if (s <= MIN_CONFIG_GAP_M || s >= path_.length() - MIN_CONFIG_GAP_M || checker_.collides(p))
+        if (s <= MIN_CONFIG_GAP_M || s >= path_.length() - MIN_CONFIG_GAP_M || !freeHeading(p, {leg, bisector}))
           continue;
         if (q.size() > 1 && samePose(q.back().pose, p))
           continue;
@@ -378,14 +384,17 @@ public:
   bool connect(const JiangConfiguration a, const JiangConfiguration b, int depth, std::vector<JiangConfiguration>& q,
                std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers) const
   {
-    const double steering = path_.steering(a.path_s_m, b.path_s_m);
-    Path p = forwardTransfer(v_, checker_, a.pose, b.pose, radiusFor(steering));
-    if (p.empty() && depth < config_.max_subdivision_depth &&
+    if (forward(a, b, q, pieces, transfers))
+      return true;
+    if (depth < config_.max_subdivision_depth &&
         b.path_s_m - a.path_s_m > 2.0 * checker_.grid().resolution_m)
     {
       const double s = 0.5 * (a.path_s_m + b.path_s_m);
-      const JiangConfiguration mid{path_.at(s), s, 0.0, 0.0};
-      if (!checker_.collides(mid.pose))
+      JiangConfiguration mid{path_.at(s), s, 0.0, 0.0};
+      // Along the path there, else along the chord a -> b, else the mean of a's and b's headings.
+      const double chord = std::atan2(b.pose.y_m - a.pose.y_m, b.pose.x_m - a.pose.x_m);
+      const double mean = a.pose.yaw_rad + 0.5 * wrapAngle(b.pose.yaw_rad - a.pose.yaw_rad);
+      if (freeHeading(mid.pose, {mid.pose.yaw_rad, chord, mean}))
       {
         const std::size_t nq = q.size(), np = pieces.size();
         if (connect(a, mid, depth + 1, q, pieces, transfers) && connect(mid, b, depth + 1, q, pieces, transfers))
@@ -395,23 +404,51 @@ public:
         transfers.resize(np);
       }
     }
-    double used = steering;
-    if (p.empty())
-    {
-      p = reversalTransfer(v_, checker_, a.pose, b.pose, config_.max_reversal_swings);
-      used = v_.max_steering_rad;
-    }
+    // Reversals swing at full lock: the inequality bounds a continuous turn's annulus across the
+    // passage, which a multi-point turn does not sweep (its swings are checked exactly instead).
+    const Path p = reversalTransfer(v_, checker_, a.pose, b.pose, config_.max_reversal_swings);
     if (p.empty())
       return false;
-    transfers.push_back({q.size() - 1, q.size(), classify(p), used, p.lengthM(), p.cusps()});
-    q.push_back(b);
-    pieces.push_back(p);
+    add(p, v_.max_steering_rad, b, q, pieces, transfers);
+    return true;
+  }
+
+  // A forward (direct or indirect) transfer from a (= q.back()) to b at the steering limit of the
+  // stretch between them, appended if there is one.
+  bool forward(const JiangConfiguration& a, const JiangConfiguration& b, std::vector<JiangConfiguration>& q,
+               std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers) const
+  {
+    const double steering = path_.steering(a.path_s_m, b.path_s_m);
+    const Path p = forwardTransfer(v_, checker_, a.pose, b.pose, radiusFor(steering));
+    if (p.empty())
+      return false;
+    add(p, steering, b, q, pieces, transfers);
     return true;
   }
 
   double radiusFor(double steering) const { return std::max(v_.min_radius_m, v_.wheelbase_m / std::tan(steering)); }
 
 private:
+  // Gives the pose the first heading whose footprint is free; false if none is.
+  bool freeHeading(Pose2& pose, std::initializer_list<double> headings) const
+  {
+    for (double h : headings)
+      if (!checker_.collides({pose.x_m, pose.y_m, h}))
+      {
+        pose.yaw_rad = h;
+        return true;
+      }
+    return false;
+  }
+
+  static void add(const Path& p, double steering, const JiangConfiguration& to, std::vector<JiangConfiguration>& q,
+                  std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers)
+  {
+    transfers.push_back({q.size() - 1, q.size(), classify(p), steering, p.lengthM(), p.cusps()});
+    q.push_back(to);
+    pieces.push_back(p);
+  }
+
   const VehicleModel& v_;
   const FootprintChecker& checker_;
   const HolonomicPath& path_;
@@ -537,14 +574,22 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   const auto laid = construction.lay(start, goal);
   std::vector<Path> pieces;
   r.report.configurations.push_back(laid.front());
-  for (std::size_t i = 0; i + 1 < laid.size(); ++i)
-    if (!construction.connect(r.report.configurations.back(), laid[i + 1], 0, r.report.configurations, pieces,
-                              r.report.transfers))
+  auto& q = r.report.configurations;
+  for (std::size_t i = 0; i + 1 < laid.size();)
+  {
+    // As few configurations as the free space needs: the farthest laid one (within a look-ahead)
+    // that a forward transfer reaches is the next; else the adjacent one by any transfer.
+    std::size_t next = 0;
+    for (std::size_t j = std::min(laid.size() - 1, i + LOOK_AHEAD); j > i + 1 && next == 0; --j)
+      if (construction.forward(q.back(), laid[j], q, pieces, r.report.transfers))
+        next = j;
+    if (next == 0 && !construction.connect(q.back(), laid[i + 1], 0, q, pieces, r.report.transfers))
       return fail(r, "no direct, indirect or reversal transfer from " + poseText(laid[i].pose) + " to " +
                          poseText(laid[i + 1].pose));
+    i = next == 0 ? i + 1 : next;
+  }
 
   // Each configuration's steering angle from the narrowest width halfway to its neighbours.
-  auto& q = r.report.configurations;
   for (std::size_t i = 0; i < q.size(); ++i)
   {
     const double s0 = i == 0 ? q[i].path_s_m : 0.5 * (q[i - 1].path_s_m + q[i].path_s_m);

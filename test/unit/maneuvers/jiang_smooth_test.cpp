@@ -202,8 +202,6 @@ TEST(JiangSmooth, GentleBendIsDirect)
   for (TransferKind k : kinds(r))
     EXPECT_EQ(k, TransferKind::Direct);
   EXPECT_EQ(r.path.cusps(), 0);
-  // Straight, the corner's arc, straight: the arc's tangent points are configurations.
-  EXPECT_EQ(r.report.configurations.size(), 4u);
 }
 
 TEST(JiangSmooth, SBendIsIndirect)

@@ -1,0 +1,61 @@
+#pragma once
+/// @file The maneuver benchmarks' queries: Moving AI scenarios on the shared street maps and the
+/// holonomic paths as the customiser gets them. (bench_maneuvers.cpp holds the same two functions
+/// in its own file; it can include this header instead.)
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "rover_turn_assist/maneuvers/maneuver_planner.h"
+#include "rover_turn_assist/planning/cell_decomposition_planner.h"
+#include "rover_turn_assist/planning/map_io.h"
+
+namespace rover_turn_assist::bench
+{
+struct ManeuverQuery
+{
+  std::string map;
+  maneuvers::Pose2 start, goal;
+};
+
+/// The holonomic paths as the customiser and plan_tool get them: planned between the footprint
+/// centres (the planner's disc stands for the body), ends moved back to base_link.
+inline std::vector<maneuvers::Waypoints> customiserHolonomicPaths(planning::CellDecompositionPlanner& holonomic,
+                                                                  const maneuvers::VehicleModel& v,
+                                                                  const maneuvers::Pose2& start,
+                                                                  const maneuvers::Pose2& goal, int alternatives)
+{
+  const auto hs = maneuvers::holonomicPoint(v, start), hg = maneuvers::holonomicPoint(v, goal);
+  std::vector<maneuvers::Waypoints> paths;
+  for (const auto& p : holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, alternatives).paths)
+  {
+    maneuvers::Waypoints w;
+    for (const auto& pt : p.waypoints)
+      w.push_back({pt.x_m, pt.y_m});
+    paths.push_back(maneuvers::toBaseLinkWaypoints(w, start, goal));
+  }
+  return paths;
+}
+
+/// Up to `count` scenarios spread over the file (every k-th from its second quarter on) whose start
+/// and goal footprints fit; the start faces the goal and the goal heading is the same.
+inline std::vector<ManeuverQuery> streetScenarios(const common::OccupancyGrid& grid,
+                                                  const maneuvers::FootprintChecker& checker,
+                                                  const std::vector<planning::MovingAiScenario>& scen,
+                                                  const std::string& name, int count)
+{
+  std::vector<ManeuverQuery> out;
+  const std::size_t stride = std::max<std::size_t>(1, scen.size() / (4 * count));
+  for (std::size_t i = scen.size() / 4; i < scen.size() && static_cast<int>(out.size()) < count; i += stride)
+  {
+    const auto s = planning::movingAiCellCentre(grid, scen[i].start_col, scen[i].start_row);
+    const auto g = planning::movingAiCellCentre(grid, scen[i].goal_col, scen[i].goal_row);
+    const double yaw = std::atan2(g.y_m - s.y_m, g.x_m - s.x_m);
+    const ManeuverQuery q{name, {s.x_m, s.y_m, yaw}, {g.x_m, g.y_m, yaw}};
+    if (!checker.collides(q.start) && !checker.collides(q.goal))
+      out.push_back(q);
+  }
+  return out;
+}
+}  // namespace rover_turn_assist::bench
