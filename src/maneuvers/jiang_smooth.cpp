@@ -169,7 +169,7 @@ TransferKind classify(const Path& p)
 // heading the same way, as in a K-turn), each as long as the footprint stays free (at most half a
 // turn), until a Dubins path at full lock in either gear or the Reeds-Shepp curve reaches the
 // target from the current pose or from a quarter, half or three quarters along the next swing. Both turning senses and
-// both first gears are tried; the fewest cusps, then the shortest, wins. Empty if none works.
+// both first gears are tried; the lowest length + cusp_penalty_m * cusps wins. Empty if none works.
 Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, const Pose2& from, const Pose2& to,
                       int max_swings)
 {
@@ -183,7 +183,8 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
     const Path& p = pb.path();
     if (!hasReverse(p))
       return false;  // a forward path is not a reversal (and the forward words were refused)
-    if (best.empty() || p.cusps() < best.cusps() || (p.cusps() == best.cusps() && p.lengthM() < best.lengthM()))
+    const double penalty = v.limits.cusp_penalty_m;  // the project's cost of a stop, as in auto
+    if (best.empty() || p.lengthM() + penalty * p.cusps() < best.lengthM() + penalty * best.cusps())
       best = p;
     return true;
   };
@@ -429,15 +430,21 @@ public:
   double radiusFor(double steering) const { return std::max(v_.min_radius_m, v_.wheelbase_m / std::tan(steering)); }
 
 private:
-  // Gives the pose the first heading whose footprint is free; false if none is.
+  // The holonomic path is the footprint centre's (the planner's disc stands for the body): a
+  // configuration on it has its footprint centre on the path, base_link behind it. The first
+  // heading whose footprint is free; false if none is.
   bool freeHeading(Pose2& pose, std::initializer_list<double> headings) const
   {
+    const double ahead = 0.5 * (v_.footprint_min_x_m + v_.footprint_max_x_m);
     for (double h : headings)
-      if (!checker_.collides({pose.x_m, pose.y_m, h}))
+    {
+      const Pose2 p{pose.x_m - ahead * std::cos(h), pose.y_m - ahead * std::sin(h), h};
+      if (!checker_.collides(p))
       {
-        pose.yaw_rad = h;
+        pose = p;
         return true;
       }
+    }
     return false;
   }
 
