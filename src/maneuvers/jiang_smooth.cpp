@@ -399,7 +399,22 @@ public:
       {
         const std::size_t nq = q.size(), np = pieces.size();
         if (connect(a, mid, depth + 1, q, pieces, transfers) && connect(mid, b, depth + 1, q, pieces, transfers))
+        {
+          // Forward halves are kept; halves with reversals only if cheaper than one reversal here.
+          PathBuilder halves(a.pose, v_.wheelbase_m);
+          for (std::size_t i = np; i < pieces.size(); ++i)
+            halves.append(pieces[i]);
+          if (!hasReverse(halves.path()))
+            return true;
+          const Path p = reversalTransfer(v_, checker_, a.pose, b.pose, config_.max_reversal_swings);
+          if (p.empty() || cost(halves.path()) <= cost(p))
+            return true;
+          q.resize(nq);
+          pieces.resize(np);
+          transfers.resize(np);
+          add(p, v_.max_steering_rad, b, q, pieces, transfers);
           return true;
+        }
         q.resize(nq);
         pieces.resize(np);
         transfers.resize(np);
@@ -413,6 +428,8 @@ public:
     add(p, v_.max_steering_rad, b, q, pieces, transfers);
     return true;
   }
+
+  double cost(const Path& p) const { return p.lengthM() + v_.limits.cusp_penalty_m * p.cusps(); }
 
   // A forward (direct or indirect) transfer from a (= q.back()) to b at the steering limit of the
   // stretch between them, appended if there is one.
