@@ -17,15 +17,12 @@
 #include "bench_stats.h"
 #include "maneuver_scenarios.h"
 
-using namespace rover_turn_assist;
 using namespace rover_turn_assist::maneuvers;
+using namespace rover_turn_assist;
 using Clock = std::chrono::steady_clock;
 
 namespace
 {
-constexpr double STREET_RESOLUTION_M = 0.1;  // test/data/bench_maps/README.md
-constexpr int SCENARIOS_PER_MAP = 8;
-constexpr int ALTERNATIVES = 3;
 const char* const NAMES[] = {"jiang", "lattice", "auto"};
 
 struct Outcome
@@ -38,19 +35,12 @@ struct Outcome
 
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
-struct Case
-{
-  std::string name;
-  common::OccupancyGrid grid;
-  std::vector<bench::ManeuverQuery> queries;
-};
-
 // The three methods on one query; the holonomic planner's time counts for each.
 std::vector<Outcome> runQuery(const VehicleModel& v, const ManeuverPlanner& planner,
                               planning::CellDecompositionPlanner& holonomic, const bench::ManeuverQuery& q)
 {
   const auto h0 = Clock::now();
-  const auto paths = bench::customiserHolonomicPaths(holonomic, v, q.start, q.goal, ALTERNATIVES);
+  const auto paths = bench::customiserHolonomicPaths(holonomic, v, q.start, q.goal);
   const double holonomic_ms = ms(Clock::now() - h0);
   const double rs = reedsSheppDistance(q.start, q.goal, v.min_radius_m);
   std::vector<Outcome> out;
@@ -97,23 +87,9 @@ int main(int argc, char** argv)
       loadVehicleLimits(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml"));
   const std::string data = std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/";
 
-  std::vector<Case> cases;
+  auto cases = bench::streetCases(vehicle, RTA_SOURCE_DIR, RTA_BENCH_MAPS_DIR);
   {
-    Case c{"corridor_turn @0.05 m", planning::loadMapServerMap(data + "corridor_turn.yaml"), {}};
-    c.queries.push_back({c.name, {1.0, 0.0, 0.0}, {1.0, 0.0, M_PI}});
-    cases.push_back(c);
-  }
-  for (const char* name : {"Berlin_0_256", "Boston_2_512"})
-  {
-    const std::string base = std::string(RTA_BENCH_MAPS_DIR) + "/" + name + ".map";
-    Case c{std::string(name) + " @0.1 m", planning::loadMovingAiMap(base, STREET_RESOLUTION_M), {}};
-    const FootprintChecker checker(c.grid, vehicle);
-    c.queries = bench::streetScenarios(c.grid, checker, planning::loadMovingAiScenarios(base + ".scen"), c.name,
-                                       SCENARIOS_PER_MAP);
-    cases.push_back(c);
-  }
-  {
-    Case c{"open ground @0.1 m", planning::loadMapServerMap(data + "open_ground.yaml"), {}};
+    bench::ManeuverCase c{"open ground @0.1 m", planning::loadMapServerMap(data + "open_ground.yaml"), {}};
     for (const auto& [start, goal] : loadPosePairs(data + "open_ground_pairs.csv"))
       c.queries.push_back({c.name, start, goal});
     cases.push_back(c);
@@ -123,16 +99,13 @@ int main(int argc, char** argv)
   int more_cusps = 0, both = 0;
   for (const auto& c : cases)
   {
-    planning::PlannerConfig hconfig;
-    hconfig.robot_radius_m = vehicle.footprint_half_width_m;
-    planning::CellDecompositionPlanner holonomic(hconfig);
-    holonomic.setMap(c.grid);
+    auto holonomic = bench::holonomicPlanner(vehicle, c.grid);
     ManeuverPlanner planner(vehicle, ManeuverPlannerConfig{});
     planner.setMap(c.grid);
     const bool is_open = c.name.rfind("open", 0) == 0;
     for (const auto& q : c.queries)
     {
-      const auto o = runQuery(vehicle, planner, holonomic, q);
+      const auto o = runQuery(vehicle, planner, *holonomic, q);
       for (std::size_t m = 0; m < o.size(); ++m)
         (is_open ? open : streets)[NAMES[m]].push_back(o[m]);
       if (!is_open && o[0].success && o[1].success)
@@ -145,7 +118,7 @@ int main(int argc, char** argv)
 
   nlohmann::json results = nlohmann::json::array();
   const std::string where = "corridor_turn U-turn (0.05 m) + Berlin_0_256 + Boston_2_512 (0.1 m per cell, " +
-                            std::to_string(SCENARIOS_PER_MAP) + " Moving AI scenarios each, as bench_maneuvers)";
+                            std::to_string(bench::STREET_SCENARIOS_PER_MAP) + " Moving AI scenarios each, as bench_maneuvers)";
   const auto& lattice = streets["lattice"];
   for (const char* name : NAMES)
   {
