@@ -437,11 +437,17 @@ public:
                std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers) const
   {
     const double steering = path_.steering(a.path_s_m, b.path_s_m);
-    const Path p = forwardTransfer(v_, checker_, a.pose, b.pose, radiusFor(steering));
-    if (p.empty())
-      return false;
-    add(p, steering, b, q, pieces, transfers);
-    return true;
+    // The largest angle first; gentler turns satisfy the inequality too and may miss an obstacle
+    // the tighter word's loop meets.
+    for (double scale : {1.0, 1.5, 2.0})
+    {
+      const Path p = forwardTransfer(v_, checker_, a.pose, b.pose, scale * radiusFor(steering));
+      if (p.empty())
+        continue;
+      add(p, std::atan(v_.wheelbase_m / (scale * radiusFor(steering))), b, q, pieces, transfers);
+      return true;
+    }
+    return false;
   }
 
   double radiusFor(double steering) const { return std::max(v_.min_radius_m, v_.wheelbase_m / std::tan(steering)); }

@@ -46,7 +46,7 @@ struct JiangTransfer
   std::size_t from = 0;       ///< index into JiangReport::configurations
   std::size_t to = 0;
   TransferKind kind = TransferKind::Direct;
-  double steering_rad = 0.0;  ///< steering limit of the transfer (reversals: full lock)
+  double steering_rad = 0.0;  ///< largest steering its arcs use: the limit, or a gentler retry (reversals: full lock)
   double length_m = 0.0;
   int cusps = 0;              ///< direction changes inside the transfer
 };
