@@ -102,6 +102,8 @@ foreach(area ${RTA_ALL_AREAS})
     include(${PROJECT_SOURCE_DIR}/cmake/${area}.cmake OPTIONAL)
   endif()
 endforeach()
+# The conversion layer of the areas above (their node targets link it).
+include(${PROJECT_SOURCE_DIR}/cmake/ros_io.cmake)
 
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

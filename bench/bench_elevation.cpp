@@ -19,7 +19,8 @@
 
 #include "rover_turn_assist/elevation/filters.h"
 #include "rover_turn_assist/elevation/mapper.h"
-#include "rover_turn_assist/nodes/elevation_mapper_node.h"
+#include "rover_turn_assist/ros_io/elevation.h"
+#include "rover_turn_assist/ros_io/occupancy_grid.h"
 
 #include "bench_machine.h"
 
@@ -257,9 +258,9 @@ int main(int argc, char** argv)
       [&] {
         mapper.integrate(pts);
         const auto out = mapper.compute("odom");
-        const auto map_msg = nodes::toMessage(out.map, {"mean", "variance", "count", "min", "max", "filtered", "class"},
-                                              ros::Time(0));
-        const auto grid_msg = nodes::toMessage(out.traversability, ros::Time(0));
+        const auto map_msg = ros_io::toMsg(out.map, {"mean", "variance", "count", "min", "max", "filtered", "class"},
+                                           ros::Time(0));
+        const auto grid_msg = ros_io::toMsg(out.traversability, ros::Time(0));
         bytes = map_msg.layers.size() * map_msg.layers[0].data.size() * 4 + grid_msg.data.size();
       },
       20);
@@ -281,9 +282,9 @@ int main(int argc, char** argv)
     lap(2);
     const auto trav = computeTraversability(snapshot, mapper.config().traversability);
     lap(3);
-    const auto map_msg = nodes::toMessage(snapshot, {"mean", "variance", "count", "min", "max", "filtered", "class"},
-                                          ros::Time(0));
-    const auto grid_msg = nodes::toMessage(trav, ros::Time(0));
+    const auto map_msg = ros_io::toMsg(snapshot, {"mean", "variance", "count", "min", "max", "filtered", "class"},
+                                       ros::Time(0));
+    const auto grid_msg = ros_io::toMsg(trav, ros::Time(0));
     lap(4);
   }
   char stages[200];

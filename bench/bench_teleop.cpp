@@ -13,7 +13,6 @@
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <netinet/in.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <unistd.h>
 
@@ -31,8 +30,9 @@
 
 #include "rover_turn_assist/Maneuver.h"
 #include "rover_turn_assist/ManeuverRefusal.h"
-#include "rover_turn_assist/nodes/elevation_mapper_node.h"
 #include "rover_turn_assist/planning/map_io.h"
+#include "rover_turn_assist/ros_io/geometry.h"
+#include "rover_turn_assist/ros_io/occupancy_grid.h"
 
 #include "bench_stats.h"
 
@@ -67,12 +67,7 @@ geometry_msgs::TransformStamped transform(const std::string& parent, const std::
   t.child_frame_id = child;
   t.transform.translation.x = x;
   t.transform.translation.y = y;
-  tf2::Quaternion q;
-  q.setRPY(0.0, 0.0, yaw);
-  t.transform.rotation.x = q.x();
-  t.transform.rotation.y = q.y();
-  t.transform.rotation.z = q.z();
-  t.transform.rotation.w = q.w();
+  t.transform.rotation = rover_turn_assist::ros_io::yawToQuaternionMsg(yaw);
   return t;
 }
 
@@ -133,7 +128,7 @@ int main(int argc, char** argv)
     const auto grid = rover_turn_assist::planning::loadMapServerMap(std::string(RTA_SOURCE_DIR) +
                                                                     "/test/data/maneuvers/corridor_turn.yaml");
     auto grid_pub = nh.advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
-    grid_pub.publish(rover_turn_assist::nodes::toMessage(grid, ros::Time::now()));
+    grid_pub.publish(rover_turn_assist::ros_io::toMsg(grid, ros::Time::now()));
     tf2_ros::StaticTransformBroadcaster tf;
     // The rover where rover_sim starts it in corridor_turn, facing the closed end.
     tf.sendTransform({transform("map", "odom", 0.0, 0.0, 0.0), transform("odom", "base_link", 1.0, 0.0, 0.0)});

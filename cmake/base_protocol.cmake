@@ -2,7 +2,8 @@
 # rover_sim, and c167_bridge_node.
 rta_core_library(rover_turn_assist_base_protocol src/base_protocol/frame.cpp src/base_protocol/messages.cpp
   src/base_protocol/device.cpp src/base_protocol/odometry.cpp src/base_protocol/maneuver_plan.cpp
-  src/base_protocol/twist_command.cpp)
+  src/base_protocol/twist_command.cpp src/base_protocol/maneuver_executor.cpp src/base_protocol/odometry_covariance.cpp
+  src/base_protocol/link_statistics.cpp)
 target_link_libraries(rover_turn_assist_base_protocol rover_turn_assist_common)
 
 rta_core_library(rover_turn_assist_c167_emulator src/sim/c167_emulator.cpp)
@@ -12,14 +13,16 @@ if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(base_protocol_unit_test SOURCES test/unit/base_protocol/frame_test.cpp
     test/unit/base_protocol/messages_test.cpp test/unit/base_protocol/c167_emulator_test.cpp
     test/unit/base_protocol/device_test.cpp test/unit/base_protocol/odometry_test.cpp
-    test/unit/base_protocol/twist_command_test.cpp
+    test/unit/base_protocol/twist_command_test.cpp test/unit/base_protocol/maneuver_executor_test.cpp
+    test/unit/base_protocol/odometry_covariance_test.cpp
     LIBS rover_turn_assist_c167_emulator rover_turn_assist_base_protocol rover_turn_assist_common)
 endif()
 
 # ROS layer: c167_bridge_node.
 add_library(rover_turn_assist_base_protocol_ros src/nodes/c167_bridge_node.cpp)
 rta_ros_target(rover_turn_assist_base_protocol_ros)
-target_link_libraries(rover_turn_assist_base_protocol_ros rover_turn_assist_base_protocol rover_turn_assist_node_params)
+target_link_libraries(rover_turn_assist_base_protocol_ros rover_turn_assist_base_protocol rover_turn_assist_node_params
+  rover_turn_assist_ros_io)
 install(TARGETS rover_turn_assist_base_protocol_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 

@@ -9,7 +9,7 @@ target_link_libraries(rover_turn_assist_cloud rover_turn_assist_common ${PCL_LIB
 # ROS layer: the two node classes (tf2, messages, diagnostics).
 add_library(rover_turn_assist_cloud_ros src/nodes/cloud_assembler_node.cpp src/nodes/mount_calibration_node.cpp)
 rta_ros_target(rover_turn_assist_cloud_ros)
-target_link_libraries(rover_turn_assist_cloud_ros rover_turn_assist_cloud rover_turn_assist_node_params)
+target_link_libraries(rover_turn_assist_cloud_ros rover_turn_assist_cloud rover_turn_assist_node_params rover_turn_assist_ros_io)
 
 add_executable(cloud_assembler_node src/nodes/cloud_assembler_node_main.cpp)
 target_link_libraries(cloud_assembler_node rover_turn_assist_cloud_ros)

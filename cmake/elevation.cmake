@@ -52,7 +52,8 @@ endif()
 # ROS layer.
 add_library(rover_turn_assist_elevation_node src/nodes/elevation_mapper_node.cpp)
 rta_ros_target(rover_turn_assist_elevation_node)
-target_link_libraries(rover_turn_assist_elevation_node rover_turn_assist_elevation rover_turn_assist_node_params)
+target_link_libraries(rover_turn_assist_elevation_node rover_turn_assist_elevation rover_turn_assist_node_params
+  rover_turn_assist_ros_io)
 install(TARGETS rover_turn_assist_elevation_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 add_executable(elevation_mapper_node src/nodes/elevation_mapper_node_main.cpp)
@@ -68,7 +69,7 @@ endif()
 add_executable(bench_elevation bench/bench_elevation.cpp)
 rta_source_dir(bench_elevation)
 target_compile_options(bench_elevation PRIVATE -O3)
-target_link_libraries(bench_elevation rover_turn_assist_elevation_node)
+target_link_libraries(bench_elevation rover_turn_assist_elevation rover_turn_assist_ros_io)
 
 # The whole pipeline on mars_yard needs the other areas' nodes.
 if(CATKIN_ENABLE_TESTING AND TARGET rover_sim AND TARGET cloud_assembler_node AND TARGET urg_tilt_scan_node

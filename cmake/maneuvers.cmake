@@ -24,7 +24,8 @@ endif()
 
 add_library(rover_turn_assist_customiser_node src/nodes/ackermann_path_customiser_node.cpp)
 rta_ros_target(rover_turn_assist_customiser_node)
-target_link_libraries(rover_turn_assist_customiser_node rover_turn_assist_maneuvers rover_turn_assist_node_params)
+target_link_libraries(rover_turn_assist_customiser_node rover_turn_assist_maneuvers rover_turn_assist_node_params
+  rover_turn_assist_ros_io)
 install(TARGETS rover_turn_assist_customiser_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 add_executable(ackermann_path_customiser_node src/nodes/ackermann_path_customiser_node_main.cpp)

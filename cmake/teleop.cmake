@@ -7,7 +7,8 @@ target_link_libraries(rover_turn_assist_teleop rover_turn_assist_maneuvers)
 add_library(rover_turn_assist_teleop_ros src/nodes/delay_relay_node.cpp src/nodes/operator_console_node.cpp
   src/nodes/operator_script.cpp)
 rta_ros_target(rover_turn_assist_teleop_ros)
-target_link_libraries(rover_turn_assist_teleop_ros rover_turn_assist_teleop rover_turn_assist_node_params)
+target_link_libraries(rover_turn_assist_teleop_ros rover_turn_assist_teleop rover_turn_assist_node_params
+  rover_turn_assist_ros_io)
 
 add_executable(delay_relay_node src/nodes/delay_relay_node_main.cpp)
 target_link_libraries(delay_relay_node rover_turn_assist_teleop_ros)
@@ -56,7 +57,7 @@ if(RTA_TELEOP_PIPELINE)
   target_compile_options(bench_teleop PRIVATE -O3)
   rta_ros_target(bench_teleop)
   rta_source_dir(bench_teleop)
-  target_link_libraries(bench_teleop rover_turn_assist_planning rover_turn_assist_elevation_node)
+  target_link_libraries(bench_teleop rover_turn_assist_planning rover_turn_assist_ros_io)
 endif()
 if(CATKIN_ENABLE_TESTING)
   if(RTA_TELEOP_PIPELINE)

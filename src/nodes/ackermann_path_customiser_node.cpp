@@ -14,6 +14,9 @@
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/refusal.h"
 #include "rover_turn_assist/nodes/params.h"
+#include "rover_turn_assist/ros_io/geometry.h"
+#include "rover_turn_assist/ros_io/maneuver_path.h"
+#include "rover_turn_assist/ros_io/occupancy_grid.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -93,23 +96,12 @@ uint8_t refusedByCode(mv::RefusedBy part)
   return ManeuverRefusal::INPUT;
 }
 
-geometry_msgs::Pose2D toPose2D(const mv::Pose2& p)
-{
-  geometry_msgs::Pose2D m;
-  m.x = p.x_m;
-  m.y = p.y_m;
-  m.theta = p.yaw_rad;
-  return m;
-}
-
 geometry_msgs::Pose toPoseMsg(const mv::Pose2& p)
 {
   geometry_msgs::Pose m;
   m.position.x = p.x_m;
   m.position.y = p.y_m;
-  tf2::Quaternion q;
-  q.setRPY(0.0, 0.0, p.yaw_rad);
-  m.orientation = tf2::toMsg(q);
+  m.orientation = ros_io::yawToQuaternionMsg(p.yaw_rad);
   return m;
 }
 
@@ -251,26 +243,9 @@ void AckermannPathCustomiserNode::followRover(const mv::Pose2& pose)
 
 void AckermannPathCustomiserNode::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg)
 {
-  const auto& q = msg->info.origin.orientation;
-  if (std::abs(tf2::getYaw(q)) > 1e-6)
-  {
-    ++bad_grids_;
-    ROS_ERROR_THROTTLE(10.0, "traversability: rotated grid origins are not supported; grid ignored");
-    return;
-  }
-  common::OccupancyGrid grid;
-  grid.frame_id = msg->header.frame_id;
-  grid.resolution_m = msg->info.resolution;
-  grid.width = static_cast<int>(msg->info.width);
-  grid.height = static_cast<int>(msg->info.height);
-  grid.origin_x_m = msg->info.origin.position.x;
-  grid.origin_y_m = msg->info.origin.position.y;
-  grid.data = msg->data;
   try
   {
-    if (!grid.consistent())
-      throw DataError(std::to_string(grid.data.size()) + " values for " + std::to_string(grid.width) + " x " +
-                      std::to_string(grid.height) + " cells");
+    const common::OccupancyGrid grid = ros_io::fromMsg(*msg);
     grid_->setReceived(grid);
     planner_->setMap(grid_->grid());
     grid_frame_ = grid.frame_id;
@@ -439,23 +414,14 @@ AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::plan(
   m.header.stamp = ros::Time::now();
   m.header.frame_id = grid_frame_;
   m.method = mv::toString(r.method);
-  m.start = toPose2D(start);
-  m.goal = toPose2D(goal);
+  m.start = ros_io::toPose2DMsg(start);
+  m.goal = ros_io::toPose2DMsg(goal);
   m.metrics.planning_time_s = r.metrics.planning_time_s;
   if (r.error != mv::ManeuverError::Ok)
     return o;
   m.id = next_id_++;
   for (const auto& s : r.path.segments)
-  {
-    ManeuverSegment seg;
-    seg.type = s.type == mv::SegmentType::Arc ? ManeuverSegment::ARC : ManeuverSegment::STRAIGHT;
-    seg.direction = s.direction > 0 ? ManeuverSegment::FORWARD : ManeuverSegment::REVERSE;
-    seg.steering_rad = s.steering_rad;
-    seg.curvature_1pm = s.curvature_1pm;
-    seg.length_m = s.length_m;
-    seg.start_pose = toPose2D(s.start);
-    m.segments.push_back(seg);
-  }
+    m.segments.push_back(ros_io::toMsg(s));
   m.metrics.length_m = r.metrics.length_m;
   m.metrics.cusps = static_cast<uint32_t>(r.metrics.cusps);
   m.metrics.max_curvature_1pm = r.metrics.max_curvature_1pm;
@@ -558,7 +524,7 @@ void AckermannPathCustomiserNode::publish(const Maneuver& maneuver, const mv::Pa
       cusps.points.push_back(point(path.segments[i].start.x_m, path.segments[i].start.y_m));
       addFootprint(at_cusps, v, path.segments[i].start);
     }
-  addFootprint(at_goal, v, {maneuver.goal.x, maneuver.goal.y, maneuver.goal.theta});
+  addFootprint(at_goal, v, ros_io::toPose2(maneuver.goal));
   auto text = marker(maneuver.header, "summary", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.15, 1.0f,
                      1.0f, 1.0f, 1.0f);
   text.pose.position.x = maneuver.goal.x;

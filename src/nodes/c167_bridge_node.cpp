@@ -4,7 +4,6 @@
 #include <sensor_msgs/BatteryState.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
-#include <tf2/LinearMath/Quaternion.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,10 +13,13 @@
 #include <limits>
 #include <optional>
 
+#include "rover_turn_assist/base_protocol/odometry_covariance.h"
 #include "rover_turn_assist/base_protocol/twist_command.h"
 #include "rover_turn_assist/common/errors.h"
-#include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/common/serial_port.h"
+#include "rover_turn_assist/nodes/params.h"
+#include "rover_turn_assist/ros_io/geometry.h"
+#include "rover_turn_assist/ros_io/maneuver.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -37,52 +39,31 @@ void requireRange(const ros::NodeHandle& pnh, const std::string& name, double va
                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
-geometry_msgs::Quaternion toQuaternion(double roll, double pitch, double yaw)
-{
-  tf2::Quaternion q;
-  q.setRPY(roll, pitch, yaw);
-  geometry_msgs::Quaternion out;
-  out.x = q.x();
-  out.y = q.y();
-  out.z = q.z();
-  out.w = q.w();
-  return out;
-}
-
-// Variances for quantities the rover does not observe: large, so fusion ignores them.
-constexpr double UNOBSERVED_VAR = 1e6;
-
 // Where this node leaves its odometry for a restarted process (same ROS master, same C167 power
 // cycle), and how often: the encoders cover the motion after the last write.
 constexpr const char* CHECKPOINT_PARAM = "odometry_checkpoint";
 constexpr double CHECKPOINT_PERIOD_S = 0.25;
 
-// The C167 brakes at this rate when its watchdog trips (docs/c167_protocol.md, section 5).
-constexpr double WATCHDOG_BRAKING_MPS2 = 1.0;
-
-// What the odometry may assume across a link outage: the rover is never driven faster than this
-// node commands, and without this node's frames the C167 stops it. The longest it can keep going
-// unheard: the telemetry timeout (one-way loss: heartbeats still arrive) plus the watchdog.
-bp::OutageLimits outageLimits(const C167BridgeConfig& c, const common::VehicleGeometry& g, const bp::HelloAck& info)
+bp::OutageModelInput outageModel(const C167BridgeConfig& c, const common::VehicleGeometry& g, const bp::HelloAck& info)
 {
-  bp::OutageLimits l;
-  l.max_speed_mps = std::max(c.max_speed_mps, c.max_reverse_speed_mps);
-  l.max_curvature_1pm = std::tan(c.max_steering_rad) / g.wheelbase_m;
-  l.unknown_motion_m = l.max_speed_mps * (c.telemetry_timeout_s + info.watchdog_s) +
-                       l.max_speed_mps * l.max_speed_mps / (2.0 * WATCHDOG_BRAKING_MPS2);
-  return l;
+  bp::OutageModelInput m;
+  m.max_speed_mps = c.max_speed_mps;
+  m.max_reverse_speed_mps = c.max_reverse_speed_mps;
+  m.max_steering_rad = c.max_steering_rad;
+  m.wheelbase_m = g.wheelbase_m;
+  m.telemetry_timeout_s = c.telemetry_timeout_s;
+  m.watchdog_s = info.watchdog_s;
+  return m;
 }
 
-void accumulate(bp::LinkStats& total, const bp::LinkStats& s)
+bp::ExecutorConfig executorConfig(const C167BridgeConfig& c, const common::VehicleGeometry& g)
 {
-  total.frames_ok += s.frames_ok;
-  total.crc_errors += s.crc_errors;
-  total.length_errors += s.length_errors;
-  total.unknown_ids += s.unknown_ids;
-  total.sequence_gaps += s.sequence_gaps;
-  total.garbage_bytes += s.garbage_bytes;
-  total.nacks += s.nacks;
-  total.telemetry_frames += s.telemetry_frames;
+  bp::ExecutorConfig e;
+  e.limits.wheelbase_m = g.wheelbase_m;
+  e.limits.max_steering_rad = c.max_steering_rad;
+  e.maneuver_speed_mps = c.maneuver_speed_mps;
+  e.max_reverse_speed_mps = c.max_reverse_speed_mps;
+  return e;
 }
 }  // namespace
 
@@ -145,11 +126,9 @@ C167BridgeNode::C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     geometry_(vehicleFromParamServer(nh)),
     config_(loadC167BridgeConfig(pnh, geometry_)),
     updater_(nh, pnh),
-    odometry_(geometry_.track_m, geometry_.wheelbase_m, 2000.0)
+    odometry_(geometry_.track_m, geometry_.wheelbase_m, 2000.0),
+    executor_(executorConfig(config_, geometry_))
 {
-  limits_.wheelbase_m = geometry_.wheelbase_m;
-  limits_.max_steering_rad = config_.max_steering_rad;
-
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 50);
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
@@ -261,7 +240,7 @@ void C167BridgeNode::ioLoop()
       serviceManeuver();
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        stats_ = device_->stats();
+        link_stats_.update(device_->stats());
       }
       if (steadyNowS() - last_telemetry_s_ > config_.telemetry_timeout_s)
         throw TimeoutError("no telemetry for " + std::to_string(config_.telemetry_timeout_s) + " s");
@@ -312,7 +291,7 @@ void C167BridgeNode::tryConnect()
   try
   {
     odometry_.setTicksPerM(info.encoder_ticks_per_m);
-    odometry_.setOutageLimits(outageLimits(config_, geometry_, info));
+    odometry_.setOutageLimits(bp::outageLimits(outageModel(config_, geometry_, info)));
   }
   catch (const ConfigError& e)
   {
@@ -329,7 +308,7 @@ void C167BridgeNode::tryConnect()
   telemetry_rate_min_hz_ = 0.9 * info.telemetry_rate_hz;
   telemetry_rate_max_hz_ = 1.1 * info.telemetry_rate_hz;
   connected_ = true;
-  ++connects_;
+  link_stats_.connected();
   ROS_INFO("c167_bridge: connected to C167 on %s (protocol %u.%u, firmware build %u, watchdog %.2f s)",
            config_.port.c_str(), info.major, info.minor, info.firmware_build, info.watchdog_s);
 }
@@ -345,13 +324,11 @@ void C167BridgeNode::linkLost(const std::string& why)
   {
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  accumulate(stats_total_, device_->stats());
-  stats_ = bp::LinkStats{};
+  link_stats_.lost(device_->stats());
   device_.reset();
   connected_ = false;
-  ++link_losses_;
   last_error_ = why;
-  failManeuverLocked("C167 link lost: " + why);
+  executor_.fail("C167 link lost: " + why);
   ROS_ERROR_THROTTLE(1.0, "c167_bridge: C167 link lost (%s); reconnecting", why.c_str());
   next_connect_s_ = steadyNowS() + config_.reconnect_period_s;
 }
@@ -410,43 +387,7 @@ void C167BridgeNode::onTelemetry(const bp::Telemetry& t)
     if (const auto& join = odometry_.lastJoin())
       reportJoinLocked(*join);
 
-    if (run_ && (run_->state == ManeuverRun::State::RUNNING || run_->state == ManeuverRun::State::STOPPING))
-    {
-      ManeuverRun& m = *run_;
-      const std::uint16_t first = m.ids.front();
-      const std::uint16_t last = m.ids.back();
-      if (t.last_completed_segment_id >= first && t.last_completed_segment_id <= last)
-      {
-        m.completed = std::max<std::size_t>(m.completed, t.last_completed_segment_id - first + 1u);
-        m.seen_running = true;
-      }
-      double done = 0.0;
-      for (std::size_t i = 0; i < m.completed && i < m.plan.size(); ++i)
-        done += std::abs(m.plan[i].distance_m);
-      if (m.completed < m.ids.size() && t.active_segment_id == m.ids[m.completed])
-      {
-        m.seen_running = true;
-        done += std::min(t.active_progress_m, std::abs(m.plan[m.completed].distance_m));
-      }
-      m.progress_m = done;
-      const bool moving = t.status & bp::status::MOVING;
-      if (m.state == ManeuverRun::State::STOPPING)
-      {
-        m.stopped = m.abort_sent && !moving;
-      }
-      else if (t.faults & bp::fault::COLLISION)
-      {
-        failManeuverLocked("the C167 reports a collision");
-      }
-      else if (m.seen_running && (t.faults & bp::fault::SEGMENT_ABORTED))
-      {
-        failManeuverLocked("the C167 dropped the segment queue");
-      }
-      else if (m.completed == m.ids.size() && !moving)
-      {
-        m.state = ManeuverRun::State::SUCCEEDED;
-      }
-    }
+    executor_.onTelemetry(t);
   }
   publishState(t);
 }
@@ -505,71 +446,36 @@ void C167BridgeNode::serviceDrive()
 
 void C167BridgeNode::serviceManeuver()
 {
-  std::shared_ptr<ManeuverRun> run;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    run = run_;
-  }
-  if (!run)
-    return;
   std::unique_lock<std::mutex> lock(mutex_);
-  if ((run->abort_requested || run->state == ManeuverRun::State::FAILED) && !run->abort_sent)
+  if (executor_.takeAbort())
   {
-    run->abort_sent = true;
     lock.unlock();
     device_->request(bp::Abort{}, config_.command_timeout_s);
     return;
   }
-  if (run->state != ManeuverRun::State::RUNNING)
-    return;
-  if (run->sent == 0 && drive_moving_)
+  const std::size_t capacity = device_->info().queue_capacity;
+  std::vector<bp::Segment> next = executor_.nextSegments(capacity);
+  if (!next.empty() && executor_.sentCount() == 0 && drive_moving_)
   {
     // A teleop DRIVE would make the C167 refuse the segments (BUSY): stop it first.
     lock.unlock();
     device_->request(bp::Drive{0.0, 0.0}, config_.command_timeout_s);
     drive_moving_ = false;
     lock.lock();
+    next = executor_.nextSegments(capacity);
   }
-  const std::size_t window = static_cast<std::size_t>(device_->info().queue_capacity) + 1;
-  while (run->state == ManeuverRun::State::RUNNING && !run->abort_requested && run->sent < run->plan.size() &&
-         run->sent - run->completed < window)
+  // One at a time: a cancel or a fault between two requests stops the stream.
+  while (!next.empty())
   {
-    const std::size_t i = run->sent;
-    bp::Segment seg;
-    seg.segment_id = run->ids[i];
-    seg.distance_m = run->plan[i].distance_m;
-    seg.steering_rad = run->plan[i].steering_rad;
-    seg.speed_mps = seg.distance_m < 0.0 ? std::min(config_.maneuver_speed_mps, config_.max_reverse_speed_mps)
-                                         : config_.maneuver_speed_mps;
+    const bp::Segment seg = next.front();
     lock.unlock();
     const auto nack = device_->request(seg, config_.command_timeout_s);
     lock.lock();
+    executor_.segmentSent(nack ? std::optional<std::uint8_t>(nack->reason) : std::nullopt);
     if (nack)
-    {
-      failManeuverLocked("the C167 refused segment " + std::to_string(i) + ": " + bp::nackReasonName(nack->reason));
       return;
-    }
-    ++run->sent;
+    next = executor_.nextSegments(capacity);
   }
-}
-
-void C167BridgeNode::failManeuverLocked(const std::string& why)
-{
-  if (!run_ || run_->state == ManeuverRun::State::SUCCEEDED || run_->state == ManeuverRun::State::FAILED)
-    return;
-  run_->state = ManeuverRun::State::FAILED;
-  run_->message = why;
-}
-
-std::uint16_t C167BridgeNode::nextSegmentIdLocked(std::size_t count)
-{
-  // Ids of one maneuver are consecutive and never wrap inside it, so "last completed" maps to an
-  // index by subtraction; restarting at 1 cannot collide with the previous maneuver's last id.
-  if (next_segment_id_ + count > 65535u)
-    next_segment_id_ = 1;
-  const std::uint16_t first = next_segment_id_;
-  next_segment_id_ = static_cast<std::uint16_t>(next_segment_id_ + count);
-  return first;
 }
 
 void C167BridgeNode::publishState(const bp::Telemetry& t)
@@ -587,17 +493,13 @@ void C167BridgeNode::publishState(const bp::Telemetry& t)
   o.child_frame_id = config_.base_frame;
   o.pose.pose.position.x = odo.pose.x_m;
   o.pose.pose.position.y = odo.pose.y_m;
-  o.pose.pose.orientation = toQuaternion(0.0, 0.0, odo.pose.yaw_rad);
-  const bp::PoseStdDev sigma = bp::poseStdDev(odo);
-  o.pose.covariance[0] = o.pose.covariance[7] = sigma.xy_m * sigma.xy_m;
-  o.pose.covariance[14] = o.pose.covariance[21] = o.pose.covariance[28] = UNOBSERVED_VAR;
-  o.pose.covariance[35] = sigma.yaw_rad * sigma.yaw_rad;
+  o.pose.pose.orientation = ros_io::toQuaternionMsg(0.0, 0.0, odo.pose.yaw_rad);
+  const auto pose_cov = bp::poseCovariance(odo);
+  std::copy(pose_cov.begin(), pose_cov.end(), o.pose.covariance.begin());
   o.twist.twist.linear.x = odo.speed_mps;
   o.twist.twist.angular.z = odo.yaw_rate_rad_s;
-  o.twist.covariance[0] = 1e-4;
-  o.twist.covariance[7] = 1e-4;  // Ackermann: no sideways motion
-  o.twist.covariance[14] = o.twist.covariance[21] = o.twist.covariance[28] = UNOBSERVED_VAR;
-  o.twist.covariance[35] = 1e-4;
+  const auto twist_cov = bp::twistCovariance();
+  std::copy(twist_cov.begin(), twist_cov.end(), o.twist.covariance.begin());
   odom_pub_.publish(o);
 
   if (config_.publish_tf)
@@ -625,12 +527,12 @@ void C167BridgeNode::publishState(const bp::Telemetry& t)
   sensor_msgs::Imu imu;
   imu.header.stamp = stamp;
   imu.header.frame_id = config_.base_frame;
-  imu.orientation = toQuaternion(t.roll_rad, t.pitch_rad, odo.pose.yaw_rad);
-  imu.orientation_covariance[0] = imu.orientation_covariance[4] = 1e-4;  // inclinometer
-  imu.orientation_covariance[8] = sigma.yaw_rad * sigma.yaw_rad;        // yaw from odometry
+  imu.orientation = ros_io::toQuaternionMsg(t.roll_rad, t.pitch_rad, odo.pose.yaw_rad);
+  const auto orientation_cov = bp::imuOrientationCovariance(odo);
+  std::copy(orientation_cov.begin(), orientation_cov.end(), imu.orientation_covariance.begin());
   imu.angular_velocity.z = t.gyro_z_rad_s;
-  imu.angular_velocity_covariance[0] = imu.angular_velocity_covariance[4] = UNOBSERVED_VAR;
-  imu.angular_velocity_covariance[8] = 1e-4;
+  const auto rate_cov = bp::imuAngularVelocityCovariance();
+  std::copy(rate_cov.begin(), rate_cov.end(), imu.angular_velocity_covariance.begin());
   imu.linear_acceleration_covariance[0] = -1.0;  // no accelerometer (sensor_msgs/Imu convention)
   imu_pub_.publish(imu);
 
@@ -694,14 +596,14 @@ void C167BridgeNode::applyDrive(double speed_mps, double steering_rad, const cha
   if (speed != speed_mps || steering != steering_rad)
     ROS_WARN_THROTTLE(5.0, "c167_bridge: %s clamped to the limits (%.3f m/s, %.3f rad)", source, speed, steering);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (estop_ || (run_ && speed != 0.0))
+  if (estop_ || (executor_.active() && speed != 0.0))
   {
     ++refused_commands_;
     ROS_WARN_THROTTLE(1.0, "c167_bridge: %s refused: %s", source,
                       estop_ ? "emergency stop is active" : "a maneuver is running");
     return;
   }
-  if (run_)
+  if (executor_.active())
     return;  // a zero command must not interfere with a running maneuver either
   drive_cmd_.speed_mps = speed;
   drive_cmd_.steering_rad = steering;
@@ -790,7 +692,7 @@ bool C167BridgeNode::onEmergencyStop(std_srvs::Trigger::Request&, std_srvs::Trig
     std::lock_guard<std::mutex> lock(mutex_);
     estop_ = true;
     drive_pending_ = false;
-    failManeuverLocked("emergency stop");
+    executor_.fail("emergency stop");
     connected = connected_;
   }
   post(
@@ -853,50 +755,16 @@ void C167BridgeNode::onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr
 {
   rover_turn_assist::ExecuteManeuverResult result;
   result.success = false;
-  std::vector<bp::ManeuverSegmentSpec> specs;
-  for (const auto& s : goal->maneuver.segments)
-  {
-    bp::ManeuverSegmentSpec spec;
-    spec.type = s.type;
-    spec.direction = s.direction;
-    spec.steering_rad = s.steering_rad;
-    spec.curvature_1pm = s.curvature_1pm;
-    spec.length_m = s.length_m;
-    specs.push_back(spec);
-  }
-  std::shared_ptr<ManeuverRun> run = std::make_shared<ManeuverRun>();
-  try
-  {
-    run->plan = bp::planManeuver(specs, limits_);
-  }
-  catch (const DataError& e)
-  {
-    result.message = std::string("maneuver rejected: ") + e.what();
-    ROS_WARN("c167_bridge: %s", result.message.c_str());
-    action_server_->setAborted(result, result.message);
-    return;
-  }
-  run->total_m = bp::planLength(run->plan);
+  std::size_t segments;
+  double total_m;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (estop_)
-      result.message = "maneuver rejected: emergency stop is active (call clear_emergency_stop)";
-    else if (!connected_ || !have_telemetry_)
-      result.message = "maneuver rejected: the C167 link is down";
-    else if (latest_.faults & (bp::fault::COLLISION | bp::fault::WATCHDOG))
-      result.message = "maneuver rejected: C167 faults latched (" + bp::faultNames(latest_.faults) +
-                       "); call clear_emergency_stop";
-    else if (run_)
-      result.message = "maneuver rejected: another maneuver is running";
+    result.message = executor_.start(ros_io::toSegmentSpecs(goal->maneuver),
+                                     {estop_, connected_ && have_telemetry_, latest_.faults}, odometry_.state().pose);
     if (result.message.empty())
-    {
-      const std::uint16_t first = nextSegmentIdLocked(run->plan.size());
-      for (std::size_t i = 0; i < run->plan.size(); ++i)
-        run->ids.push_back(static_cast<std::uint16_t>(first + i));
-      run->start_odom = odometry_.state().pose;
       drive_pending_ = false;
-      run_ = run;
-    }
+    segments = executor_.segmentCount();
+    total_m = executor_.totalLength();
   }
   if (!result.message.empty())
   {
@@ -905,14 +773,7 @@ void C167BridgeNode::onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr
     return;
   }
   ROS_INFO("c167_bridge: executing maneuver %u (%s, %zu segments, %.2f m)", goal->maneuver.id,
-           goal->maneuver.method.c_str(), run->plan.size(), run->total_m);
-
-  const auto errors = [&](double progress_m, double& position_m, double& heading_rad) {
-    const bp::PlanarPose planned = bp::plannedPoseAt(run->plan, progress_m);
-    const bp::PlanarPose actual = bp::relativePose(run->start_odom, odometry_.state().pose);
-    position_m = std::hypot(actual.x_m - planned.x_m, actual.y_m - planned.y_m);
-    heading_rad = std::remainder(actual.yaw_rad - planned.yaw_rad, 2.0 * M_PI);
-  };
+           goal->maneuver.method.c_str(), segments, total_m);
 
   ros::WallRate rate(20.0);
   while (true)
@@ -920,43 +781,33 @@ void C167BridgeNode::onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr
     if (!ros::ok() || !running_)
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      run->abort_requested = true;
-      failManeuverLocked("node shutting down");
+      executor_.fail("node shutting down");
     }
-    // onPreempt() normally got there first; this covers a cancel that arrived before run_ was set.
+    // onPreempt() normally got there first; this covers a cancel that arrived before the run started.
     if (action_server_->isPreemptRequested())
       onPreempt();
-    rover_turn_assist::ExecuteManeuverFeedback feedback;
-    ManeuverRun::State state;
-    bool canceled;
+    std::optional<bp::ManeuverOutcome> outcome;
+    bp::ManeuverFeedback f;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      state = run->state;
-      canceled = run->canceled;
-      if (state == ManeuverRun::State::STOPPING && (run->stopped || !connected_))
-        state = ManeuverRun::State::FAILED;
-      feedback.segment_index = static_cast<std::uint32_t>(std::min(run->completed, run->plan.size() - 1));
-      feedback.progress = run->total_m > 0.0 ? run->progress_m / run->total_m : 0.0;
-      errors(run->progress_m, feedback.position_error_m, feedback.heading_error_rad);
-      if (state != ManeuverRun::State::RUNNING && state != ManeuverRun::State::STOPPING)
+      const bp::PlanarPose pose = odometry_.state().pose;
+      outcome = executor_.outcome(pose, connected_);
+      if (!outcome)
+        f = executor_.feedback(pose);
+    }
+    if (outcome)
+    {
+      result.message = outcome->message;
+      result.final_position_error_m = outcome->final_position_error_m;
+      result.final_heading_error_rad = outcome->final_heading_error_rad;
+      if (outcome->kind == bp::ManeuverOutcome::Kind::SUCCEEDED)
       {
-        errors(run->total_m, result.final_position_error_m, result.final_heading_error_rad);
-        result.message = run->message;
-        run_.reset();
+        result.success = true;
+        ROS_INFO("c167_bridge: maneuver %u completed (odometry error %.3f m, %.3f rad)", goal->maneuver.id,
+                 result.final_position_error_m, result.final_heading_error_rad);
+        action_server_->setSucceeded(result, result.message);
       }
-    }
-    if (state == ManeuverRun::State::SUCCEEDED)
-    {
-      result.success = true;
-      result.message = "maneuver completed";
-      ROS_INFO("c167_bridge: maneuver %u completed (odometry error %.3f m, %.3f rad)", goal->maneuver.id,
-               result.final_position_error_m, result.final_heading_error_rad);
-      action_server_->setSucceeded(result, result.message);
-      return;
-    }
-    if (state == ManeuverRun::State::FAILED)
-    {
-      if (canceled)
+      else if (outcome->kind == bp::ManeuverOutcome::Kind::CANCELED)
       {
         action_server_->setPreempted(result, result.message);
       }
@@ -967,6 +818,11 @@ void C167BridgeNode::onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr
       }
       return;
     }
+    rover_turn_assist::ExecuteManeuverFeedback feedback;
+    feedback.segment_index = static_cast<std::uint32_t>(f.segment_index);
+    feedback.progress = f.progress;
+    feedback.position_error_m = f.position_error_m;
+    feedback.heading_error_rad = f.heading_error_rad;
     action_server_->publishFeedback(feedback);
     rate.sleep();
   }
@@ -977,20 +833,13 @@ void C167BridgeNode::onPreempt()
   // Called on a spinner thread as soon as the cancel arrives, so the ABORT does not wait for the
   // 20 Hz loop of onGoal().
   std::lock_guard<std::mutex> lock(mutex_);
-  if (run_ && run_->state == ManeuverRun::State::RUNNING)
-  {
-    run_->abort_requested = true;
-    run_->canceled = true;
-    run_->state = ManeuverRun::State::STOPPING;
-    run_->message = "canceled";
-  }
+  executor_.cancel();
 }
 
 void C167BridgeNode::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& stat)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  bp::LinkStats total = stats_total_;
-  accumulate(total, stats_);
+  const bp::LinkStats total = link_stats_.total();
   const std::uint16_t faults = have_telemetry_ && connected_ ? latest_.faults : 0;
   if (!connected_)
     stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "C167 link down: " + last_error_);
@@ -1004,8 +853,8 @@ void C167BridgeNode::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s
     stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "connected");
   stat.add("port", config_.port);
   stat.add("connected", connected_);
-  stat.add("connects", connects_);
-  stat.add("link losses", link_losses_);
+  stat.add("connects", link_stats_.connects());
+  stat.add("link losses", link_stats_.losses());
   stat.add("last error", last_error_);
   stat.add("emergency stop", estop_);
   stat.add("fault flags", bp::faultNames(faults));
@@ -1023,6 +872,6 @@ void C167BridgeNode::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s
   stat.add("odometry outages bridged", odometry_.bridgedOutages());
   stat.add("odometry fresh references", odometry_.freshReferences());
   stat.add("odometry last reconnect", last_join_.empty() ? std::string("none") : last_join_);
-  stat.add("maneuver running", static_cast<bool>(run_));
+  stat.add("maneuver running", executor_.active());
 }
 }  // namespace rover_turn_assist::nodes

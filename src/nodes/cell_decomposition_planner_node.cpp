@@ -1,6 +1,5 @@
 #include "rover_turn_assist/nodes/cell_decomposition_planner_node.h"
 
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
@@ -9,6 +8,8 @@
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/nodes/params.h"
+#include "rover_turn_assist/ros_io/geometry.h"
+#include "rover_turn_assist/ros_io/occupancy_grid.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -109,23 +110,7 @@ void CellDecompositionPlannerNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr
 {
   try
   {
-    const auto& q = msg->info.origin.orientation;
-    const double yaw = tf2::getYaw(tf2::Quaternion(q.x, q.y, q.z, q.w));
-    if (!std::isfinite(yaw) || std::abs(yaw) > 1e-6)
-      throw DataError("map: origin is rotated (yaw " + std::to_string(yaw) + " rad); only axis-aligned maps are supported");
-    common::OccupancyGrid grid;
-    grid.frame_id = msg->header.frame_id;
-    grid.resolution_m = msg->info.resolution;
-    grid.width = static_cast<int>(std::min<std::uint32_t>(msg->info.width, 1u << 30));
-    grid.height = static_cast<int>(std::min<std::uint32_t>(msg->info.height, 1u << 30));
-    grid.origin_x_m = msg->info.origin.position.x;
-    grid.origin_y_m = msg->info.origin.position.y;
-    grid.data = msg->data;
-    if (grid.frame_id.empty())
-      throw DataError("map: header.frame_id is empty");
-    if (!grid.consistent())
-      throw DataError("map: " + std::to_string(grid.data.size()) + " data values for " +
-                      std::to_string(grid.width) + " x " + std::to_string(grid.height) + " cells");
+    const common::OccupancyGrid grid = ros_io::fromMsg(*msg);
     map_frame_ = grid.frame_id;
     map_->setReceived(grid);
     followRover(true);
@@ -230,10 +215,8 @@ bool CellDecompositionPlannerNode::onPlan(PlanHolonomic::Request& req, PlanHolon
             if (i + 1 < hp.waypoints.size())
             {
               // Heading of each waypoint: the direction of the next leg (what the customiser aligns to).
-              tf2::Quaternion q;
-              q.setRPY(0.0, 0.0, std::atan2(hp.waypoints[i + 1].y_m - hp.waypoints[i].y_m,
-                                            hp.waypoints[i + 1].x_m - hp.waypoints[i].x_m));
-              pose.pose.orientation = tf2::toMsg(q);
+              pose.pose.orientation = ros_io::yawToQuaternionMsg(std::atan2(
+                  hp.waypoints[i + 1].y_m - hp.waypoints[i].y_m, hp.waypoints[i + 1].x_m - hp.waypoints[i].x_m));
             }
             else
               pose.pose.orientation = goal.pose.orientation;

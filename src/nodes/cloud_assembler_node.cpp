@@ -8,6 +8,7 @@
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/nodes/params.h"
+#include "rover_turn_assist/ros_io/laser_scan.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -30,18 +31,6 @@ double TiltReference::tiltOf(const Eigen::Matrix3d& R_tilt_base_laser) const
   return std::atan2(0.5 * s.dot(axis), 0.5 * (R.trace() - 1.0));
 }
 
-cloud::ScanRays toScanRays(const sensor_msgs::LaserScan& scan)
-{
-  cloud::ScanRays r;
-  r.angle_min_rad = scan.angle_min;
-  r.angle_increment_rad = scan.angle_increment;
-  r.time_increment_s = scan.time_increment;
-  r.range_min_m = scan.range_min;
-  r.range_max_m = scan.range_max;
-  r.ranges_m = scan.ranges;
-  return r;
-}
-
 std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
                              const std::string& fixed_frame, const TiltReference& tilt,
                              std::vector<cloud::SweepPoint>& out)
@@ -59,7 +48,7 @@ std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::Buff
     k.tilt_rad = tilt.tiltOf(tf2::transformToEigen(tf.lookupTransform(tilt.tilt_base_frame, laser, t)).linear());
     knots.push_back(k);
   }
-  return cloud::projectScan(toScanRays(scan), knots, out);
+  return cloud::projectScan(ros_io::toScanRays(scan), knots, out);
 }
 
 sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const std::string& frame_id)

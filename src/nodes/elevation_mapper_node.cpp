@@ -15,6 +15,8 @@
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/map_io.h"
 #include "rover_turn_assist/nodes/params.h"
+#include "rover_turn_assist/ros_io/elevation.h"
+#include "rover_turn_assist/ros_io/occupancy_grid.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -53,105 +55,6 @@ void finiteRange(const std::vector<float>& v, float& lo, float& hi)
     hi = lo + 1.0f;
 }
 }  // namespace
-
-ParamMap toParamMap(const XmlRpc::XmlRpcValue& value_in, const std::string& context)
-{
-  XmlRpc::XmlRpcValue value = value_in;  // XmlRpc's accessors are not const
-  ParamMap p(context);
-  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct)
-    throw ConfigError(context + ": expected a map of parameters");
-  for (auto it = value.begin(); it != value.end(); ++it)
-  {
-    XmlRpc::XmlRpcValue& v = it->second;
-    switch (v.getType())
-    {
-      case XmlRpc::XmlRpcValue::TypeBoolean:
-        p.set(it->first, static_cast<bool>(v));
-        break;
-      case XmlRpc::XmlRpcValue::TypeInt:
-        p.set(it->first, static_cast<long>(static_cast<int>(v)));
-        break;
-      case XmlRpc::XmlRpcValue::TypeDouble:
-        p.set(it->first, static_cast<double>(v));
-        break;
-      case XmlRpc::XmlRpcValue::TypeString:
-        p.set(it->first, static_cast<std::string>(v));
-        break;
-      default:
-        throw ConfigError(context + ": parameter '" + it->first + "' must be a scalar");
-    }
-  }
-  return p;
-}
-
-std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list_in)
-{
-  XmlRpc::XmlRpcValue list = list_in;
-  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray)
-    throw ConfigError("elevation_filters must be a list of {name, type, params}");
-  std::vector<elevation::FilterSpec> specs;
-  for (int i = 0; i < list.size(); ++i)
-  {
-    XmlRpc::XmlRpcValue& e = list[i];
-    const std::string where = "elevation_filters[" + std::to_string(i) + "]";
-    if (e.getType() != XmlRpc::XmlRpcValue::TypeStruct)
-      throw ConfigError(where + " must be a map");
-    for (auto it = e.begin(); it != e.end(); ++it)
-      if (it->first != "name" && it->first != "type" && it->first != "params")
-        throw ConfigError(where + ": unknown key '" + it->first + "'");
-    if (!e.hasMember("name") || e["name"].getType() != XmlRpc::XmlRpcValue::TypeString || !e.hasMember("type") ||
-        e["type"].getType() != XmlRpc::XmlRpcValue::TypeString)
-      throw ConfigError(where + " needs string name and type");
-    elevation::FilterSpec s;
-    s.name = static_cast<std::string>(e["name"]);
-    s.type = static_cast<std::string>(e["type"]);
-    if (e.hasMember("params"))
-      s.params = toParamMap(e["params"], "filter '" + s.name + "'");
-    specs.push_back(std::move(s));
-  }
-  return specs;
-}
-
-rover_turn_assist::ElevationMap toMessage(const ElevationMap& map, const std::vector<std::string>& layers,
-                                          const ros::Time& stamp)
-{
-  rover_turn_assist::ElevationMap msg;
-  const auto& g = map.geometry();
-  msg.header.stamp = stamp;
-  msg.header.frame_id = map.frame_id;
-  msg.resolution_m = g.resolution_m;
-  msg.width = static_cast<std::uint32_t>(g.width);
-  msg.height = static_cast<std::uint32_t>(g.height);
-  msg.origin.position.x = g.origin_x_m;
-  msg.origin.position.y = g.origin_y_m;
-  msg.origin.orientation.w = 1.0;
-  for (const auto& name : layers.empty() ? map.names() : layers)
-  {
-    if (!map.has(name))
-      continue;  // e.g. filtered before the first chain run
-    rover_turn_assist::ElevationLayer l;
-    l.name = name;
-    l.data = map.layer(name);
-    msg.layers.push_back(std::move(l));
-  }
-  return msg;
-}
-
-nav_msgs::OccupancyGrid toMessage(const common::OccupancyGrid& grid, const ros::Time& stamp)
-{
-  nav_msgs::OccupancyGrid msg;
-  msg.header.stamp = stamp;
-  msg.header.frame_id = grid.frame_id;
-  msg.info.map_load_time = stamp;
-  msg.info.resolution = static_cast<float>(grid.resolution_m);
-  msg.info.width = static_cast<std::uint32_t>(grid.width);
-  msg.info.height = static_cast<std::uint32_t>(grid.height);
-  msg.info.origin.position.x = grid.origin_x_m;
-  msg.info.origin.position.y = grid.origin_y_m;
-  msg.info.origin.orientation.w = 1.0;
-  msg.data = grid.data;
-  return msg;
-}
 
 sensor_msgs::PointCloud2 toCloud(const ElevationMap& map, const std::string& layer, const ros::Time& stamp)
 {
@@ -286,13 +189,13 @@ ElevationMapperNode::Settings ElevationMapperNode::readSettings() const
       continue;
     XmlRpc::XmlRpcValue one;
     one[key] = v;
-    const ParamMap single = toParamMap(one, "elevation_mapper");
+    const ParamMap single = ros_io::toParamMap(one, "elevation_mapper");
     p.set(key, single.values().at(key));
   }
   s.mapper = elevation::mapperConfigFromParams(p, vehicle_);
   XmlRpc::XmlRpcValue filters;
   if (pnh_.getParam("elevation_filters", filters))
-    s.filters = toFilterSpecs(filters);
+    s.filters = ros_io::toFilterSpecs(filters);
   else
     s.filters = elevation::loadFilterChainFile(common::packageFile("config/elevation_filters.yaml"));
   // Build once so that a bad chain is reported here, naming the filter.
@@ -405,9 +308,9 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const ros::Time stamp = msg.header.stamp;
-  map_pub_.publish(toMessage(out.map, map_layers_, stamp));
-  trav_pub_.publish(toMessage(out.traversability, stamp));
-  knowledge_pub_.publish(toMessage(out.knowledge, stamp));
+  map_pub_.publish(ros_io::toMsg(out.map, map_layers_, stamp));
+  trav_pub_.publish(ros_io::toMsg(out.traversability, stamp));
+  knowledge_pub_.publish(ros_io::toMsg(out.knowledge, stamp));
   last_ = std::move(out);
   last_stamp_ = stamp;
   cloud_current_ = mesh_current_ = false;

@@ -12,6 +12,8 @@
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/nodes/params.h"
+#include "rover_turn_assist/ros_io/geometry.h"
+#include "rover_turn_assist/ros_io/maneuver_path.h"
 #include "rover_turn_assist/teleop/execution_view.h"
 
 namespace rover_turn_assist::nodes
@@ -42,8 +44,7 @@ geometry_msgs::Pose poseFrom2D(const geometry_msgs::Pose2D& p, double z_m)
   pose.position.x = p.x;
   pose.position.y = p.y;
   pose.position.z = z_m;
-  pose.orientation.z = std::sin(p.theta / 2.0);
-  pose.orientation.w = std::cos(p.theta / 2.0);
+  pose.orientation = ros_io::yawToQuaternionMsg(p.theta);
   return pose;
 }
 
@@ -622,16 +623,7 @@ void OperatorConsoleNode::publishExecution()
   namespace mv = maneuvers;
   mv::Path path;
   for (const auto& s : executing_.segments)
-  {
-    mv::Segment seg;
-    seg.type = s.type == s.ARC ? mv::SegmentType::Arc : mv::SegmentType::Straight;
-    seg.direction = s.direction == s.REVERSE ? -1 : 1;
-    seg.steering_rad = s.steering_rad;
-    seg.curvature_1pm = s.curvature_1pm;
-    seg.length_m = s.length_m;
-    seg.start = {s.start_pose.x, s.start_pose.y, s.start_pose.theta};
-    path.segments.push_back(seg);
-  }
+    path.segments.push_back(ros_io::toSegment(s));
   const teleop::ExecutionView view = teleop::executionView(path, segment_index_, progress_);
   shown_progress_ = progress_;
 

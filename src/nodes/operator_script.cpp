@@ -13,6 +13,7 @@
 #include "rover_turn_assist/ElevationMap.h"
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/SweepInfo.h"
+#include "rover_turn_assist/ros_io/geometry.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -295,8 +296,7 @@ MissionReport OperatorScript::run()
           goal.header.stamp = ros::Time::now();
           goal.pose.position.x = report.goal.x_m;
           goal.pose.position.y = report.goal.y_m;
-          goal.pose.orientation.z = std::sin(report.goal.yaw_rad / 2.0);
-          goal.pose.orientation.w = std::cos(report.goal.yaw_rad / 2.0);
+          goal.pose.orientation = ros_io::yawToQuaternionMsg(report.goal.yaw_rad);
           goal_pub_.publish(goal);
           goal_msg = goal;
           char text[128];

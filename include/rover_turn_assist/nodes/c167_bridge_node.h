@@ -27,7 +27,8 @@
 #include "rover_turn_assist/ExecuteManeuverAction.h"
 #include "rover_turn_assist/SetTilt.h"
 #include "rover_turn_assist/base_protocol/device.h"
-#include "rover_turn_assist/base_protocol/maneuver_plan.h"
+#include "rover_turn_assist/base_protocol/link_statistics.h"
+#include "rover_turn_assist/base_protocol/maneuver_executor.h"
 #include "rover_turn_assist/base_protocol/odometry.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 
@@ -82,32 +83,6 @@ private:
   /// A command for the I/O thread; called with nullptr when the link is down.
   using Command = std::function<void(base_protocol::C167Device*)>;
 
-  /// Maneuver execution state, shared between the action thread and the I/O thread.
-  struct ManeuverRun
-  {
-    enum class State
-    {
-      RUNNING,
-      SUCCEEDED,
-      FAILED,
-      STOPPING  ///< cancel requested: ABORT sent, waiting for the rover to stand
-    };
-    std::vector<base_protocol::PlannedSegment> plan;
-    std::vector<std::uint16_t> ids;
-    double total_m = 0.0;
-    std::size_t sent = 0;
-    std::size_t completed = 0;
-    double progress_m = 0.0;
-    bool seen_running = false;  ///< telemetry showed one of our segments
-    bool abort_requested = false;
-    bool canceled = false;  ///< by the action client (preempt), not by a fault
-    bool abort_sent = false;
-    bool stopped = false;  ///< after an abort: telemetry shows the rover standing
-    State state = State::RUNNING;
-    std::string message;
-    base_protocol::PlanarPose start_odom;
-  };
-
   // I/O thread.
   void ioLoop();
   void tryConnect();
@@ -140,15 +115,10 @@ private:
   void onPreempt();
   void diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
-  /// Fail the running maneuver (caller holds mutex_).
-  void failManeuverLocked(const std::string& why);
-  std::uint16_t nextSegmentIdLocked(std::size_t count);
-
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   common::VehicleGeometry geometry_;
   C167BridgeConfig config_;
-  base_protocol::ManeuverLimits limits_;
 
   ros::Publisher odom_pub_;
   ros::Publisher joint_pub_;
@@ -185,18 +155,14 @@ private:
   base_protocol::Telemetry latest_;
   std::uint64_t telemetry_count_ = 0;
   base_protocol::WheelOdometry odometry_;
-  base_protocol::LinkStats stats_;
-  base_protocol::LinkStats stats_total_;  ///< of closed sessions
-  std::uint64_t connects_ = 0;
-  std::uint64_t link_losses_ = 0;
+  base_protocol::LinkStatistics link_stats_;
   std::uint64_t refused_commands_ = 0;
   std::string last_join_;  ///< how the odometry joined the latest reconnect (outageJoinName)
   std::string last_error_;
   bool drive_pending_ = false;
   base_protocol::Drive drive_cmd_;
   double drive_stamp_s_ = 0.0;
-  std::shared_ptr<ManeuverRun> run_;
-  std::uint16_t next_segment_id_ = 1;
+  base_protocol::ManeuverExecutor executor_;
 
   std::atomic<bool> running_{true};
   std::unique_ptr<ActionServer> action_server_;

@@ -37,9 +37,6 @@ struct TiltReference
   double tiltOf(const Eigen::Matrix3d& R_tilt_base_laser) const;
 };
 
-/// The scan's rays in core form (no copy of the ranges' meaning: REP-117 values are kept).
-cloud::ScanRays toScanRays(const sensor_msgs::LaserScan& scan);
-
 /// Rays between two tf look-ups of a scan. tf interpolates linearly between joint states (50 Hz)
 /// and odometry; a look-up every 16 rays (1.6 ms of the URG's 97.7 us per step) follows a servo
 /// that starts, stops or steps between set-points at rates up to 0.25 rad/s within 0.2 mrad of a

@@ -9,7 +9,6 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/Marker.h>
-#include <xmlrpcpp/XmlRpcValue.h>
 
 #include <memory>
 #include <optional>
@@ -23,16 +22,6 @@
 
 namespace rover_turn_assist::nodes
 {
-/// XmlRpc scalar struct -> ParamMap. @throw ConfigError naming context and key for a non-scalar.
-elevation::ParamMap toParamMap(const XmlRpc::XmlRpcValue& value, const std::string& context);
-/// XmlRpc list of {name, type, params} -> filter specs. @throw ConfigError naming the entry.
-std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list);
-
-/// Core map -> message (selected layers; all if layers is empty). @throw DataError for a missing layer.
-rover_turn_assist::ElevationMap toMessage(const elevation::ElevationMap& map, const std::vector<std::string>& layers,
-                                          const ros::Time& stamp);
-/// Core grid -> nav_msgs/OccupancyGrid (identity origin orientation).
-nav_msgs::OccupancyGrid toMessage(const common::OccupancyGrid& grid, const ros::Time& stamp);
 /// Cell centres of the finite cells of a height layer, fields x y z rgb (colour = height).
 sensor_msgs::PointCloud2 toCloud(const elevation::ElevationMap& map, const std::string& layer, const ros::Time& stamp);
 /// TRIANGLE_LIST over every stride-th cell: two triangles per quad of four finite corners

@@ -1,0 +1,27 @@
+#pragma once
+/// @file Parameter-server values -> elevation configuration, and elevation maps -> messages.
+#include <ros/time.h>
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <string>
+#include <vector>
+
+#include "rover_turn_assist/ElevationMap.h"
+#include "rover_turn_assist/elevation/elevation_map.h"
+#include "rover_turn_assist/elevation/filters.h"
+#include "rover_turn_assist/elevation/param_map.h"
+
+namespace rover_turn_assist::ros_io
+{
+/// XmlRpc struct of scalars -> ParamMap with that context. @throw ConfigError naming context and
+/// key for a value that is not a bool, int, double or string, or if value is not a struct.
+elevation::ParamMap toParamMap(const XmlRpc::XmlRpcValue& value, const std::string& context);
+/// XmlRpc list of {name, type, params} -> filter specs. @throw ConfigError naming the entry
+/// (not a list, an entry not a map, an unknown key, name or type missing or not a string).
+std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list);
+
+/// Core map -> message: the given layers in that order (all if layers is empty); a layer the map
+/// does not have is left out.
+rover_turn_assist::ElevationMap toMsg(const elevation::ElevationMap& map, const std::vector<std::string>& layers,
+                                      const ros::Time& stamp);
+}  // namespace rover_turn_assist::ros_io
