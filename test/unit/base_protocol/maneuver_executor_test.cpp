@@ -5,8 +5,11 @@
 #include <cmath>
 
 #include "rover_turn_assist/base_protocol/maneuver_executor.h"
+#include "segment_specs.h"
 
 using namespace rover_turn_assist::base_protocol;
+using test::arc;
+using test::straight;
 
 namespace
 {
@@ -20,26 +23,6 @@ ExecutorConfig config()
   c.maneuver_speed_mps = 0.3;
   c.max_reverse_speed_mps = 0.2;
   return c;
-}
-
-ManeuverSegmentSpec straight(double length_m, int direction = 1)
-{
-  ManeuverSegmentSpec s;
-  s.type = 1;
-  s.direction = static_cast<std::int8_t>(direction);
-  s.length_m = length_m;
-  return s;
-}
-
-ManeuverSegmentSpec arc(double steering_rad, double length_m, int direction = 1)
-{
-  ManeuverSegmentSpec s;
-  s.type = 0;
-  s.direction = static_cast<std::int8_t>(direction);
-  s.steering_rad = steering_rad;
-  s.curvature_1pm = std::tan(steering_rad) / WHEELBASE_M;
-  s.length_m = length_m;
-  return s;
 }
 
 const LinkCondition LINK_UP{false, true, 0};

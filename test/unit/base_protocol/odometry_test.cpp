@@ -5,6 +5,7 @@
 #include "rover_turn_assist/base_protocol/maneuver_plan.h"
 #include "rover_turn_assist/base_protocol/odometry.h"
 #include "rover_turn_assist/common/errors.h"
+#include "segment_specs.h"
 
 using namespace rover_turn_assist::base_protocol;
 
@@ -380,19 +381,7 @@ TEST(WheelOdometry, InvalidConfigurationIsRefused)
   EXPECT_THROW(odo.setOutageLimits(l), rover_turn_assist::ConfigError);
 }
 
-namespace
-{
-ManeuverSegmentSpec arc(double steering, double length, int direction = 1, double wheelbase = 0.4)
-{
-  ManeuverSegmentSpec s;
-  s.type = 0;
-  s.direction = static_cast<std::int8_t>(direction);
-  s.steering_rad = steering;
-  s.curvature_1pm = std::tan(steering) / wheelbase;
-  s.length_m = length;
-  return s;
-}
-}  // namespace
+using test::arc;
 
 TEST(ManeuverPlan, ValidManeuverIsConvertedWithSignedDistances)
 {
