@@ -22,120 +22,12 @@ namespace rover_turn_assist::nodes
 {
 namespace
 {
-using elevation::ElevationMap;
 using elevation::ParamMap;
 
 const std::vector<std::string> NODE_KEYS{"fixed_frame", "robot_frame",  "follow_robot",
                                          "mesh_cell_stride", "map_layers", "elevation_filters"};
 const std::vector<std::string> DEFAULT_LAYERS{"mean", "variance", "count", "min", "max", "filtered", "class"};
-
-/// Jet-like colour for t in [0, 1].
-std_msgs::ColorRGBA heightColour(float t)
-{
-  t = std::clamp(t, 0.0f, 1.0f);
-  std_msgs::ColorRGBA c;
-  c.r = std::clamp(1.5f - std::fabs(4.0f * t - 3.0f), 0.0f, 1.0f);
-  c.g = std::clamp(1.5f - std::fabs(4.0f * t - 2.0f), 0.0f, 1.0f);
-  c.b = std::clamp(1.5f - std::fabs(4.0f * t - 1.0f), 0.0f, 1.0f);
-  c.a = 1.0f;
-  return c;
-}
-
-void finiteRange(const std::vector<float>& v, float& lo, float& hi)
-{
-  lo = INFINITY;
-  hi = -INFINITY;
-  for (float x : v)
-    if (std::isfinite(x))
-    {
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
-  if (!(hi > lo))
-    hi = lo + 1.0f;
-}
 }  // namespace
-
-sensor_msgs::PointCloud2 toCloud(const ElevationMap& map, const std::string& layer, const ros::Time& stamp)
-{
-  const auto& g = map.geometry();
-  const auto& h = map.layer(layer);
-  float lo, hi;
-  finiteRange(h, lo, hi);
-  std::size_t n = 0;
-  for (float v : h)
-    n += std::isfinite(v);
-  sensor_msgs::PointCloud2 cloud;
-  cloud.header.stamp = stamp;
-  cloud.header.frame_id = map.frame_id;
-  sensor_msgs::PointCloud2Modifier mod(cloud);
-  mod.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32, "z",
-                           1, sensor_msgs::PointField::FLOAT32, "rgb", 1, sensor_msgs::PointField::FLOAT32);
-  mod.resize(n);
-  sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
-  sensor_msgs::PointCloud2Iterator<std::uint8_t> rgb(cloud, "rgb");
-  for (int cy = 0; cy < g.height; ++cy)
-    for (int cx = 0; cx < g.width; ++cx)
-    {
-      const float v = h[static_cast<std::size_t>(cy) * g.width + cx];
-      if (!std::isfinite(v))
-        continue;
-      *x = static_cast<float>(g.cellCenterX(cx));
-      *y = static_cast<float>(g.cellCenterY(cy));
-      *z = v;
-      const auto c = heightColour((v - lo) / (hi - lo));
-      rgb[0] = static_cast<std::uint8_t>(255 * c.b);  // PCL's packed rgb: b, g, r in memory
-      rgb[1] = static_cast<std::uint8_t>(255 * c.g);
-      rgb[2] = static_cast<std::uint8_t>(255 * c.r);
-      rgb[3] = 0;
-      ++x;
-      ++y;
-      ++z;
-      ++rgb;
-    }
-  cloud.is_dense = true;
-  return cloud;
-}
-
-visualization_msgs::Marker toMesh(const ElevationMap& map, const std::string& layer, int stride, const ros::Time& stamp)
-{
-  const auto& g = map.geometry();
-  const auto& h = map.layer(layer);
-  float lo, hi;
-  finiteRange(h, lo, hi);
-  visualization_msgs::Marker m;
-  m.header.stamp = stamp;
-  m.header.frame_id = map.frame_id;
-  m.ns = "elevation_mesh";
-  m.id = 0;
-  m.type = visualization_msgs::Marker::TRIANGLE_LIST;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.scale.x = m.scale.y = m.scale.z = 1.0;
-  m.color.a = 1.0;
-  auto vertex = [&](int cx, int cy) {
-    geometry_msgs::Point p;
-    p.x = g.cellCenterX(cx);
-    p.y = g.cellCenterY(cy);
-    p.z = h[static_cast<std::size_t>(cy) * g.width + cx];
-    m.points.push_back(p);
-    m.colors.push_back(heightColour((static_cast<float>(p.z) - lo) / (hi - lo)));
-  };
-  for (int cy = 0; cy + stride < g.height; cy += stride)
-    for (int cx = 0; cx + stride < g.width; cx += stride)
-    {
-      auto ok = [&](int x, int y) { return std::isfinite(h[static_cast<std::size_t>(y) * g.width + x]); };
-      if (!ok(cx, cy) || !ok(cx + stride, cy) || !ok(cx, cy + stride) || !ok(cx + stride, cy + stride))
-        continue;
-      vertex(cx, cy);
-      vertex(cx + stride, cy);
-      vertex(cx + stride, cy + stride);
-      vertex(cx, cy);
-      vertex(cx + stride, cy + stride);
-      vertex(cx, cy + stride);
-    }
-  return m;
-}
 
 ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
@@ -327,12 +219,12 @@ void ElevationMapperNode::publishViews()
   {
     if (!cloud_current_ && cloud_pub_.getNumSubscribers() > 0)
     {
-      cloud_pub_.publish(toCloud(last_->map, height, last_stamp_));
+      cloud_pub_.publish(ros_io::toCloud(last_->map, height, last_stamp_));
       cloud_current_ = true;
     }
     if (!mesh_current_ && mesh_pub_.getNumSubscribers() > 0)
     {
-      mesh_pub_.publish(toMesh(last_->map, height, mesh_cell_stride_, last_stamp_));
+      mesh_pub_.publish(ros_io::toMesh(last_->map, height, mesh_cell_stride_, last_stamp_));
       mesh_current_ = true;
     }
   }

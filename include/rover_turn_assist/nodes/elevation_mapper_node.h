@@ -22,13 +22,6 @@
 
 namespace rover_turn_assist::nodes
 {
-/// Cell centres of the finite cells of a height layer, fields x y z rgb (colour = height).
-sensor_msgs::PointCloud2 toCloud(const elevation::ElevationMap& map, const std::string& layer, const ros::Time& stamp);
-/// TRIANGLE_LIST over every stride-th cell: two triangles per quad of four finite corners
-/// (none across unknown cells), vertex colours from a height colour map.
-visualization_msgs::Marker toMesh(const elevation::ElevationMap& map, const std::string& layer, int stride,
-                                  const ros::Time& stamp);
-
 /// Subscribes `sweep_cloud` and `odom` (ages the fused map, marks the driven path); publishes `elevation_map`, `traversability` (latched),
 /// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`. Parameters:
 /// docs/elevation.md. Single-threaded: every callback runs on the global queue.

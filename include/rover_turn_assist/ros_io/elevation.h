@@ -1,6 +1,9 @@
 #pragma once
-/// @file Parameter-server values -> elevation configuration, and elevation maps -> messages.
+/// @file Parameter-server values -> elevation configuration, and elevation maps -> messages
+/// (the map itself, and its rviz views: a coloured cloud and a mesh).
 #include <ros/time.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <visualization_msgs/Marker.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <string>
@@ -24,4 +27,10 @@ std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list
 /// does not have is left out.
 rover_turn_assist::ElevationMap toMsg(const elevation::ElevationMap& map, const std::vector<std::string>& layers,
                                       const ros::Time& stamp);
+/// Cell centres of the finite cells of a height layer, fields x y z rgb (colour = height).
+sensor_msgs::PointCloud2 toCloud(const elevation::ElevationMap& map, const std::string& layer, const ros::Time& stamp);
+/// TRIANGLE_LIST over every stride-th cell: two triangles per quad of four finite corners
+/// (none across unknown cells), vertex colours from a height colour map.
+visualization_msgs::Marker toMesh(const elevation::ElevationMap& map, const std::string& layer, int stride,
+                                  const ros::Time& stamp);
 }  // namespace rover_turn_assist::ros_io

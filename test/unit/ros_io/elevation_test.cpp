@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <cmath>
 #include <variant>
@@ -125,4 +126,65 @@ TEST(ElevationConversion, MapMessageHasTheGeometryAndTheLayersAsked)
   EXPECT_EQ(some.layers[1].name, "mean");
   ASSERT_EQ(some.layers[1].data.size(), 6u);
   EXPECT_EQ(some.layers[1].data[5], 0.25f);
+}
+
+namespace
+{
+/// 3 x 3 cells of 0.1 m, heights 0 .. 0.8 m by cell index, the centre cell unknown.
+elevation::ElevationMap bumpyMap()
+{
+  elevation::GridGeometry g;
+  g.resolution_m = 0.1;
+  g.width = 3;
+  g.height = 3;
+  elevation::ElevationMap map(g);
+  map.frame_id = "odom";
+  auto& h = map.add("filtered");
+  for (std::size_t i = 0; i < h.size(); ++i)
+    h[i] = 0.1f * static_cast<float>(i);
+  h[4] = NAN;
+  return map;
+}
+}  // namespace
+
+TEST(ElevationConversion, CloudHasOnePointPerKnownCellAtItsCentre)
+{
+  const sensor_msgs::PointCloud2 c = ros_io::toCloud(bumpyMap(), "filtered", ros::Time(3, 0));
+  EXPECT_EQ(c.header.frame_id, "odom");
+  EXPECT_EQ(c.width * c.height, 8u);
+  ASSERT_EQ(c.fields.size(), 4u);
+  EXPECT_EQ(c.fields[3].name, "rgb");
+  sensor_msgs::PointCloud2ConstIterator<float> x(c, "x"), y(c, "y"), z(c, "z");
+  sensor_msgs::PointCloud2ConstIterator<std::uint8_t> rgb(c, "rgb");
+  // First point: cell (0, 0), the lowest: blue end of the colour map.
+  EXPECT_NEAR(*x, 0.05f, 1e-6);
+  EXPECT_NEAR(*y, 0.05f, 1e-6);
+  EXPECT_EQ(*z, 0.0f);
+  EXPECT_GT(rgb[0], rgb[2]);  // b above r
+  // Fifth point: cell (2, 1) (the unknown centre is skipped).
+  x += 4;
+  y += 4;
+  z += 4;
+  EXPECT_NEAR(*x, 0.25f, 1e-6);
+  EXPECT_NEAR(*y, 0.15f, 1e-6);
+  EXPECT_NEAR(*z, 0.5f, 1e-6);
+}
+
+TEST(ElevationConversion, MeshHasTwoTrianglesPerQuadOfKnownCorners)
+{
+  elevation::ElevationMap map = bumpyMap();
+  // Stride 1: every quad of 2 x 2 cells touches the unknown centre, so none is drawn.
+  EXPECT_TRUE(ros_io::toMesh(map, "filtered", 1, ros::Time(0)).points.empty());
+  // Stride 2: one quad over the four corner cells.
+  const visualization_msgs::Marker m = ros_io::toMesh(map, "filtered", 2, ros::Time(0));
+  EXPECT_EQ(m.type, visualization_msgs::Marker::TRIANGLE_LIST);
+  EXPECT_EQ(m.header.frame_id, "odom");
+  ASSERT_EQ(m.points.size(), 6u);
+  ASSERT_EQ(m.colors.size(), 6u);
+  EXPECT_NEAR(m.points[2].x, 0.25, 1e-9);  // third vertex: cell (2, 2)
+  EXPECT_NEAR(m.points[2].y, 0.25, 1e-9);
+  EXPECT_NEAR(m.points[2].z, 0.8, 1e-6);
+  EXPECT_GT(m.colors[2].r, m.colors[2].b);  // the highest: red end
+  map.layer("filtered")[4] = 0.4f;
+  EXPECT_EQ(ros_io::toMesh(map, "filtered", 1, ros::Time(0)).points.size(), 4u * 6u);
 }
