@@ -5,7 +5,7 @@ rta_core_library(rover_turn_assist_base_protocol src/base_protocol/frame.cpp src
   src/base_protocol/twist_command.cpp)
 target_link_libraries(rover_turn_assist_base_protocol rover_turn_assist_common)
 
-rta_core_library(rover_turn_assist_c167_emulator src/sim/c167_emulator.cpp)
+rta_core_library(rover_turn_assist_c167_emulator src/sim/c167_emulator.cpp src/sim/tilt_servo.cpp)
 target_link_libraries(rover_turn_assist_c167_emulator rover_turn_assist_base_protocol rover_turn_assist_common)
 
 if(CATKIN_ENABLE_TESTING)

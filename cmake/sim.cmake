@@ -23,6 +23,8 @@ if(TARGET rover_turn_assist_urg_emulator AND TARGET rover_turn_assist_c167_emula
     rta_add_rostest_gtest(tf_tree_rostest TEST test/ros/tf_tree.test SOURCES test/ros/tf_tree_rostest.cpp)
     target_include_directories(tf_tree_rostest SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIRS})
     add_dependencies(tf_tree_rostest rover_sim)
+    # The emulated tilt servo's limits (built with the C167 emulator).
+    rta_add_gtest(tilt_servo_test SOURCES test/unit/sim/tilt_servo_test.cpp LIBS rover_turn_assist_c167_emulator)
   endif()
 endif()
 

@@ -10,6 +10,7 @@
 #include "rover_turn_assist/base_protocol/frame.h"
 #include "rover_turn_assist/base_protocol/messages.h"
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/sim/tilt_servo.h"
 
 namespace rover_turn_assist::sim
 {
@@ -29,33 +30,6 @@ double approach(double value, double target, double max_change)
     return std::min(target, value + max_change);
   return std::max(target, value - max_change);
 }
-
-// One servo command: slew from start_rad towards target_rad, then a decaying residual oscillation.
-struct ServoMove
-{
-  double t_start_s = -1e300;
-  double start_rad = 0.0;
-  double target_rad = 0.0;
-
-  double slewTime(double rate) const { return std::abs(target_rad - start_rad) / rate; }
-  double angleAt(double t, double rate, double settle_s) const
-  {
-    const double d = target_rad - start_rad;
-    const double tau = t - t_start_s;
-    const double t_slew = slewTime(rate);
-    if (tau <= 0.0)
-      return start_rad;
-    if (tau < t_slew)
-      return start_rad + std::copysign(rate * tau, d);
-    const double s = tau - t_slew;
-    if (settle_s <= 0.0 || s >= settle_s)
-      return target_rad;
-    // Overshoot proportional to the move (2 %, at most 5 mrad); sin keeps the angle continuous.
-    const double amplitude = std::copysign(std::min(0.02 * std::abs(d), 0.005), d);
-    return target_rad + amplitude * (1.0 - s / settle_s) * std::sin(4.0 * M_PI * s / settle_s);
-  }
-  bool moving(double t, double rate, double settle_s) const { return t - t_start_s < slewTime(rate) + settle_s; }
-};
 
 enum class Mode
 {
@@ -106,22 +80,15 @@ struct C167Emulator::Impl
   std::uint16_t last_completed_id = 0;
   std::uint16_t latched_faults = 0;
 
-  ServoMove servo_prev;
-  ServoMove servo;
+  TiltServo servo;
 
   Impl(const common::VehicleGeometry& g, const Terrain* terr, const C167Options& o, const Pose2& p, double now)
     : geometry(g), terrain(terr), options(o), rng(o.seed), t0_s(now), clock0_s(now), t_s(now), last_valid_frame_s(now),
-      pose(p)
+      pose(p), servo({o.servo_rate_rad_s, o.servo_accel_rad_s2, o.servo_settle_s}, 0.0, now)
   {
-    servo.t_start_s = now;
-    servo_prev = servo;
   }
 
-  double servoAngle(double t) const
-  {
-    const ServoMove& m = t >= servo.t_start_s ? servo : servo_prev;
-    return m.angleAt(t, options.servo_rate_rad_s, options.servo_settle_s);
-  }
+  double servoAngle(double t) const { return servo.angleAt(t); }
 
   double batteryV() const
   {
@@ -268,9 +235,7 @@ struct C167Emulator::Impl
     m.faults = latched_faults | (m.battery_v < options.low_battery_v ? bp::fault::LOW_BATTERY : 0);
     m.status = static_cast<std::uint8_t>((speed_mps != 0.0 ? bp::status::MOVING : 0) |
                                          (active ? bp::status::SEGMENT_ACTIVE : 0) |
-                                         (servo.moving(t_s, options.servo_rate_rad_s, options.servo_settle_s)
-                                              ? bp::status::SERVO_MOVING
-                                              : 0) |
+                                         (servo.moving(t_s) ? bp::status::SERVO_MOVING : 0) |
                                          (mode == Mode::DRIVE ? bp::status::DRIVE_MODE : 0));
     m.queue_length = static_cast<std::uint8_t>(queue.size());
     m.active_segment_id = active ? active->segment_id : 0;
@@ -369,10 +334,7 @@ struct C167Emulator::Impl
         if (s.angle_rad < geometry.tilt_min_rad - ANGLE_TOLERANCE_RAD ||
             s.angle_rad > geometry.tilt_max_rad + ANGLE_TOLERANCE_RAD)
           return nack(f.id, f.seq, NackReason::OUT_OF_RANGE);
-        servo_prev = servo;
-        servo.start_rad = servoAngle(now);
-        servo.t_start_s = now;
-        servo.target_rad = s.angle_rad;
+        servo.command(s.angle_rad, now);
         return ack(f);
       }
       case MessageId::DRIVE:
@@ -427,7 +389,8 @@ C167Emulator::C167Emulator(const common::VehicleGeometry& geometry, const Terrai
     throw ConfigError("C167 emulator: the vehicle geometry needs a positive wheelbase and steering limit");
   if (!(options.watchdog_s > 0.0) || !(options.telemetry_rate_hz > 0.0) || options.telemetry_rate_hz > 255.0 ||
       !(options.max_speed_mps > 0.0) || !(options.max_accel_mps2 > 0.0) || !(options.steering_rate_rad_s > 0.0) ||
-      !(options.servo_rate_rad_s > 0.0) || !(options.servo_settle_s >= 0.0) || !(options.encoder_ticks_per_m > 0.0) ||
+      !(options.servo_rate_rad_s > 0.0) || !(options.servo_accel_rad_s2 > 0.0) || !(options.servo_settle_s >= 0.0) ||
+      !(options.encoder_ticks_per_m > 0.0) ||
       !(options.gyro_noise_rad_s >= 0.0) || options.queue_capacity == 0 || !(options.low_battery_v >= 0.0))
     throw ConfigError("C167 emulator: options must be positive (watchdog, rates, limits, encoder resolution, "
                       "queue capacity)");

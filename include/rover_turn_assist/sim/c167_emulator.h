@@ -19,7 +19,8 @@ struct C167Options
   double max_speed_mps = 0.5;
   double max_accel_mps2 = 1.0;
   double steering_rate_rad_s = 1.5;   ///< steering actuator slew rate
-  double servo_rate_rad_s = 1.0;      ///< tilt servo slew rate
+  double servo_rate_rad_s = 1.0;      ///< tilt servo slew rate (sim/tilt_servo.h)
+  double servo_accel_rad_s2 = 10.0;   ///< tilt servo acceleration limit
   double servo_settle_s = 0.05;       ///< residual oscillation time after reaching the target
   double encoder_ticks_per_m = 2000.0;
   double gyro_noise_rad_s = 0.0;

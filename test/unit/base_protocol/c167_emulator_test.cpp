@@ -354,6 +354,8 @@ TEST(C167Emulator, AbortStopsTheRoverAndDropsTheQueue)
   EXPECT_FALSE(b.run(0.1).back().faults & bp::fault::SEGMENT_ABORTED);
 }
 
+// The servo's own limits are tested in test/unit/sim/tilt_servo_test.cpp; here its command,
+// telemetry and status.
 TEST(C167Emulator, ServoSlewsAtItsRateThenSettles)
 {
   Bench b;
@@ -365,11 +367,12 @@ TEST(C167Emulator, ServoSlewsAtItsRateThenSettles)
   const double t0 = b.now();
   EXPECT_EQ(b.send(bp::Servo{-0.5}).acks.size(), 1u);
   auto tm = b.run(0.2);
-  EXPECT_NEAR(b.emu().tiltAt(t0 + 0.1), -0.1, 1e-9);
-  EXPECT_NEAR(b.emu().truth().tilt_rad, -0.2, 1e-9);
+  // 0.1 s at 10 rad/s^2 up to the slew rate of 1 rad/s, then cruising.
+  EXPECT_NEAR(b.emu().tiltAt(t0 + 0.1), -0.05, 1e-9);
+  EXPECT_NEAR(b.emu().truth().tilt_rad, -0.15, 1e-9);
   EXPECT_TRUE(tm.back().status & bp::status::SERVO_MOVING);
-  // Reaches -0.5 after 0.5 s, then oscillates around it for settle_s = 0.05 s.
-  b.run(0.31);
+  // Reaches -0.5 after 0.6 s (braking in the last 0.1 s), then oscillates around it for settle_s = 0.05 s.
+  b.run(0.41);
   EXPECT_NEAR(b.emu().truth().tilt_rad, -0.5, 0.005);
   tm = b.run(0.1);
   EXPECT_NEAR(b.emu().truth().tilt_rad, -0.5, 1e-12);
