@@ -47,6 +47,15 @@ inline nlohmann::json entry(const std::string& name, const std::string& unit, co
   return entry(name, unit, stats(values), values.size(), anchor, anchor_median, target, note);
 }
 
+/// The FILE of `--output FILE` on the command line, "" without one.
+inline std::string outputArg(int argc, char** argv)
+{
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--output")
+      return argv[i + 1];
+  return "";
+}
+
 /// Prints the document and writes it to path (if not empty). @return false if it cannot be written.
 inline bool writeResults(const std::string& area, const nlohmann::json& results, const std::string& path)
 {

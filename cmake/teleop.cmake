@@ -57,6 +57,11 @@ if(RTA_TELEOP_PIPELINE)
   rta_ros_target(bench_teleop)
   rta_source_dir(bench_teleop)
   target_link_libraries(bench_teleop rover_turn_assist_planning rover_turn_assist_elevation_node)
+  # Issue 16's sweeps end to end in rover_sim (bench/bench_sim.launch): sweep time, map latency, coverage.
+  add_executable(bench_sim bench/bench_sim.cpp)
+  target_compile_options(bench_sim PRIVATE -O3)
+  rta_ros_target(bench_sim)
+  rta_source_dir(bench_sim)
 endif()
 if(CATKIN_ENABLE_TESTING)
   if(RTA_TELEOP_PIPELINE)
@@ -67,6 +72,10 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/e2e_corridor_turn_delay.test DEPENDENCIES e2e_corridor_turn_rostest)
     add_rostest(test/ros/e2e_t_junction.test DEPENDENCIES e2e_corridor_turn_rostest)
     add_rostest(test/ros/e2e_boulder_ground.test DEPENDENCIES e2e_corridor_turn_rostest)
+    # Issue 16: the same sweep stopping and moving, both maps against the scene (box tops, rocks, terrain).
+    rta_add_rostest_gtest(sweep_accuracy_rostest TEST test/ros/sweep_accuracy_box_field.test
+      SOURCES test/ros/sweep_accuracy_rostest.cpp LIBS rover_turn_assist_sim)
+    add_rostest(test/ros/sweep_accuracy_mars_yard.test DEPENDENCIES sweep_accuracy_rostest)
     # The fused map's memory (issue 17): turning around at the end of a long dead end.
     rta_add_rostest_gtest(e2e_memory_rostest TEST test/ros/e2e_dead_end_memory.test
       SOURCES test/ros/e2e_memory_rostest.cpp LIBS rover_turn_assist_teleop_ros)
