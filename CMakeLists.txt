@@ -26,7 +26,7 @@ endif()
 set(RTA_CATKIN_COMPONENTS
   roscpp std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs diagnostic_msgs
   diagnostic_updater actionlib actionlib_msgs tf2 tf2_ros tf2_eigen tf2_geometry_msgs
-  laser_geometry interactive_markers pcl_conversions urdf message_generation)
+  laser_geometry interactive_markers message_filters urdf message_generation dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${RTA_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus segmentation filters)
@@ -43,11 +43,13 @@ add_message_files(FILES ${RTA_MSGS})
 add_service_files(FILES ${RTA_SRVS})
 add_action_files(FILES ${RTA_ACTIONS})
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
+# Live tuning (cfg/*.cfg -> <Name>Config.h and the Python client's module).
+generate_dynamic_reconfigure_options(cfg/ElevationMapper.cfg cfg/Customiser.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs
-    visualization_msgs diagnostic_msgs actionlib actionlib_msgs)
+    visualization_msgs diagnostic_msgs actionlib actionlib_msgs dynamic_reconfigure)
 
 # Every area adds its ROS-free core library, its ROS layer, executables and tests in its own
 # fragment, so the areas stay independent. Core libraries use rta_core_library() and never see

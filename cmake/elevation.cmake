@@ -62,6 +62,8 @@ if(CATKIN_ENABLE_TESTING)
   rta_add_rostest_gtest(elevation_mapper_rostest TEST test/ros/elevation_mapper.test
     SOURCES test/ros/elevation_mapper_rostest.cpp LIBS rover_turn_assist_elevation)
   add_dependencies(elevation_mapper_rostest elevation_mapper_node)
+  # Live tuning through dynamic_reconfigure's Python client.
+  add_rostest(test/ros/elevation_reconfigure.test DEPENDENCIES elevation_mapper_node)
 endif()
 
 # Benchmark (always optimised); it times the message conversion too, so it links the ROS layer.

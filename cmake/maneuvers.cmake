@@ -39,6 +39,11 @@ if(CATKIN_ENABLE_TESTING)
             test/unit/maneuvers/refusal_test.cpp test/unit/maneuvers/path_invariants.cpp
     LIBS rover_turn_assist_maneuvers)
   rta_add_rostest_gtest(customiser_rostest TEST test/ros/customiser_node.test SOURCES test/ros/customiser_rostest.cpp)
+  if(TARGET cell_decomposition_planner_node)
+    # Live tuning through dynamic_reconfigure's Python client, with the real holonomic planner.
+    add_rostest(test/ros/customiser_reconfigure.test
+      DEPENDENCIES ackermann_path_customiser_node cell_decomposition_planner_node)
+  endif()
   if(TARGET rover_turn_assist_planning)
     # With the real holonomic planner: plan_tool's contract and properties on the shared bench maps.
     rta_add_gtest(maneuvers_tool_test

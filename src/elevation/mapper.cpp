@@ -41,16 +41,19 @@ Mapper::Mapper(const MapperConfig& config, FilterChain chain, const GridGeometry
   config_.shadows.validate();
 }
 
+bool keepsGrid(const GridConfig& a, const GridConfig& b)
+{
+  return a.resolution_m == b.resolution_m && a.length_x_m == b.length_x_m && a.length_y_m == b.length_y_m &&
+         a.fuse_sweeps == b.fuse_sweeps;
+}
+
 void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
 {
   config.grid.validate();
   config.traversability.validate();
   config.shadows.validate();
-  const GridConfig& a = config_.grid;
   const GridConfig& b = config.grid;
-  const bool same_grid = a.resolution_m == b.resolution_m && a.length_x_m == b.length_x_m &&
-                         a.length_y_m == b.length_y_m && a.fuse_sweeps == b.fuse_sweeps;
-  if (!same_grid)
+  if (!keepsGrid(config_.grid, b))
   {
     const GridGeometry g = grid_.geometry();
     grid_ = ElevationGrid(b, g.origin_x_m + 0.5 * g.width * g.resolution_m, g.origin_y_m + 0.5 * g.height * g.resolution_m);

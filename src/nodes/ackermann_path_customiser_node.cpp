@@ -6,6 +6,7 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <boost/bind/bind.hpp>
 #include <cmath>
 #include <sstream>
 
@@ -177,13 +178,13 @@ AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros
   rejectUnknownParams(pnh_, {"maneuver_speed_mps", "cusp_penalty_m", "clearance_margin_m", "lethal_threshold",
                              "unknown_is_obstacle", "max_turn_pieces", "max_subdivision_depth", "base_frame",
                              "default_method", "alternatives", "tf_timeout_s", "holonomic_timeout_s", "marker_step_m"});
-  mv::VehicleLimits limits;
-  limits.maneuver_speed_mps = param(pnh_, "maneuver_speed_mps", limits.maneuver_speed_mps);
-  limits.cusp_penalty_m = param(pnh_, "cusp_penalty_m", limits.cusp_penalty_m);
-  limits.clearance_margin_m = param(pnh_, "clearance_margin_m", limits.clearance_margin_m);
-  const mv::VehicleModel vehicle = mv::makeVehicleModel(vehicleFromParamServer(nh_), limits);
+  limits_.maneuver_speed_mps = param(pnh_, "maneuver_speed_mps", limits_.maneuver_speed_mps);
+  limits_.cusp_penalty_m = param(pnh_, "cusp_penalty_m", limits_.cusp_penalty_m);
+  limits_.clearance_margin_m = param(pnh_, "clearance_margin_m", limits_.clearance_margin_m);
+  geometry_ = vehicleFromParamServer(nh_);
+  const mv::VehicleModel vehicle = mv::makeVehicleModel(geometry_, limits_);
 
-  mv::ManeuverPlannerConfig config;
+  mv::ManeuverPlannerConfig& config = planner_config_;
   config.checker.lethal_threshold = param(pnh_, "lethal_threshold", config.checker.lethal_threshold);
   config.checker.unknown_is_obstacle = param(pnh_, "unknown_is_obstacle", config.checker.unknown_is_obstacle);
   config.max_turn_pieces = param(pnh_, "max_turn_pieces", config.max_turn_pieces);
@@ -222,6 +223,12 @@ AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros
   grid_sub_ = nh_.subscribe("traversability", 1, &AckermannPathCustomiserNode::onGrid, this);
   goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &AckermannPathCustomiserNode::onGoal, this);
   plan_srv_ = nh_.advertiseService("plan_maneuver", &AckermannPathCustomiserNode::onPlanManeuver, this);
+  // The server starts from the values in force (set here when they came from the defaults).
+  pnh_.setParam("default_method", default_method_);
+  pnh_.setParam("cusp_penalty_m", limits_.cusp_penalty_m);
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<CustomiserConfig>>(reconfigure_mutex_, pnh_);
+  reconfigure_->setCallback(boost::bind(&AckermannPathCustomiserNode::onReconfigure, this, boost::placeholders::_1,
+                                        boost::placeholders::_2));
   diagnostics_.setHardwareID("none");
   diagnostics_.add("planning", this, &AckermannPathCustomiserNode::diagnose);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
@@ -293,12 +300,18 @@ void AckermannPathCustomiserNode::onGrid(const nav_msgs::OccupancyGrid::ConstPtr
 
 void AckermannPathCustomiserNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
 {
+  last_goal_ = *msg;
+  planGoal(*msg);
+}
+
+void AckermannPathCustomiserNode::planGoal(const geometry_msgs::PoseStamped& goal)
+{
   const ros::WallTime arrived = ros::WallTime::now();
-  withdrawPreview(*msg);
-  const Outcome o = planAndPublish(std::nullopt, *msg, default_method_);
+  withdrawPreview(goal);
+  const Outcome o = planAndPublish(std::nullopt, goal, default_method_);
   if (o.error_code == Response::NO_MAP)
   {
-    pending_goal_ = *msg;
+    pending_goal_ = goal;
     ROS_WARN("goal before the first traversability map: planned when the map arrives");
     return;
   }
@@ -310,12 +323,47 @@ void AckermannPathCustomiserNode::onGoal(const geometry_msgs::PoseStamped::Const
   ROS_WARN_THROTTLE(1.0, "no maneuver to the goal: %s", o.message.c_str());
   try
   {
-    publishRefusal(*msg, o, (ros::WallTime::now() - arrived).toSec());
+    publishRefusal(goal, o, (ros::WallTime::now() - arrived).toSec());
   }
   catch (const std::exception& e)
   {
     ROS_ERROR_THROTTLE(1.0, "maneuver_refusal not published: %s", e.what());
   }
+}
+
+void AckermannPathCustomiserNode::onReconfigure(CustomiserConfig& config, uint32_t)
+{
+  if (config.default_method == default_method_ && config.cusp_penalty_m == limits_.cusp_penalty_m)
+    return;  // setCallback's call with the values in force, or nothing changed
+  try
+  {
+    mv::Method unused;
+    if (!mv::parseMethod(config.default_method, unused))
+      throw ConfigError("default_method '" + config.default_method + "' is not a method");
+    if (config.cusp_penalty_m != limits_.cusp_penalty_m)
+    {
+      mv::VehicleLimits limits = limits_;
+      limits.cusp_penalty_m = config.cusp_penalty_m;
+      auto planner = std::make_unique<mv::ManeuverPlanner>(mv::makeVehicleModel(geometry_, limits), planner_config_);
+      if (planner_->hasMap())
+        planner->setMap(grid_->grid());
+      planner_ = std::move(planner);
+      limits_ = limits;
+    }
+    default_method_ = config.default_method;
+  }
+  catch (const std::exception& e)
+  {
+    config.default_method = default_method_;
+    config.cusp_penalty_m = limits_.cusp_penalty_m;
+    last_error_ = std::string("reconfigure refused, previous configuration kept: ") + e.what();
+    ROS_ERROR("%s", last_error_.c_str());  // not throttled: one line for every refused request
+    return;
+  }
+  ROS_INFO("reconfigured: default_method %s, cusp_penalty_m %g%s", default_method_.c_str(), limits_.cusp_penalty_m,
+           last_goal_ ? "; re-planning the last goal" : "");
+  if (last_goal_)
+    planGoal(*last_goal_);
 }
 
 bool AckermannPathCustomiserNode::onPlanManeuver(PlanManeuver::Request& req, PlanManeuver::Response& res)

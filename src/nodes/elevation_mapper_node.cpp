@@ -5,10 +5,14 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <boost/bind/bind.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/package_path.h"
@@ -51,6 +55,69 @@ void finiteRange(const std::vector<float>& v, float& lo, float& hi)
     }
   if (!(hi > lo))
     hi = lo + 1.0f;
+}
+
+using ReconfigureParam = ElevationMapperConfig::AbstractParamDescription;
+
+bool isMapperKey(const std::string& name)
+{
+  const auto& keys = elevation::mapperConfigKeys();
+  return std::find(keys.begin(), keys.end(), name) != keys.end();
+}
+
+/// A reconfigure name "<filter name>_<param>" -> the chain's filter (the longest name that fits)
+/// and its parameter; nullptr if no filter of the chain fits.
+elevation::FilterSpec* filterOf(std::vector<elevation::FilterSpec>& specs, const std::string& name, std::string& param)
+{
+  elevation::FilterSpec* best = nullptr;
+  for (auto& s : specs)
+    if (name.size() > s.name.size() + 1 && name.compare(0, s.name.size() + 1, s.name + "_") == 0 &&
+        (!best || s.name.size() > best->name.size()))
+      best = &s;
+  if (best)
+    param = name.substr(best->name.size() + 1);
+  return best;
+}
+
+ParamMap::Value valueOf(const ReconfigureParam& d, const ElevationMapperConfig& config)
+{
+  boost::any v;
+  d.getValue(config, v);
+  if (d.type == "double")
+    return boost::any_cast<double>(v);
+  if (d.type == "int")
+    return static_cast<long>(boost::any_cast<int>(v));
+  if (d.type == "bool")
+    return boost::any_cast<bool>(v);
+  return boost::any_cast<std::string>(v);
+}
+
+XmlRpc::XmlRpcValue toXmlRpc(const ParamMap::Value& value)
+{
+  return std::visit(
+      [](const auto& v) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, long>)
+          return XmlRpc::XmlRpcValue(static_cast<int>(v));
+        else
+          return XmlRpc::XmlRpcValue(v);
+      },
+      value);
+}
+
+/// The inverse of toFilterSpecs.
+XmlRpc::XmlRpcValue toXmlRpc(const std::vector<elevation::FilterSpec>& specs)
+{
+  XmlRpc::XmlRpcValue list;
+  list.setSize(static_cast<int>(specs.size()));
+  for (std::size_t i = 0; i < specs.size(); ++i)
+  {
+    XmlRpc::XmlRpcValue& e = list[static_cast<int>(i)];
+    e["name"] = specs[i].name;
+    e["type"] = specs[i].type;
+    for (const auto& [key, value] : specs[i].params.values())
+      e["params"][key] = toXmlRpc(value);
+  }
+  return list;
 }
 }  // namespace
 
@@ -240,6 +307,9 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
   vehicle_ = vehicleFromParamServer(nh_);
   std::vector<std::string> known = elevation::mapperConfigKeys();
   known.insert(known.end(), NODE_KEYS.begin(), NODE_KEYS.end());
+  // dynamic_reconfigure keeps its values in the private namespace, where a respawned node finds them.
+  for (const auto& d : ElevationMapperConfig::__getParamDescriptions__())
+    known.push_back(d->name);
   rejectUnknownParams(pnh_, known);
   readParam(pnh_, "fixed_frame", fixed_frame_);
   readParam(pnh_, "robot_frame", robot_frame_);
@@ -251,8 +321,8 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
     throw ConfigError("~mesh_cell_stride = " + std::to_string(mesh_cell_stride_) + " must be in 1..100");
   map_layers_ = param(pnh_, "map_layers", DEFAULT_LAYERS);
 
-  Settings s = readSettings();
-  mapper_ = std::make_unique<elevation::Mapper>(s.mapper, elevation::FilterChain(s.filters), 0.0, 0.0);
+  settings_ = readSettings();
+  mapper_ = std::make_unique<elevation::Mapper>(settings_.mapper, elevation::FilterChain(settings_.filters), 0.0, 0.0);
 
   // Latched, so an rviz or tool started after a sweep still gets the last map (the publisher keeps
   // the one serialized copy it has anyway).
@@ -266,19 +336,27 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
                                                         ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
   save_srv_ = nh_.advertiseService("save_map", &ElevationMapperNode::saveMap, this);
   reload_srv_ = pnh_.advertiseService("reload_config", &ElevationMapperNode::reloadConfig, this);
+  // The server starts from the parameter server: the thresholds are there, the filter
+  // parameters are put there from the chain in force.
+  mirrorFilterParams();
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ElevationMapperConfig>>(reconfigure_mutex_, pnh_);
+  reconfigure_->setCallback(boost::bind(&ElevationMapperNode::onReconfigure, this, boost::placeholders::_1,
+                                        boost::placeholders::_2));
   diagnostics_.setHardwareID("elevation_mapper");
   diagnostics_.add("elevation map", this, &ElevationMapperNode::diagnose);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
   cloud_sub_ = nh_.subscribe("sweep_cloud", 2, &ElevationMapperNode::cloudCallback, this);
   odom_sub_ = nh_.subscribe("odom", 10, &ElevationMapperNode::odomCallback, this);
   ROS_INFO("elevation_mapper: %d x %d cells at %.3f m in %s, %zu filters", mapper_->grid().geometry().width,
-           mapper_->grid().geometry().height, s.mapper.grid.resolution_m, fixed_frame_.c_str(), s.filters.size());
+           mapper_->grid().geometry().height, settings_.mapper.grid.resolution_m, fixed_frame_.c_str(),
+           settings_.filters.size());
 }
 
 ElevationMapperNode::Settings ElevationMapperNode::readSettings() const
 {
   Settings s;
-  ParamMap p("elevation_mapper");
+  ParamMap& p = s.params;
+  p.setContext("elevation_mapper");
   for (const auto& key : elevation::mapperConfigKeys())
   {
     XmlRpc::XmlRpcValue v;
@@ -298,6 +376,96 @@ ElevationMapperNode::Settings ElevationMapperNode::readSettings() const
   // Build once so that a bad chain is reported here, naming the filter.
   elevation::FilterChain check(s.filters);
   return s;
+}
+
+void ElevationMapperNode::applySettings(Settings s)
+{
+  const bool grid_kept = elevation::keepsGrid(settings_.mapper.grid, s.mapper.grid);
+  mapper_->reconfigure(s.mapper, elevation::FilterChain(s.filters));
+  Settings previous = std::exchange(settings_, std::move(s));
+  if (last_ && !grid_kept)
+    last_.reset();  // nothing to re-run: the next sweep maps
+  if (last_)
+  {
+    std::optional<elevation::Mapper::Output> out;
+    try
+    {
+      out = mapper_->compute(fixed_frame_, last_robot_, last_laser_);
+    }
+    catch (const std::exception&)
+    {
+      mapper_->reconfigure(previous.mapper, elevation::FilterChain(previous.filters));
+      settings_ = std::move(previous);
+      throw;
+    }
+    publishOutput(std::move(*out), last_stamp_);
+  }
+  ++reloads_;
+}
+
+void ElevationMapperNode::onReconfigure(ElevationMapperConfig& config, uint32_t)
+{
+  if (!reconfigured_)
+  {
+    reconfigured_ = config;  // setCallback's call with the initial values: already in force
+    return;
+  }
+  try
+  {
+    Settings s = settings_;
+    bool filters_changed = false;
+    for (const auto& d : ElevationMapperConfig::__getParamDescriptions__())
+    {
+      const ParamMap::Value value = valueOf(*d, config);
+      if (value == valueOf(*d, *reconfigured_))
+        continue;
+      std::string param;
+      if (isMapperKey(d->name))
+        s.params.set(d->name, value);
+      else if (elevation::FilterSpec* f = filterOf(s.filters, d->name, param))
+      {
+        f->params.set(param, value);
+        filters_changed = true;
+      }
+      else
+        throw ConfigError(d->name + ": the filter chain has no filter of that name");
+    }
+    s.mapper = elevation::mapperConfigFromParams(s.params, vehicle_);
+    applySettings(std::move(s));
+    // reload_config and a respawned node read the chain from here.
+    if (filters_changed)
+      pnh_.setParam("elevation_filters", toXmlRpc(settings_.filters));
+    reconfigured_ = config;
+    ROS_INFO("elevation_mapper: reconfigured%s", last_ ? ", the last sweep re-published" : "");
+  }
+  catch (const std::exception& e)
+  {
+    config = *reconfigured_;
+    // Not throttled: one line for every refused request (an operator's, never a flood).
+    ++faults_;
+    last_error_ = std::string("reconfigure refused, previous configuration kept: ") + e.what();
+    ROS_ERROR("elevation_mapper: %s", last_error_.c_str());
+  }
+}
+
+void ElevationMapperNode::mirrorFilterParams()
+{
+  for (const auto& d : ElevationMapperConfig::__getParamDescriptions__())
+  {
+    std::string param;
+    const elevation::FilterSpec* f = isMapperKey(d->name) ? nullptr : filterOf(settings_.filters, d->name, param);
+    if (f && f->params.has(param))
+      pnh_.setParam(d->name, toXmlRpc(f->params.values().at(param)));
+  }
+}
+
+void ElevationMapperNode::showSettings()
+{
+  mirrorFilterParams();
+  ElevationMapperConfig config = ElevationMapperConfig::__getDefault__();
+  config.__fromServer__(pnh_);
+  reconfigured_ = config;
+  reconfigure_->updateConfig(config);
 }
 
 void ElevationMapperNode::fault(const std::string& what)
@@ -403,8 +571,13 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   last_stats_ = mapper_->integrate(pts);
   elevation::Mapper::Output out = mapper_->compute(fixed_frame_, robot, laser);
   last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  last_robot_ = robot;
+  last_laser_ = laser;
+  publishOutput(std::move(out), msg.header.stamp);
+}
 
-  const ros::Time stamp = msg.header.stamp;
+void ElevationMapperNode::publishOutput(elevation::Mapper::Output out, const ros::Time& stamp)
+{
   map_pub_.publish(toMessage(out.map, map_layers_, stamp));
   trav_pub_.publish(toMessage(out.traversability, stamp));
   knowledge_pub_.publish(toMessage(out.knowledge, stamp));
@@ -516,11 +689,11 @@ bool ElevationMapperNode::reloadConfig(std_srvs::Trigger::Request&, std_srvs::Tr
 {
   try
   {
-    Settings s = readSettings();
-    mapper_->reconfigure(s.mapper, elevation::FilterChain(s.filters));
-    ++reloads_;
+    applySettings(readSettings());
+    showSettings();
     res.success = true;
-    res.message = "reloaded: " + std::to_string(s.filters.size()) + " filters";
+    res.message = "reloaded: " + std::to_string(settings_.filters.size()) + " filters" +
+                  (last_ ? ", the last sweep re-published" : "");
     ROS_INFO("elevation_mapper: %s", res.message.c_str());
   }
   catch (const std::exception& e)

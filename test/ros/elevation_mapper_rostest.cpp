@@ -170,9 +170,16 @@ TEST_F(ElevationMapperTest, MapsABoxKeepsRunningOnBadInputAndReloads)
   EXPECT_TRUE(reload()) << reload_message_;
 
   // A higher step threshold makes the 0.2 m box climbable: its top is no longer a plateau;
-  // the rim stays lethal (its slope).
+  // the rim stays lethal (its slope). The reload re-runs the last sweep at once (its stamp, no
+  // new cloud); the next sweep maps under it too.
+  ASSERT_TRUE(waitFor([&] { return trav_count_ > before; }));  // the median chain's re-run
+  const ros::Time last_sweep = trav_->header.stamp;
+  const int reloaded = trav_count_;
   ros::param::set("elevation_mapper/max_step_m", 0.5);
   ASSERT_TRUE(reload()) << reload_message_;
+  ASSERT_TRUE(waitFor([&] { return trav_count_ > reloaded && cell(1.5, 0.0) < 100; }));
+  EXPECT_EQ(trav_->header.stamp, last_sweep);
+  EXPECT_EQ(cell(1.302, 0.0), 100);
   ASSERT_TRUE(publishAndWait(boxCloud(0.2)));
   EXPECT_LT(cell(1.5, 0.0), 100);
   EXPECT_EQ(cell(1.302, 0.0), 100);

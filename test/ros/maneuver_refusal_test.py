@@ -17,6 +17,7 @@ from nav_msgs.msg import OccupancyGrid, Path
 
 from rover_turn_assist.msg import Maneuver, ManeuverRefusal
 from rover_turn_assist.srv import PlanManeuverResponse as Codes
+from wait_for import wait_for
 
 RES = 0.05
 ORIGIN = (-2.0, -4.0)
@@ -86,11 +87,7 @@ class Refusals(unittest.TestCase):
 
     @staticmethod
     def wait(pred, what):
-        end = rospy.get_time() + BOUND_S
-        while not rospy.is_shutdown() and not pred() and rospy.get_time() < end:
-            rospy.sleep(0.05)
-        if not pred():
-            raise AssertionError(what)
+        wait_for(pred, what, BOUND_S)
 
     def answer(self, g):
         """Sends the goal; returns ('preview', Maneuver) or ('refusal', ManeuverRefusal)."""

@@ -18,6 +18,9 @@ namespace rover_turn_assist::elevation
 /// phase, which a soak reads as growth. Call once at start; glibc only.
 void keepFreedMemory();
 
+/// Whether Mapper::reconfigure keeps the accumulated grid from a to b: same size, resolution and mode.
+bool keepsGrid(const GridConfig& a, const GridConfig& b);
+
 /// Owns the grid and the chain. Not thread-safe.
 class Mapper
 {

@@ -2,6 +2,7 @@
 /// @file ackermann_path_customiser_node: turns holonomic paths into Ackermann maneuvers and shows
 /// them to the operator (topics, services and parameters in docs/maneuvers.md).
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -13,10 +14,12 @@
 #include <optional>
 #include <string>
 
+#include "rover_turn_assist/CustomiserConfig.h"
 #include "rover_turn_assist/Maneuver.h"
 #include "rover_turn_assist/ManeuverRefusal.h"
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/common/footprint_free_grid.h"
+#include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
 
 namespace rover_turn_assist::nodes
@@ -44,6 +47,11 @@ private:
 
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  /// Withdraw the preview, plan with ~default_method, answer with a preview or a refusal.
+  void planGoal(const geometry_msgs::PoseStamped& goal);
+  /// dynamic_reconfigure (cfg/Customiser.cfg): validated as at start-up; a change re-plans the
+  /// last topic goal, a refused one sets config back to the values in force.
+  void onReconfigure(CustomiserConfig& config, uint32_t level);
   bool onPlanManeuver(PlanManeuver::Request& req, PlanManeuver::Response& res);
   /// Plan in the grid's frame and publish the preview; never throws.
   Outcome planAndPublish(const std::optional<geometry_msgs::PoseStamped>& start, const geometry_msgs::PoseStamped& goal,
@@ -75,6 +83,9 @@ private:
   double tf_timeout_s_ = 0.5;
   double holonomic_timeout_s_ = 5.0;
   double marker_step_m_ = 1.0;
+  common::VehicleGeometry geometry_;
+  maneuvers::VehicleLimits limits_;
+  maneuvers::ManeuverPlannerConfig planner_config_;
   std::unique_ptr<maneuvers::ManeuverPlanner> planner_;
   std::unique_ptr<common::FootprintFreeGrid> grid_;
   int footprint_cells_freed_ = 0;  ///< by the latest marking at the rover's pose
@@ -83,6 +94,7 @@ private:
   unsigned failures_ = 0;      ///< requests without a maneuver (bad input, no path, internal errors)
   unsigned bad_grids_ = 0;
   std::optional<geometry_msgs::PoseStamped> pending_goal_;  ///< a topic goal that came before any map
+  std::optional<geometry_msgs::PoseStamped> last_goal_;     ///< the latest topic goal (re-planned on reconfigure)
   std::string last_error_;
 
   tf2_ros::Buffer tf_buffer_;
@@ -95,6 +107,8 @@ private:
   ros::Publisher refusal_pub_;
   ros::ServiceServer plan_srv_;
   ros::ServiceClient holonomic_client_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<CustomiserConfig>> reconfigure_;
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;
 };

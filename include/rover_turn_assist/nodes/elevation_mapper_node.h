@@ -1,6 +1,7 @@
 #pragma once
 /// @file elevation_mapper_node: sweep clouds -> elevation map, traversability grid, 3-D view.
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "rover_turn_assist/ElevationMap.h"
+#include "rover_turn_assist/ElevationMapperConfig.h"
 #include "rover_turn_assist/SaveMap.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/elevation/mapper.h"
@@ -41,8 +43,9 @@ visualization_msgs::Marker toMesh(const elevation::ElevationMap& map, const std:
                                   const ros::Time& stamp);
 
 /// Subscribes `sweep_cloud` and `odom` (ages the fused map, marks the driven path); publishes `elevation_map`, `traversability` (latched),
-/// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`. Parameters:
-/// docs/elevation.md. Single-threaded: every callback runs on the global queue.
+/// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`; dynamic_reconfigure
+/// (cfg/ElevationMapper.cfg). Parameters: docs/elevation.md. Single-threaded: every callback
+/// runs on the global queue.
 class ElevationMapperNode
 {
 public:
@@ -52,11 +55,23 @@ public:
 private:
   struct Settings
   {
+    elevation::ParamMap params;  ///< the elevation_mapper keys set on the parameter server
     elevation::MapperConfig mapper;
     std::vector<elevation::FilterSpec> filters;
   };
   /// Filter chain and thresholds from the parameter server. @throw ConfigError
   Settings readSettings() const;
+  /// Swap in new settings and re-publish the last sweep's map under them (reload_config and
+  /// dynamic_reconfigure). @throw ConfigError or DataError, with the previous settings in force.
+  void applySettings(Settings s);
+  /// dynamic_reconfigure: the changed values on top of the settings in force; a refused change
+  /// sets config back to the values in force.
+  void onReconfigure(ElevationMapperConfig& config, uint32_t level);
+  /// dynamic_reconfigure shows the settings in force (after reload_config): the filter
+  /// parameters are mirrored onto the parameter server, where the thresholds are already.
+  void mirrorFilterParams();
+  void showSettings();
+  void publishOutput(elevation::Mapper::Output out, const ros::Time& stamp);
   void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg);
   void processCloud(const sensor_msgs::PointCloud2& msg);
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);
@@ -78,14 +93,22 @@ private:
   int mesh_cell_stride_ = 4;
   std::vector<std::string> map_layers_;
   std::unique_ptr<elevation::Mapper> mapper_;
+  Settings settings_;
   std::optional<elevation::Mapper::Output> last_;
   ros::Time last_stamp_;
+  /// Where the rover and the laser stood for the last sweep: a re-run places the assumed-free
+  /// areas and casts the shadows from there again.
+  std::optional<elevation::RobotPose> last_robot_;
+  std::optional<Eigen::Vector3d> last_laser_;
   bool cloud_current_ = false, mesh_current_ = false;  ///< the latched view shows last_
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber cloud_sub_, odom_sub_;
   ros::Publisher map_pub_, trav_pub_, knowledge_pub_, cloud_pub_, mesh_pub_;
   ros::ServiceServer save_srv_, reload_srv_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ElevationMapperConfig>> reconfigure_;
+  std::optional<ElevationMapperConfig> reconfigured_;  ///< the values in force (after the first callback)
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;
   std::size_t clouds_ = 0, faults_ = 0, reloads_ = 0, odometry_ = 0;
