@@ -61,6 +61,7 @@
   <test_depend>rosunit</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>roslib</test_depend>
+  <test_depend>genpy</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>urdf</test_depend>
   <test_depend>laser_geometry</test_depend>
