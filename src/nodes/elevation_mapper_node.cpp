@@ -56,69 +56,6 @@ void finiteRange(const std::vector<float>& v, float& lo, float& hi)
   if (!(hi > lo))
     hi = lo + 1.0f;
 }
-
-using ReconfigureParam = ElevationMapperConfig::AbstractParamDescription;
-
-bool isMapperKey(const std::string& name)
-{
-  const auto& keys = elevation::mapperConfigKeys();
-  return std::find(keys.begin(), keys.end(), name) != keys.end();
-}
-
-/// A reconfigure name "<filter name>_<param>" -> the chain's filter (the longest name that fits)
-/// and its parameter; nullptr if no filter of the chain fits.
-elevation::FilterSpec* filterOf(std::vector<elevation::FilterSpec>& specs, const std::string& name, std::string& param)
-{
-  elevation::FilterSpec* best = nullptr;
-  for (auto& s : specs)
-    if (name.size() > s.name.size() + 1 && name.compare(0, s.name.size() + 1, s.name + "_") == 0 &&
-        (!best || s.name.size() > best->name.size()))
-      best = &s;
-  if (best)
-    param = name.substr(best->name.size() + 1);
-  return best;
-}
-
-ParamMap::Value valueOf(const ReconfigureParam& d, const ElevationMapperConfig& config)
-{
-  boost::any v;
-  d.getValue(config, v);
-  if (d.type == "double")
-    return boost::any_cast<double>(v);
-  if (d.type == "int")
-    return static_cast<long>(boost::any_cast<int>(v));
-  if (d.type == "bool")
-    return boost::any_cast<bool>(v);
-  return boost::any_cast<std::string>(v);
-}
-
-XmlRpc::XmlRpcValue toXmlRpc(const ParamMap::Value& value)
-{
-  return std::visit(
-      [](const auto& v) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, long>)
-          return XmlRpc::XmlRpcValue(static_cast<int>(v));
-        else
-          return XmlRpc::XmlRpcValue(v);
-      },
-      value);
-}
-
-/// The inverse of toFilterSpecs.
-XmlRpc::XmlRpcValue toXmlRpc(const std::vector<elevation::FilterSpec>& specs)
-{
-  XmlRpc::XmlRpcValue list;
-  list.setSize(static_cast<int>(specs.size()));
-  for (std::size_t i = 0; i < specs.size(); ++i)
-  {
-    XmlRpc::XmlRpcValue& e = list[static_cast<int>(i)];
-    e["name"] = specs[i].name;
-    e["type"] = specs[i].type;
-    for (const auto& [key, value] : specs[i].params.values())
-      e["params"][key] = toXmlRpc(value);
-  }
-  return list;
-}
 }  // namespace
 
 ParamMap toParamMap(const XmlRpc::XmlRpcValue& value_in, const std::string& context)
@@ -377,6 +314,73 @@ ElevationMapperNode::Settings ElevationMapperNode::readSettings() const
   elevation::FilterChain check(s.filters);
   return s;
 }
+
+namespace
+{
+// dynamic_reconfigure <-> settings.
+using ReconfigureParam = ElevationMapperConfig::AbstractParamDescription;
+
+bool isMapperKey(const std::string& name)
+{
+  const auto& keys = elevation::mapperConfigKeys();
+  return std::find(keys.begin(), keys.end(), name) != keys.end();
+}
+
+/// A reconfigure name "<filter name>_<param>" -> the chain's filter (the longest name that fits)
+/// and its parameter; nullptr if no filter of the chain fits.
+elevation::FilterSpec* filterOf(std::vector<elevation::FilterSpec>& specs, const std::string& name, std::string& param)
+{
+  elevation::FilterSpec* best = nullptr;
+  for (auto& s : specs)
+    if (name.size() > s.name.size() + 1 && name.compare(0, s.name.size() + 1, s.name + "_") == 0 &&
+        (!best || s.name.size() > best->name.size()))
+      best = &s;
+  if (best)
+    param = name.substr(best->name.size() + 1);
+  return best;
+}
+
+ParamMap::Value valueOf(const ReconfigureParam& d, const ElevationMapperConfig& config)
+{
+  boost::any v;
+  d.getValue(config, v);
+  if (d.type == "double")
+    return boost::any_cast<double>(v);
+  if (d.type == "int")
+    return static_cast<long>(boost::any_cast<int>(v));
+  if (d.type == "bool")
+    return boost::any_cast<bool>(v);
+  return boost::any_cast<std::string>(v);
+}
+
+XmlRpc::XmlRpcValue toXmlRpc(const ParamMap::Value& value)
+{
+  return std::visit(
+      [](const auto& v) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, long>)
+          return XmlRpc::XmlRpcValue(static_cast<int>(v));
+        else
+          return XmlRpc::XmlRpcValue(v);
+      },
+      value);
+}
+
+/// The inverse of toFilterSpecs.
+XmlRpc::XmlRpcValue toXmlRpc(const std::vector<elevation::FilterSpec>& specs)
+{
+  XmlRpc::XmlRpcValue list;
+  list.setSize(static_cast<int>(specs.size()));
+  for (std::size_t i = 0; i < specs.size(); ++i)
+  {
+    XmlRpc::XmlRpcValue& e = list[static_cast<int>(i)];
+    e["name"] = specs[i].name;
+    e["type"] = specs[i].type;
+    for (const auto& [key, value] : specs[i].params.values())
+      e["params"][key] = toXmlRpc(value);
+  }
+  return list;
+}
+}  // namespace
 
 void ElevationMapperNode::applySettings(Settings s)
 {
