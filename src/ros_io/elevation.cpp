@@ -96,6 +96,32 @@ std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list
   return specs;
 }
 
+XmlRpc::XmlRpcValue toXmlRpc(const elevation::ParamMap::Value& value)
+{
+  return std::visit(
+      [](const auto& v) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, long>)
+          return XmlRpc::XmlRpcValue(static_cast<int>(v));
+        else
+          return XmlRpc::XmlRpcValue(v);
+      },
+      value);
+}
+
+XmlRpc::XmlRpcValue toXmlRpc(const std::vector<elevation::FilterSpec>& specs)
+{
+  XmlRpc::XmlRpcValue list;
+  list.setSize(static_cast<int>(specs.size()));
+  for (std::size_t i = 0; i < specs.size(); ++i)
+  {
+    XmlRpc::XmlRpcValue& e = list[static_cast<int>(i)];
+    e["name"] = specs[i].name;
+    e["type"] = specs[i].type;
+    for (const auto& [key, value] : specs[i].params.values())
+      e["params"][key] = toXmlRpc(value);
+  }
+  return list;
+}
 rover_turn_assist::ElevationMap toMsg(const elevation::ElevationMap& map, const std::vector<std::string>& layers,
                                       const ros::Time& stamp)
 {

@@ -23,6 +23,11 @@ elevation::ParamMap toParamMap(const XmlRpc::XmlRpcValue& value, const std::stri
 /// (not a list, an entry not a map, an unknown key, name or type missing or not a string).
 std::vector<elevation::FilterSpec> toFilterSpecs(const XmlRpc::XmlRpcValue& list);
 
+/// A parameter value -> XmlRpc (long as int: XmlRpc has no 64-bit integer).
+XmlRpc::XmlRpcValue toXmlRpc(const elevation::ParamMap::Value& value);
+/// The inverse of toFilterSpecs: filter specs -> the `elevation_filters` list.
+XmlRpc::XmlRpcValue toXmlRpc(const std::vector<elevation::FilterSpec>& specs);
+
 /// Core map -> message: the given layers in that order (all if layers is empty); a layer the map
 /// does not have is left out.
 rover_turn_assist::ElevationMap toMsg(const elevation::ElevationMap& map, const std::vector<std::string>& layers,

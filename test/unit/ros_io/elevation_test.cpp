@@ -72,6 +72,24 @@ TEST(ElevationConversion, FilterListInOrderWithTheirParameters)
   EXPECT_TRUE(specs[1].params.values().empty());
 }
 
+TEST(ElevationConversion, FilterSpecsRoundTripThroughXmlRpc)
+{
+  XmlRpc::XmlRpcValue list;
+  list[0] = filter("fill", "median_fill");
+  list[0]["params"] = params();
+  list[1] = filter("smooth", "variance_weighted_convolution");
+  const std::vector<elevation::FilterSpec> specs = ros_io::toFilterSpecs(list);
+  const std::vector<elevation::FilterSpec> again = ros_io::toFilterSpecs(ros_io::toXmlRpc(specs));
+  ASSERT_EQ(again.size(), specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i)
+  {
+    EXPECT_EQ(again[i].name, specs[i].name);
+    EXPECT_EQ(again[i].type, specs[i].type);
+    EXPECT_EQ(again[i].params.values(), specs[i].params.values());
+  }
+  EXPECT_EQ(ros_io::toXmlRpc(elevation::ParamMap::Value(7L)).getType(), XmlRpc::XmlRpcValue::TypeInt);
+}
+
 TEST(ElevationConversion, MalformedFilterListsAreRefusedNamingTheEntry)
 {
   expectConfigError(XmlRpc::XmlRpcValue(std::string("fill")), "must be a list");
