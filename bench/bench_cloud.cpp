@@ -32,10 +32,9 @@ namespace
 
 int main(int argc, char** argv)
 {
-  std::string output;
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--output" && i + 1 < argc)
-      output = argv[++i];
+  const auto cli = rover_turn_assist::bench::parseArgs(argc, argv, "cloud");
+  if (!cli)
+    return 2;
   const auto g = rover_turn_assist::common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) +
                                                                         "/urdf/outdoor_merlin.urdf");
   const auto sweep = rc::test::synthesiseSweep(g, 91, {{3.0, -3.0, 3.0, 1.0}}, {{1.5, 1.0}, {-1.5, 1.0}});
@@ -119,7 +118,7 @@ int main(int argc, char** argv)
       "ours: 4 tf lookups per scan (odom and tilt_base at first and last ray), per-ray slerp, tilt and time "
       "fields, sweep gathering and PointCloud2; " +
           std::to_string(ours_points) + " points (laser_geometry " + std::to_string(anchor_points) + ")");
-  if (!rb::writeResults("cloud", nlohmann::json::array({result}), output))
+  if (!rb::writeResults("cloud", nlohmann::json::array({result}), cli->output))
     return 1;
   return 0;
 }

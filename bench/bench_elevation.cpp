@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -21,7 +20,7 @@
 #include "rover_turn_assist/elevation/mapper.h"
 #include "rover_turn_assist/nodes/elevation_mapper_node.h"
 
-#include "bench_machine.h"
+#include "bench_stats.h"
 
 using namespace rover_turn_assist;
 using namespace rover_turn_assist::elevation;
@@ -107,15 +106,9 @@ std::vector<Point3f> terrainPoints(std::size_t n, std::mt19937& rng)
 
 int main(int argc, char** argv)
 {
-  std::string output;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--output")
-      output = argv[i + 1];
-  if (output.empty())
-  {
-    std::cerr << "usage: bench_elevation --output FILE.json\n";
+  const auto cli = bench::parseArgs(argc, argv, "elevation");
+  if (!cli)
     return 2;
-  }
   cv::setNumThreads(1);  // "on one core"
   keepFreedMemory();     // as elevation_mapper_node does
   std::mt19937 rng(5);
@@ -317,8 +310,5 @@ int main(int argc, char** argv)
                                 " bounded cells"));
   }
 
-  const nlohmann::json doc = {{"area", "elevation"}, {"machine", rover_turn_assist::bench::machineDescription()}, {"results", results}};
-  std::ofstream(output) << doc.dump(2) << "\n";
-  std::cout << doc.dump(2) << "\n";
-  return 0;
+  return bench::writeResults("elevation", results, cli->output) ? 0 : 1;
 }

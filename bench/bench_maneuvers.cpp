@@ -154,16 +154,10 @@ Outcome runOmpl(bool bit_star, const FootprintChecker& checker, const VehicleMod
 std::vector<Waypoints> holonomicPaths(planning::CellDecompositionPlanner& holonomic, const VehicleModel& v,
                                       const Pose2& start, const Pose2& goal)
 {
-  const Point2d hs = holonomicPoint(v, start), hg = holonomicPoint(v, goal);
-  const auto plan = holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, ALTERNATIVES);
+  const auto plan = holonomic.plan(holonomicPoint(v, start), holonomicPoint(v, goal), ALTERNATIVES);
   std::vector<Waypoints> paths;
   for (const auto& p : plan.paths)
-  {
-    Waypoints w;
-    for (const auto& pt : p.waypoints)
-      w.push_back({pt.x_m, pt.y_m});
-    paths.push_back(toBaseLinkWaypoints(w, start, goal));
-  }
+    paths.push_back(toBaseLinkWaypoints(p.waypoints, start, goal));
   return paths;
 }
 
@@ -197,13 +191,11 @@ std::vector<Query> pickScenarios(const common::OccupancyGrid& grid, const Footpr
 
 int main(int argc, char** argv)
 {
-  std::string output;
-  bool with_ompl = true;  // --no-ompl: only the customiser, for quick comparisons while tuning
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--output" && i + 1 < argc)
-      output = argv[++i];
-    else if (std::string(argv[i]) == "--no-ompl")
-      with_ompl = false;
+  // --no-ompl: only the customiser, for quick comparisons while tuning.
+  const auto cli = bench::parseArgs(argc, argv, "maneuvers", {"--no-ompl"});
+  if (!cli)
+    return 2;
+  const bool with_ompl = !cli->has("--no-ompl");
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(1);
 
@@ -493,5 +485,5 @@ int main(int argc, char** argv)
     }
   }
 
-  return bench::writeResults("maneuvers", results, output) ? 0 : 1;
+  return bench::writeResults("maneuvers", results, cli->output) ? 0 : 1;
 }

@@ -149,15 +149,9 @@ Rrt rrtStar(const OccupancyGrid& cs, const Point2& s, const Point2& g)
 
 int main(int argc, char** argv)
 {
-  std::string output;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--output")
-      output = argv[i + 1];
-  if (output.empty())
-  {
-    std::cerr << "usage: bench_planning --output FILE.json\n";
+  const auto cli = rover_turn_assist::bench::parseArgs(argc, argv, "planning");
+  if (!cli)
     return 2;
-  }
   cv::setNumThreads(1);  // "on one core": OpenCV's distance transform may use a thread pool
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   std::mt19937 rng(33);
@@ -273,7 +267,7 @@ int main(int argc, char** argv)
                      {"target", ""}, {"note", "RRT* is anytime: it always uses its whole budget"}});
   results.push_back(entry("decomposition + search vs OMPL RRT* budget", "ms", total_ms,
                           "OMPL RRT* time budget [ms]", OMPL_BUDGET_S * 1000.0, "", map_note));
-  if (!rover_turn_assist::bench::writeResults("planning", results, output))
+  if (!rover_turn_assist::bench::writeResults("planning", results, cli->output))
     return 1;
   return 0;
 }

@@ -178,18 +178,9 @@ void cpuAt10Hz(double seconds, double& driver_pct, double& emulator_pct, int& sc
 
 int main(int argc, char** argv)
 {
-  std::string output;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if (a == "--output" && i + 1 < argc)
-      output = argv[++i];
-    else
-    {
-      std::cerr << "usage: bench_scip [--output FILE.json]\n";
-      return 2;
-    }
-  }
+  const auto cli = bench::parseArgs(argc, argv, "scip");
+  if (!cli)
+    return 2;
   try
   {
     BenchStream stream;
@@ -245,7 +236,7 @@ int main(int argc, char** argv)
     results.push_back(rb::entry("driver thread CPU at 10 Hz", "% of one core", {driver_pct, driver_pct, driver_pct}, 1,
                                 "emulator thread serving the same pty stream", emulator_pct, "< 2 %",
                                 std::to_string(scans) + " scans in 5 s over a real pty (SerialPort + poll)"));
-    if (!rb::writeResults("scip", results, output))
+    if (!rb::writeResults("scip", results, cli->output))
       return 1;
   }
   catch (const std::exception& e)

@@ -1,11 +1,13 @@
 #pragma once
-/// @file Statistics and the result entries and document every benchmark writes (format in
-/// docs/DEVELOPING.md).
+/// @file The command line, statistics and the result entries and document every benchmark writes
+/// (format in docs/DEVELOPING.md).
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,39 @@
 
 namespace rover_turn_assist::bench
 {
+/// A benchmark's command line: `[--output FILE.json]` and the flags the benchmark takes.
+struct Args
+{
+  std::string output;           ///< where writeResults() writes the document; empty: printed only
+  std::set<std::string> flags;  ///< the flags given (each one of those parseArgs() was told about)
+  bool has(const std::string& flag) const { return flags.count(flag) > 0; }
+};
+
+/// Parses the command line of bench_<area>. @return nullopt, after a usage line on stderr, for an
+/// argument it does not know or --output without a file.
+inline std::optional<Args> parseArgs(int argc, char** argv, const std::string& area,
+                                     const std::vector<std::string>& flags = {})
+{
+  Args args;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--output" && i + 1 < argc)
+      args.output = argv[++i];
+    else if (std::find(flags.begin(), flags.end(), a) != flags.end())
+      args.flags.insert(a);
+    else
+    {
+      std::cerr << "usage: bench_" << area << " [--output FILE.json]";
+      for (const auto& f : flags)
+        std::cerr << " [" << f << "]";
+      std::cerr << "\n";
+      return std::nullopt;
+    }
+  }
+  return args;
+}
+
 struct Stats
 {
   double min = 0.0, median = 0.0, max = 0.0;

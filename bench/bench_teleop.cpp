@@ -85,10 +85,9 @@ struct Goal
 
 int main(int argc, char** argv)
 {
-  std::string output;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--output")
-      output = argv[i + 1];
+  const auto cli = rover_turn_assist::bench::parseArgs(argc, argv, "teleop");
+  if (!cli)
+    return 2;
 
   // A master of our own, so the benchmark never joins another ROS graph.
   const int port = freePort();
@@ -247,7 +246,7 @@ int main(int argc, char** argv)
       if (latency_ms.empty())
         rc = 1;
     }
-    if (!rb::writeResults("teleop", results, output))
+    if (!rb::writeResults("teleop", results, cli->output))
       rc = 1;
     spinner.stop();
     ros::shutdown();

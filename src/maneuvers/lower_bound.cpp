@@ -215,7 +215,7 @@ ReferencePoint referencePoint(const VehicleModel& v)
   return {r, d, std::sqrt(1.0 + (d / v.min_radius_m) * (d / v.min_radius_m)), reach};
 }
 
-Point2d ReferencePoint::of(const Pose2& p) const
+Point2 ReferencePoint::of(const Pose2& p) const
 {
   return {p.x_m + ahead_m * std::cos(p.yaw_rad), p.y_m + ahead_m * std::sin(p.yaw_rad)};
 }
@@ -359,7 +359,7 @@ LengthLowerBound pathLengthLowerBound(const BlockedMask& mask, const FootprintCh
   LengthLowerBound b;
   b.reeds_shepp_m = reedsSheppDistance(start, goal, vehicle.min_radius_m);
   const ReferencePoint ref = referencePoint(vehicle);
-  const Point2d s = ref.of(start), g = ref.of(goal);
+  const Point2 s = ref.of(start), g = ref.of(goal);
   const FreeSpacePath fp = shortestFreeSpacePath(mask, s.x_m, s.y_m, g.x_m, g.y_m);
   b.free_space_m = fp.found ? fp.length_m / ref.stretch : INF;
   b.length_m = std::max(b.reeds_shepp_m, b.free_space_m);

@@ -121,7 +121,7 @@ std::vector<std::pair<int, int>> PoseSpaceBound::unreachedCells(const Window& w,
         seed(at(i, j), free[at(i, j)]);
   for (const Pose2* p : {&start, &goal})
   {
-    const Point2d r = ref_.of(*p);
+    const Point2 r = ref_.of(*p);
     const int i = static_cast<int>(std::floor((r.x_m - x0) / probe));
     const int j = static_cast<int>(std::floor((r.y_m - y0) / probe));
     if (i >= 0 && j >= 0 && i < nx && j < ny)
@@ -166,7 +166,7 @@ LengthLowerBound PoseSpaceBound::bound(const Pose2& start, const Pose2& goal)
 {
   const auto& g = checker_.grid();
   BlockedMask mask = headings_;
-  const Point2d s = ref_.of(start), e = ref_.of(goal);
+  const Point2 s = ref_.of(start), e = ref_.of(goal);
   const double sx = s.x_m, sy = s.y_m, gx = e.x_m, gy = e.y_m;
   std::set<std::pair<int, int>> applied;  // this query's windows
   // Without a shrunk footprint left (a tiny rover on a coarse grid) it is the heading mask's bound.

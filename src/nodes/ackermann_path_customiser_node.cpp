@@ -473,7 +473,7 @@ std::vector<maneuvers::Waypoints> AckermannPathCustomiserNode::holonomicPaths(co
   PlanHolonomic srv;
   // The planner's disc stands for the rover's body: plan between the footprint centres.
   const auto& v = planner_->vehicle();
-  const mv::Point2d hs = mv::holonomicPoint(v, start), hg = mv::holonomicPoint(v, goal);
+  const mv::Point2 hs = mv::holonomicPoint(v, start), hg = mv::holonomicPoint(v, goal);
   srv.request.start = toPoseStamped({hs.x_m, hs.y_m, start.yaw_rad}, grid_frame_);
   srv.request.goal = toPoseStamped({hg.x_m, hg.y_m, goal.yaw_rad}, grid_frame_);
   srv.request.alternatives = static_cast<uint32_t>(alternatives_);

@@ -639,7 +639,7 @@ void OperatorConsoleNode::publishExecution()
   visualization_msgs::Marker clear;
   clear.action = visualization_msgs::Marker::DELETEALL;
   markers.markers.push_back(clear);
-  auto lines = [&](const std::string& ns, const std::vector<mv::Point2d>& points, double width, float r, float g,
+  auto lines = [&](const std::string& ns, const std::vector<mv::Point2>& points, double width, float r, float g,
                    float b) {
     if (points.empty())
       return;

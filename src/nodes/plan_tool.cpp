@@ -138,7 +138,7 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
     planning::CellDecompositionPlanner holonomic(hconfig);
     const auto t0 = std::chrono::steady_clock::now();
     holonomic.setMap(grid);
-    const Point2d hs = holonomicPoint(vehicle, start), hg = holonomicPoint(vehicle, goal);
+    const Point2 hs = holonomicPoint(vehicle, start), hg = holonomicPoint(vehicle, goal);
     const planning::PlanResult hplan =
         holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, holonomic_only ? 0 : alternatives);
     std::vector<Waypoints> paths;

@@ -57,7 +57,7 @@ struct ReferencePoint
   double reach_m = 0.0;   ///< farthest footprint point from it
 
   /// Where a base_link pose puts the reference point [m].
-  Point2d of(const Pose2& base_link) const;
+  Point2 of(const Pose2& base_link) const;
   /// The base_link pose that puts the reference point at (x_m, y_m), heading yaw_rad.
   Pose2 baseLinkAt(double x_m, double y_m, double yaw_rad) const;
   /// A cell whose centre is at least this far from every obstacle cell's centre holds the whole

@@ -27,6 +27,10 @@ const char* toString(Method method);
 /// @return false if the name is unknown.
 bool parseMethod(const std::string& name, Method& method);
 
+/// Outcome of plan(); mirrors srv/PlanManeuver.srv's codes 0..6 and 9 (the node adds its own).
+/// Not planning::PlanError although most names match: those are about the holonomic planner's
+/// point and disc in the grown grid, these about the rover's footprint at a base_link pose, and
+/// only the footprint tells unseen ground (GoalUnknown) from an obstacle.
 enum class ManeuverError
 {
   Ok,
@@ -40,13 +44,8 @@ enum class ManeuverError
 };
 const char* toString(ManeuverError error);
 
-struct Point2d
-{
-  double x_m = 0.0;
-  double y_m = 0.0;
-};
 /// A holonomic path (start ... goal) in the grid frame [m].
-using Waypoints = std::vector<Point2d>;
+using Waypoints = std::vector<Point2>;
 
 struct ManeuverMetrics
 {
@@ -109,7 +108,7 @@ private:
 
 /// Where the equivalent holonomic robot of a pose stands: the footprint's centre, not base_link
 /// (the rear axle), so that its disc covers the rover's body and not the ground behind it.
-Point2d holonomicPoint(const VehicleModel& vehicle, const Pose2& pose);
+Point2 holonomicPoint(const VehicleModel& vehicle, const Pose2& pose);
 
 /// A holonomic path planned between the holonomicPoint()s of start and goal, as waypoints for
 /// the methods: its ends become the base_link positions of start and goal, the corners between

@@ -7,8 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "rover_turn_assist/common/point2.h"
+
 namespace rover_turn_assist::maneuvers
 {
+/// A point of the grid's frame [m]; the holonomic planner's waypoints are the same type.
+using common::Point2;
+
 /// Planar pose of base_link [m, m, rad].
 struct Pose2
 {

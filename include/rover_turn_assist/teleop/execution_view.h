@@ -12,10 +12,10 @@ namespace rover_turn_assist::teleop
 struct ExecutionView
 {
   /// Each list holds line pairs (a LINE_LIST): consecutive samples of the path [m].
-  std::vector<maneuvers::Point2d> driven;         ///< already driven
-  std::vector<maneuvers::Point2d> current;        ///< the undriven part of the running segment
-  std::vector<maneuvers::Point2d> ahead_forward;  ///< later segments driven forward
-  std::vector<maneuvers::Point2d> ahead_reverse;  ///< later segments driven in reverse
+  std::vector<maneuvers::Point2> driven;         ///< already driven
+  std::vector<maneuvers::Point2> current;        ///< the undriven part of the running segment
+  std::vector<maneuvers::Point2> ahead_forward;  ///< later segments driven forward
+  std::vector<maneuvers::Point2> ahead_reverse;  ///< later segments driven in reverse
 };
 
 /// Splits the path at progress (fraction of its length driven, clamped to [0, 1]); the running

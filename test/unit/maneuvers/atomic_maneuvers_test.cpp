@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "path_invariants.h"
@@ -83,4 +84,45 @@ TEST(ShiftManeuver, ReferenceTableAt30Degrees)
   EXPECT_EQ(p.cusps(), 2);
   EXPECT_LT(p.endPose().y_m, 0.0);
   EXPECT_GT(p.segments.front().curvature_1pm, 0.0);  // forward-left first shifts to the right
+}
+
+TEST(SevenAtomicManeuver, TurnsDrivesTheLegAndTurnsToTheTargetHeading)
+{
+  const VehicleModel v = t::roverModel();
+  auto open = t::freeGrid(10.0, 10.0, 0.05);
+  open.origin_x_m = open.origin_y_m = -5.0;
+  const FootprintChecker checker(open, v);
+  const ManeuverFit fit{v, checker, 4};
+  const Pose2 start{0.0, 0.0, 0.0}, target{2.0, 1.5, M_PI / 2};
+  const auto p = sevenAtomicManeuver(fit, start, target);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(t::pathViolation(*p, start, target, open, v), "");
+  // The leg itself is one straight from the start position to the target position.
+  double longest = 0.0;
+  for (const auto& s : p->segments)
+    if (s.type == SegmentType::Straight)
+      longest = std::max(longest, s.length_m);
+  EXPECT_NEAR(longest, std::hypot(2.0, 1.5), 1e-9);
+
+  // A wall across the map blocks the leg in either gear.
+  t::fillRect(open, 0.9, -5.0, 1.1, 5.0);
+  const FootprintChecker walled(open, v);
+  EXPECT_FALSE(sevenAtomicManeuver({v, walled, 4}, start, target).has_value());
+}
+
+TEST(SixAtomicManeuver, ShiftsToTheTargetAndTurnsToItsHeading)
+{
+  const VehicleModel v = t::roverModel();
+  auto open = t::freeGrid(10.0, 10.0, 0.05);
+  open.origin_x_m = open.origin_y_m = -5.0;
+  const FootprintChecker checker(open, v);
+  const Pose2 start{0.0, 0.0, 0.0}, target{1.0, -0.4, 1.0};
+  const auto p = sixAtomicManeuver({v, checker, 4}, start, target);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(t::pathViolation(*p, start, target, open, v), "");
+  // The shift keeps the heading: the path reaches the target position before its last turn.
+  bool at_target_position = false;
+  for (const auto& s : p->segments)
+    at_target_position |= std::hypot(s.start.x_m - target.x_m, s.start.y_m - target.y_m) < 1e-9;
+  EXPECT_TRUE(at_target_position);
 }

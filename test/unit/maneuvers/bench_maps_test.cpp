@@ -52,7 +52,7 @@ struct BenchMap
   /// moved back to base_link.
   std::vector<Waypoints> paths(const Pose2& start, const Pose2& goal, int alternatives)
   {
-    const Point2d hs = holonomicPoint(v, start), hg = holonomicPoint(v, goal);
+    const Point2 hs = holonomicPoint(v, start), hg = holonomicPoint(v, goal);
     std::vector<Waypoints> out;
     for (const auto& p : holonomic.plan({hs.x_m, hs.y_m}, {hg.x_m, hg.y_m}, alternatives).paths)
     {

@@ -239,7 +239,7 @@ TEST(HolonomicPoint, IsTheFootprintCentreAndTheWaypointsEndAtBaseLink)
   const VehicleModel v = t::roverModel();
   const double ahead = 0.5 * (v.footprint_min_x_m + v.footprint_max_x_m);
   ASSERT_GT(ahead, 0.1);  // Outdoor Merlin's body lies ahead of its rear axle
-  const Point2d p = holonomicPoint(v, {1.0, 2.0, M_PI / 2});
+  const Point2 p = holonomicPoint(v, {1.0, 2.0, M_PI / 2});
   EXPECT_NEAR(p.x_m, 1.0, 1e-12);
   EXPECT_NEAR(p.y_m, 2.0 + ahead, 1e-12);
 

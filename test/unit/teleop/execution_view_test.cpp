@@ -17,7 +17,7 @@ mv::Path threeSegments()
   return b.path();
 }
 
-double lengthOf(const std::vector<mv::Point2d>& pairs)
+double lengthOf(const std::vector<mv::Point2>& pairs)
 {
   double l = 0.0;
   for (std::size_t i = 0; i + 1 < pairs.size(); i += 2)
