@@ -2,20 +2,20 @@
 rta_core_library(rover_turn_assist_maneuvers
   src/maneuvers/path.cpp src/maneuvers/vehicle_model.cpp src/maneuvers/footprint_checker.cpp
   src/maneuvers/atomic_maneuvers.cpp src/maneuvers/reeds_shepp.cpp src/maneuvers/maneuver_planner.cpp
-  src/maneuvers/planning_context.cpp src/maneuvers/lattice_search.cpp src/maneuvers/shortcut.cpp
-  src/maneuvers/cusp_repair.cpp
-  # One file per method; methods/registry.cpp lists them.
-  src/maneuvers/methods/registry.cpp src/maneuvers/methods/turn.cpp src/maneuvers/methods/shift.cpp
-  src/maneuvers/methods/six_atomic.cpp src/maneuvers/methods/seven_atomic.cpp src/maneuvers/methods/smooth.cpp
-  src/maneuvers/methods/reeds_shepp.cpp src/maneuvers/methods/auto.cpp
   src/maneuvers/plan_report.cpp src/maneuvers/lower_bound.cpp src/maneuvers/pose_pairs.cpp
   src/maneuvers/pose_space_bound.cpp src/maneuvers/refusal.cpp)
-# The library's private headers (planning context, search pieces) sit beside its sources.
-target_include_directories(rover_turn_assist_maneuvers PRIVATE ${PROJECT_SOURCE_DIR}/src/maneuvers)
 target_include_directories(rover_turn_assist_maneuvers SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS}
                            ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(rover_turn_assist_maneuvers rover_turn_assist_common ${OMPL_LIBRARIES}
                       opencv_core opencv_imgproc opencv_imgcodecs ${YAML_CPP_LIBRARIES})
+# The planner's insides: the context every method gets, the search pieces, one file per method
+# (methods/registry.cpp lists them); their private headers sit beside them.
+target_sources(rover_turn_assist_maneuvers PRIVATE
+  src/maneuvers/planning_context.cpp src/maneuvers/lattice_search.cpp src/maneuvers/shortcut.cpp
+  src/maneuvers/cusp_repair.cpp src/maneuvers/methods/registry.cpp src/maneuvers/methods/turn.cpp
+  src/maneuvers/methods/shift.cpp src/maneuvers/methods/six_atomic.cpp src/maneuvers/methods/seven_atomic.cpp
+  src/maneuvers/methods/smooth.cpp src/maneuvers/methods/reeds_shepp.cpp src/maneuvers/methods/auto.cpp)
+target_include_directories(rover_turn_assist_maneuvers PRIVATE ${PROJECT_SOURCE_DIR}/src/maneuvers)
 
 # The customiser node and plan_tool need the holonomic planner (area "planning").
 if(TARGET rover_turn_assist_planning)
