@@ -1,7 +1,8 @@
 #pragma once
 /// @file The customiser's methods (private to the maneuvers library): one file each in this folder,
 /// listed in registry.cpp. Adding a method: its enumerator in Method (maneuver_planner.h), a file
-/// here defining its MethodFunction, and one line in registry.cpp's METHODS (docs/maneuvers.md).
+/// here defining its MethodFunction (declared below, built by cmake/maneuvers.cmake), and one line
+/// in registry.cpp's METHODS (docs/maneuvers.md, "Where the code is").
 #include <vector>
 
 #include "planning_context.h"
@@ -27,8 +28,8 @@ const std::vector<MethodEntry>& methodRegistry();
 /// guarantee, so a wrong path is never returned. attempt.method is the method (auto: the winner).
 Attempt runMethod(const PlanningContext& ctx, Method method, const MethodRequest& request);
 
-/// The guarantees of plan() on a candidate of `method`: a path that breaks one is dropped and the
-/// reason says which ("<method>: internal check failed: ...").
+/// The guarantees of plan() on a candidate: a path that breaks one is dropped and the reason says
+/// which ("<attempt.method>: internal check failed: ...").
 void checkGuarantees(const PlanningContext& ctx, const MethodRequest& request, Attempt& attempt);
 
 Attempt planTurn(const PlanningContext& ctx, const MethodRequest& request);         // turn.cpp
