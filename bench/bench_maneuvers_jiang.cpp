@@ -78,10 +78,9 @@ std::vector<double> field(const std::vector<Outcome>& v, double (*f)(const Outco
 
 int main(int argc, char** argv)
 {
-  std::string output;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--output")
-      output = argv[++i];
+  const auto cli = bench::parseArgs(argc, argv, "maneuvers_jiang");
+  if (!cli)
+    return 2;
   const VehicleModel vehicle = makeVehicleModel(
       common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf"),
       loadVehicleLimits(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml"));
@@ -157,5 +156,5 @@ int main(int argc, char** argv)
                                  bench::Stats{double(more_cusps), double(more_cusps), double(more_cusps)},
                                  static_cast<std::size_t>(both), "scenarios both solve", double(both), "0",
                                  where));
-  return bench::writeResults("maneuvers", results, output) ? 0 : 1;
+  return bench::writeResults("maneuvers", results, cli->output) ? 0 : 1;
 }

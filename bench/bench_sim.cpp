@@ -202,12 +202,14 @@ int run(const std::string& output)
 
 int main(int argc, char** argv)
 {
-  const std::string output = rover_turn_assist::bench::outputArg(argc, argv);
+  const auto cli = rover_turn_assist::bench::parseArgs(argc, argv, "sim");
+  if (!cli)
+    return 2;
   const rb::OwnLaunch launch(std::string(RTA_SOURCE_DIR) + "/bench/bench_sim.launch", "/tmp/bench_sim_roslaunch.log");
   if (!launch.started())
     return 1;
   ros::init(argc, argv, "bench_sim", ros::init_options::NoSigintHandler);
-  const int rc = run(output);
+  const int rc = run(cli->output);
   ros::shutdown();
   return rc;
 }

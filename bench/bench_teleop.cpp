@@ -49,7 +49,9 @@ struct Goal
 
 int main(int argc, char** argv)
 {
-  const std::string output = rover_turn_assist::bench::outputArg(argc, argv);
+  const auto cli = rover_turn_assist::bench::parseArgs(argc, argv, "teleop");
+  if (!cli)
+    return 2;
 
   namespace rb = rover_turn_assist::bench;
   const rb::OwnLaunch launch(std::string(RTA_SOURCE_DIR) + "/bench/bench_teleop.launch",
@@ -118,7 +120,7 @@ int main(int argc, char** argv)
       if (t.latency_ms.empty())
         rc = 1;
     }
-    if (!rb::writeResults("teleop", results, output))
+    if (!rb::writeResults("teleop", results, cli->output))
       rc = 1;
     spinner.stop();
     ros::shutdown();

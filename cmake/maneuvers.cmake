@@ -9,6 +9,14 @@ target_include_directories(rover_turn_assist_maneuvers SYSTEM PUBLIC ${OMPL_INCL
                            ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(rover_turn_assist_maneuvers rover_turn_assist_common ${OMPL_LIBRARIES}
                       opencv_core opencv_imgproc opencv_imgcodecs ${YAML_CPP_LIBRARIES})
+# The planner's insides: the context every method gets, the search pieces, one file per method
+# (methods/registry.cpp lists them); their private headers sit beside them.
+target_sources(rover_turn_assist_maneuvers PRIVATE
+  src/maneuvers/planning_context.cpp src/maneuvers/lattice_search.cpp src/maneuvers/shortcut.cpp
+  src/maneuvers/cusp_repair.cpp src/maneuvers/methods/registry.cpp src/maneuvers/methods/turn.cpp
+  src/maneuvers/methods/shift.cpp src/maneuvers/methods/six_atomic.cpp src/maneuvers/methods/seven_atomic.cpp
+  src/maneuvers/methods/smooth.cpp src/maneuvers/methods/reeds_shepp.cpp src/maneuvers/methods/auto.cpp)
+target_include_directories(rover_turn_assist_maneuvers PRIVATE ${PROJECT_SOURCE_DIR}/src/maneuvers)
 
 # The customiser node and plan_tool need the holonomic planner (area "planning").
 if(TARGET rover_turn_assist_planning)

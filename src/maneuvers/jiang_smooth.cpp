@@ -236,7 +236,7 @@ class HolonomicPath
 public:
   HolonomicPath(const VehicleModel& v, const FootprintChecker& checker, const Waypoints& wp) : v_(v)
   {
-    for (const Point2d& p : wp)
+    for (const Point2& p : wp)
       if (pts_.empty() || std::hypot(p.x_m - pts_.back().x_m, p.y_m - pts_.back().y_m) > SAME_POINT_M)
         pts_.push_back(p);
     s_.push_back(0.0);
@@ -266,7 +266,7 @@ public:
     double s_m, x_m, y_m, width_m;
   };
   const std::vector<Sample>& samples() const { return samples_; }
-  const std::vector<Point2d>& points() const { return pts_; }
+  const std::vector<Point2>& points() const { return pts_; }
   double pointS(std::size_t i) const { return s_[i]; }
   double length() const { return s_.back(); }
   std::size_t legs() const { return pts_.size() - 1; }
@@ -306,7 +306,7 @@ public:
 
 private:
   const VehicleModel& v_;
-  std::vector<Point2d> pts_;
+  std::vector<Point2> pts_;
   std::vector<double> s_;
   double spacing_ = 0.0;
   std::vector<Sample> samples_;
@@ -575,7 +575,7 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
     throw DataError("jiang: start and goal must be finite");
   if (holonomic.size() < 2)
     throw DataError("jiang: a holonomic path needs at least 2 points");
-  for (const Point2d& p : holonomic)
+  for (const Point2& p : holonomic)
     if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m))
       throw DataError("jiang: holonomic waypoints must be finite");
   JiangResult r;
