@@ -1,11 +1,11 @@
 # elevation: ROS-free elevation grid, filters, traversability, PCD reader and map files
 # (issue 5); the elevation_mapper_node ROS layer and the elevation_map_tool CLI.
+include(${CMAKE_CURRENT_LIST_DIR}/elevation_filters.cmake)
 rta_core_library(rover_turn_assist_elevation
   src/elevation/param_map.cpp
   src/elevation/elevation_map.cpp
   src/elevation/elevation_grid.cpp
-  src/elevation/filters.cpp
-  src/elevation/gap_fill.cpp
+  ${RTA_ELEVATION_FILTER_SOURCES}
   src/elevation/traversability.cpp
   src/elevation/shadow.cpp
   src/elevation/config.cpp

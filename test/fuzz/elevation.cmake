@@ -1,10 +1,11 @@
 # elevation: the PCD reader fed arbitrary bytes, then the grid and traversability on the points.
 find_package(urdfdom REQUIRED)
+include(${RTA_ROOT}/cmake/elevation_filters.cmake)
 # What every elevation target runs: grid, map, filter chain and traversability on the rover's URDF.
 set(RTA_FUZZ_ELEVATION_CORE
     ${RTA_ROOT}/src/elevation/elevation_grid.cpp ${RTA_ROOT}/src/elevation/elevation_map.cpp
-    ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ROOT}/src/elevation/filters.cpp
-    ${RTA_ROOT}/src/elevation/gap_fill.cpp ${RTA_ROOT}/src/elevation/param_map.cpp
+    ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ELEVATION_FILTER_SOURCES}
+    ${RTA_ROOT}/src/elevation/param_map.cpp
     ${RTA_ROOT}/src/elevation/shadow.cpp ${RTA_ROOT}/src/elevation/knowledge.cpp
     ${RTA_ROOT}/src/common/vehicle_geometry.cpp)
 rta_fuzz_target(elevation_pcd_fuzz

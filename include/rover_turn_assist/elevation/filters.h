@@ -1,6 +1,7 @@
 #pragma once
 /// @file NaN-aware float filters on elevation layers, an in-house registry and a filter chain
-/// configured as a list of {name, type, params} (ros1-style.md section 7).
+/// configured as a list of {name, type, params} (ros1-style.md section 7). Implementation:
+/// src/elevation/filters/, one file per filter type (named as the type), registry.cpp, chain.cpp.
 #include <functional>
 #include <map>
 #include <memory>
