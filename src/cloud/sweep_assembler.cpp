@@ -3,15 +3,20 @@
 #include <algorithm>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 
 namespace rover_turn_assist::cloud
 {
+void SweepAssembler::Config::validate() const
+{
+  common::requireNonNegative(sweep_wait_s, "sweep_wait_s");
+  if (max_buffered_scans == 0)
+    throw ConfigError("max_buffered_scans must be > 0");
+}
+
 SweepAssembler::SweepAssembler(const Config& config) : config_(config)
 {
-  if (!(config.sweep_wait_s >= 0.0))
-    throw ConfigError("sweep_wait_s must be >= 0");
-  if (config.max_buffered_scans == 0)
-    throw ConfigError("max_buffered_scans must be > 0");
+  config.validate();
 }
 
 void SweepAssembler::addScan(std::uint64_t stamp_ns, std::vector<SweepPoint> points)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 #include "window_ops.h"
 
 namespace rover_turn_assist::elevation
@@ -13,12 +14,6 @@ namespace rover_turn_assist::elevation
 namespace
 {
 constexpr float NaNf = std::numeric_limits<float>::quiet_NaN();
-
-void requirePositive(double v, const char* name)
-{
-  if (!std::isfinite(v) || v <= 0.0)
-    throw ConfigError(std::string("elevation grid: ") + name + " = " + std::to_string(v) + " must be positive");
-}
 
 /// How many points ahead integrate() prefetches their cell.
 constexpr std::size_t PREFETCH = 24;
@@ -32,23 +27,22 @@ int positiveMod(int a, int m)
 
 void GridConfig::validate() const
 {
-  requirePositive(resolution_m, "resolution_m");
-  requirePositive(length_x_m, "length_x_m");
-  requirePositive(length_y_m, "length_y_m");
-  requirePositive(mahalanobis_threshold, "mahalanobis_threshold");
-  requirePositive(point_noise_m, "point_noise_m");
-  requirePositive(min_variance_m2, "min_variance_m2");
-  requirePositive(max_variance_m2, "max_variance_m2");
+  const std::string grid = "elevation grid: ";
+  common::requirePositive(resolution_m, grid + "resolution_m");
+  common::requirePositive(length_x_m, grid + "length_x_m");
+  common::requirePositive(length_y_m, grid + "length_y_m");
+  common::requirePositive(mahalanobis_threshold, grid + "mahalanobis_threshold");
+  common::requirePositive(point_noise_m, grid + "point_noise_m");
+  common::requirePositive(min_variance_m2, grid + "min_variance_m2");
+  common::requirePositive(max_variance_m2, grid + "max_variance_m2");
   if (max_variance_m2 < min_variance_m2)
     throw ConfigError("elevation grid: max_variance_m2 must be >= min_variance_m2");
-  if (!std::isfinite(multi_height_noise_m2) || multi_height_noise_m2 < 0.0)
-    throw ConfigError("elevation grid: multi_height_noise_m2 must be >= 0");
-  requirePositive(vertical_spread_m, "vertical_spread_m");
-  if (!std::isfinite(vertical_std_m) || vertical_std_m < 0.0)
-    throw ConfigError("elevation grid: vertical_std_m must be >= 0");
-  requirePositive(interval_join_m, "interval_join_m");
-  requirePositive(gap_clearance_m, "gap_clearance_m");
-  requirePositive(max_remembered_sigma_m, "max_remembered_sigma_m");
+  common::requireNonNegative(multi_height_noise_m2, grid + "multi_height_noise_m2");
+  common::requirePositive(vertical_spread_m, grid + "vertical_spread_m");
+  common::requireNonNegative(vertical_std_m, grid + "vertical_std_m");
+  common::requirePositive(interval_join_m, grid + "interval_join_m");
+  common::requirePositive(gap_clearance_m, grid + "gap_clearance_m");
+  common::requirePositive(max_remembered_sigma_m, grid + "max_remembered_sigma_m");
 }
 
 ElevationGrid::ElevationGrid(const GridConfig& config, double center_x_m, double center_y_m) : config_(config)

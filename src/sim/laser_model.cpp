@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/sim/world.h"
 
 namespace rover_turn_assist::sim
@@ -13,32 +14,27 @@ namespace
 {
 constexpr double NO_HIT = -1.0;
 constexpr double MAX_RANGE_M = UrgCodes::MAX_RANGE_MM / 1000.0;
-
-void requireFinite(double v, const char* key)
-{
-  if (!std::isfinite(v))
-    throw ConfigError(std::string("laser model: ") + key + " must be finite");
-}
 }  // namespace
+
+void LaserModelConfig::validate() const
+{
+  const std::string model = "laser model: ";
+  common::requireNonNegative(range_noise_m, model + "range_noise_m");
+  common::requirePositive(range_gain, model + "range_gain");
+  common::requireFinite(range_offset_m, model + "range_offset_m");
+  common::requireFinite(mount_roll_rad, model + "mount_roll_rad");
+  common::requireFinite(mount_yaw_rad, model + "mount_yaw_rad");
+  if (!(max_incidence_rad > 0.0 && max_incidence_rad <= M_PI / 2))
+    throw ConfigError("laser model: max_incidence_rad must lie in (0, pi/2]");
+  common::requirePositive(mixed_pixel_jump_m, model + "mixed_pixel_jump_m");
+}
 
 double UrgGeometry::angle(int step) { return (step - FRONT_STEP) * 2.0 * M_PI / RESOLUTION; }
 
 LaserModel::LaserModel(const Terrain* terrain, const common::VehicleGeometry& geometry, const LaserModelConfig& config)
   : terrain_(terrain), geometry_(geometry), config_(config), rng_(config.seed)
 {
-  requireFinite(config.range_noise_m, "range_noise_m");
-  requireFinite(config.range_gain, "range_gain");
-  requireFinite(config.range_offset_m, "range_offset_m");
-  requireFinite(config.mount_roll_rad, "mount_roll_rad");
-  requireFinite(config.mount_yaw_rad, "mount_yaw_rad");
-  if (config.range_noise_m < 0.0)
-    throw ConfigError("laser model: range_noise_m must not be negative");
-  if (!(config.range_gain > 0.0))
-    throw ConfigError("laser model: range_gain must be positive");
-  if (!(config.max_incidence_rad > 0.0 && config.max_incidence_rad <= M_PI / 2))
-    throw ConfigError("laser model: max_incidence_rad must lie in (0, pi/2]");
-  if (!(config.mixed_pixel_jump_m > 0.0))
-    throw ConfigError("laser model: mixed_pixel_jump_m must be positive");
+  config.validate();
   // The sensor sits crooked on its bracket (laser_mount_joint), so the misalignment turns with the
   // tilt: the calibration estimates exactly this rotation.
   T_tilt_laser_misaligned_ = geometry.T_tilt_laser * Eigen::AngleAxisd(config.mount_yaw_rad, Eigen::Vector3d::UnitZ()) *

@@ -7,7 +7,7 @@ set(RTA_FUZZ_ELEVATION_CORE
     ${RTA_ROOT}/src/elevation/traversability.cpp ${RTA_ELEVATION_FILTER_SOURCES}
     ${RTA_ROOT}/src/elevation/param_map.cpp
     ${RTA_ROOT}/src/elevation/shadow.cpp ${RTA_ROOT}/src/elevation/knowledge.cpp
-    ${RTA_ROOT}/src/common/vehicle_geometry.cpp)
+    ${RTA_ROOT}/src/common/vehicle_geometry.cpp ${RTA_ROOT}/src/common/validate.cpp)
 rta_fuzz_target(elevation_pcd_fuzz
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/elevation_pcd_fuzz.cpp ${RTA_ROOT}/src/elevation/pcd_reader.cpp
           ${RTA_FUZZ_ELEVATION_CORE}

@@ -54,6 +54,9 @@ struct LaserModelConfig
   double max_incidence_rad = 85.0 * M_PI / 180.0;
   double mixed_pixel_jump_m = 0.10;  ///< depth difference inside one beam that makes a mixed pixel [m], > 0
   std::uint32_t seed = 1;         ///< of the noise generator
+
+  /// @throw ConfigError naming the first value out of the range documented above.
+  void validate() const;
 };
 
 /// Produces raw URG scans from the world. Not thread-safe (owns the noise generator).
@@ -62,7 +65,7 @@ class LaserModel
 public:
   /// @param terrain not owned, must outlive the model
   /// @param geometry the rover (laser mount and tilt axis)
-  /// @throw ConfigError if a config value is out of the range documented in LaserModelConfig
+  /// @throw ConfigError if a config value is out of the range documented in LaserModelConfig (validate())
   LaserModel(const Terrain* terrain, const common::VehicleGeometry& geometry, const LaserModelConfig& config);
 
   /// Laser pose in base_link at a tilt angle, misalignment included: the sensor is misaligned
