@@ -8,6 +8,7 @@
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
@@ -55,7 +56,17 @@ visualization_msgs::Marker lineMarker(const std::string& ns, int type, double wi
 }
 }  // namespace
 
-PlannerNodeConfig loadPlannerNodeConfig(const ros::NodeHandle& pnh)
+void PlannerNodeConfig::validate() const
+{
+  if (base_frame.empty())
+    throw ConfigError("parameter ~base_frame must not be empty");
+  common::requireRange(radius_margin_m, 0.0, 10.0, "parameter ~radius_margin_m", "m");
+  if (lethal_threshold < 1 || lethal_threshold > 100)
+    throw ConfigError("parameter ~lethal_threshold = " + std::to_string(lethal_threshold) + " must lie in [1, 100]");
+  common::requireRange(transform_timeout_s, 0.0, 10.0, "parameter ~transform_timeout_s", "s");
+}
+
+PlannerNodeConfig readConfig(const ros::NodeHandle& pnh)
 {
   rejectUnknownParams(pnh,
                       {"radius_margin_m", "unknown_is_obstacle", "lethal_threshold", "transform_timeout_s", "base_frame"});
@@ -65,19 +76,12 @@ PlannerNodeConfig loadPlannerNodeConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "lethal_threshold", c.lethal_threshold);
   readParam(pnh, "transform_timeout_s", c.transform_timeout_s);
   readParam(pnh, "base_frame", c.base_frame);
-  if (c.base_frame.empty())
-    throw ConfigError("~base_frame must not be empty");
-  if (!std::isfinite(c.radius_margin_m) || c.radius_margin_m < 0.0 || c.radius_margin_m > 10.0)
-    throw ConfigError("~radius_margin_m: " + std::to_string(c.radius_margin_m) + " not in [0, 10] m");
-  if (c.lethal_threshold < 1 || c.lethal_threshold > 100)
-    throw ConfigError("~lethal_threshold: " + std::to_string(c.lethal_threshold) + " not in [1, 100]");
-  if (!std::isfinite(c.transform_timeout_s) || c.transform_timeout_s < 0.0 || c.transform_timeout_s > 10.0)
-    throw ConfigError("~transform_timeout_s: " + std::to_string(c.transform_timeout_s) + " not in [0, 10] s");
+  c.validate();
   return c;
 }
 
 CellDecompositionPlannerNode::CellDecompositionPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), config_(loadPlannerNodeConfig(pnh)), tf_listener_(tf_buffer_)
+  : nh_(nh), pnh_(pnh), config_(readConfig(pnh)), tf_listener_(tf_buffer_)
 {
   const common::VehicleGeometry geometry = vehicleFromParamServer(nh_);
   planning::PlannerConfig pc;

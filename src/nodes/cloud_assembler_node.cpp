@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
@@ -81,27 +82,51 @@ sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const
   return msg;
 }
 
+namespace
+{
+CloudAssemblerConfig readConfig(const ros::NodeHandle& pnh)
+{
+  rejectUnknownParams(pnh, {"fixed_frame", "tf_tolerance_s", "sweep_wait_s", "max_buffered_scans", "queue_size"});
+  CloudAssemblerConfig c;
+  readParam(pnh, "fixed_frame", c.fixed_frame);
+  readParam(pnh, "tf_tolerance_s", c.tf_tolerance_s);
+  readParam(pnh, "sweep_wait_s", c.sweep.sweep_wait_s);
+  int max_buffered = static_cast<int>(c.sweep.max_buffered_scans);
+  readParam(pnh, "max_buffered_scans", max_buffered);
+  if (max_buffered <= 0)
+    throw ConfigError("parameter ~max_buffered_scans must be > 0");
+  c.sweep.max_buffered_scans = static_cast<std::size_t>(max_buffered);
+  readParam(pnh, "queue_size", c.queue_size);
+  c.validate();
+  return c;
+}
+}  // namespace
+
+void CloudAssemblerConfig::validate() const
+{
+  if (fixed_frame.empty())
+    throw ConfigError("parameter ~fixed_frame must not be empty");
+  common::requireRange(tf_tolerance_s, 0.0, 10.0, "parameter ~tf_tolerance_s", "s");
+  try
+  {
+    sweep.validate();
+  }
+  catch (const ConfigError& e)
+  {
+    throw ConfigError(std::string("parameter ~") + e.what());
+  }
+  if (queue_size <= 0)
+    throw ConfigError("parameter ~queue_size must be > 0");
+}
 
 CloudAssemblerNode::CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
 {
-  rejectUnknownParams(pnh_, {"fixed_frame", "tf_tolerance_s", "sweep_wait_s", "max_buffered_scans", "queue_size"});
-  fixed_frame_ = param<std::string>(pnh_, "fixed_frame", "odom");
-  if (fixed_frame_.empty())
-    throw ConfigError("~fixed_frame must not be empty");
-  const double tf_tolerance_s = param(pnh_, "tf_tolerance_s", 0.1);
-  if (!(tf_tolerance_s >= 0.0) || tf_tolerance_s > 10.0)
-    throw ConfigError("~tf_tolerance_s must be in [0, 10] s");
-  cloud::SweepAssembler::Config config;
-  config.sweep_wait_s = param(pnh_, "sweep_wait_s", config.sweep_wait_s);
-  const int max_buffered = param(pnh_, "max_buffered_scans", static_cast<int>(config.max_buffered_scans));
-  if (max_buffered <= 0)
-    throw ConfigError("~max_buffered_scans must be > 0");
-  config.max_buffered_scans = static_cast<std::size_t>(max_buffered);
-  const int queue_size = param(pnh_, "queue_size", 200);
-  if (queue_size <= 0)
-    throw ConfigError("~queue_size must be > 0");
-  assembler_ = std::make_unique<cloud::SweepAssembler>(config);  // validates sweep_wait_s
+  const CloudAssemblerConfig config = readConfig(pnh_);
+  fixed_frame_ = config.fixed_frame;
+  const int queue_size = config.queue_size;
+  const double tf_tolerance_s = config.tf_tolerance_s;
+  assembler_ = std::make_unique<cloud::SweepAssembler>(config.sweep);
 
   tilt_ = TiltReference::fromGeometry(vehicleFromParamServer(nh_));
 

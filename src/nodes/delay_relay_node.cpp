@@ -1,9 +1,9 @@
 #include "rover_turn_assist/nodes/delay_relay_node.h"
 
 #include <chrono>
-#include <cmath>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
@@ -69,32 +69,43 @@ std::vector<teleop::RelayRule> rulesFromParams(const ros::NodeHandle& pnh, doubl
   }
   return rules;
 }
-}  // namespace
 
-DelayRelayNode::DelayRelayNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
+DelayRelayConfig readConfig(const ros::NodeHandle& pnh)
 {
   rejectUnknownParams(pnh, {"delay_s", "topics", "operator_ns", "uplink", "downlink", "max_queue", "poll_rate_hz",
                             "connect_timeout_s"});
-  const double delay_s = param(pnh, "delay_s", 0.0);
-  const int max_queue = param(pnh, "max_queue", 1000);
-  const double poll_rate_hz = param(pnh, "poll_rate_hz", 100.0);
-  connect_timeout_s_ = param(pnh, "connect_timeout_s", 2.0);
-  if (!std::isfinite(connect_timeout_s_) || connect_timeout_s_ < 0.0)
-    throw ConfigError("~connect_timeout_s must be finite and >= 0, got " + std::to_string(connect_timeout_s_));
-  if (!std::isfinite(delay_s) || delay_s < 0.0)
-    throw ConfigError("~delay_s must be finite and >= 0, got " + std::to_string(delay_s));
+  DelayRelayConfig c;
+  readParam(pnh, "delay_s", c.delay_s);
+  readParam(pnh, "max_queue", c.max_queue);
+  readParam(pnh, "poll_rate_hz", c.poll_rate_hz);
+  readParam(pnh, "connect_timeout_s", c.connect_timeout_s);
+  common::requireNonNegative(c.delay_s, "parameter ~delay_s");  // the default of every rule read next
+  c.rules = rulesFromParams(pnh, c.delay_s);
+  c.validate();
+  return c;
+}
+}  // namespace
+
+void DelayRelayConfig::validate() const
+{
+  common::requireNonNegative(connect_timeout_s, "parameter ~connect_timeout_s");
+  common::requireNonNegative(delay_s, "parameter ~delay_s");
   if (max_queue < 1)
-    throw ConfigError("~max_queue must be >= 1, got " + std::to_string(max_queue));
-  if (!std::isfinite(poll_rate_hz) || poll_rate_hz <= 0.0 || poll_rate_hz > 10000.0)
-    throw ConfigError("~poll_rate_hz must be in (0, 10000], got " + std::to_string(poll_rate_hz));
-  const auto rules = rulesFromParams(pnh, delay_s);
+    throw ConfigError("parameter ~max_queue must be >= 1, got " + std::to_string(max_queue));
+  common::requirePositive(poll_rate_hz, "parameter ~poll_rate_hz");
+  common::requireRange(poll_rate_hz, 0.0, 10000.0, "parameter ~poll_rate_hz", "Hz");
   if (rules.empty())
     throw ConfigError("nothing to relay: set ~topics or ~operator_ns with ~uplink/~downlink");
   teleop::validateRelayRules(rules);
+}
 
-  for (const auto& rule : rules)
+DelayRelayNode::DelayRelayNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
+{
+  const DelayRelayConfig config = readConfig(pnh);
+  connect_timeout_s_ = config.connect_timeout_s;
+  for (const auto& rule : config.rules)
   {
-    channels_.push_back(std::make_unique<Channel>(rule, static_cast<std::size_t>(max_queue)));
+    channels_.push_back(std::make_unique<Channel>(rule, static_cast<std::size_t>(config.max_queue)));
     Channel& channel = *channels_.back();
     // queue_size 0 (unbounded) in roscpp: the delay queue is the one place that bounds and counts.
     const boost::function<void(const RawMessageConstPtr&)> callback = [this, &channel](const RawMessageConstPtr& m) {
@@ -105,7 +116,7 @@ DelayRelayNode::DelayRelayNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
     ROS_INFO("delay_relay: %s -> %s, delay %.3f s", nh_.resolveName(rule.input).c_str(),
              nh_.resolveName(rule.output).c_str(), rule.delay_s);
   }
-  timer_ = nh_.createSteadyTimer(ros::WallDuration(1.0 / poll_rate_hz), [this](const ros::SteadyTimerEvent&) { onTimer(); });
+  timer_ = nh_.createSteadyTimer(ros::WallDuration(1.0 / config.poll_rate_hz), [this](const ros::SteadyTimerEvent&) { onTimer(); });
 }
 
 double DelayRelayNode::nowS()

@@ -12,6 +12,7 @@
 #include "rover_turn_assist/cloud/tilt_geometry.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/package_path.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
@@ -36,23 +37,59 @@ std::vector<cloud::TiltedPoint> cloudPoints(const sensor_msgs::PointCloud2& clou
 
 namespace
 {
+/// ~name, a count (>= 0). @throw ConfigError if it is negative or has the wrong type.
 std::size_t countParam(const ros::NodeHandle& pnh, const std::string& name, std::size_t fallback)
 {
   const int v = param(pnh, name, static_cast<int>(fallback));
   if (v < 0)
-    throw ConfigError("~" + name + " must be >= 0");
+    throw ConfigError("parameter ~" + name + " must be >= 0");
   return static_cast<std::size_t>(v);
 }
+
+MountCalibrationNodeConfig readConfig(const ros::NodeHandle& pnh)
+{
+  rejectUnknownParams(pnh, {"calibration_file", "base_frame", "calibrate_on_start", "write_file", "sweep_timeout_s",
+                            "max_range_m", "floor_search_height_m", "floor_threshold_m", "max_floor_tilt_rad",
+                            "min_floor_points", "floor_band_m", "min_floor_fraction", "max_residual_rms_m",
+                            "max_angle_std_rad", "max_iterations"});
+  MountCalibrationNodeConfig config;
+  readParam(pnh, "calibration_file", config.calibration_file);
+  readParam(pnh, "base_frame", config.base_frame);
+  readParam(pnh, "calibrate_on_start", config.calibrate_on_start);
+  readParam(pnh, "write_file", config.write_file);
+  readParam(pnh, "sweep_timeout_s", config.sweep_timeout_s);
+  cloud::MountCalibrationConfig& c = config.calibration;
+  readParam(pnh, "max_range_m", c.max_range_m);
+  readParam(pnh, "floor_search_height_m", c.floor_search_height_m);
+  readParam(pnh, "floor_threshold_m", c.floor_threshold_m);
+  readParam(pnh, "max_floor_tilt_rad", c.max_floor_tilt_rad);
+  c.min_floor_points = countParam(pnh, "min_floor_points", c.min_floor_points);
+  readParam(pnh, "floor_band_m", c.floor_band_m);
+  readParam(pnh, "min_floor_fraction", c.min_floor_fraction);
+  readParam(pnh, "max_residual_rms_m", c.max_residual_rms_m);
+  readParam(pnh, "max_angle_std_rad", c.max_angle_std_rad);
+  c.max_iterations = static_cast<int>(countParam(pnh, "max_iterations", static_cast<std::size_t>(c.max_iterations)));
+  config.validate();
+  return config;
+}
 }  // namespace
+
+void MountCalibrationNodeConfig::validate() const
+{
+  if (base_frame.empty())
+    throw ConfigError("parameter ~base_frame must not be empty");
+  common::requirePositive(sweep_timeout_s, "parameter ~sweep_timeout_s");
+  cloud::validate(calibration);
+}
 
 MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_buffer_(ros::Duration(300.0)), tf_listener_(tf_buffer_)
 {
-  rejectUnknownParams(pnh_, {"calibration_file", "base_frame", "calibrate_on_start", "write_file", "sweep_timeout_s",
-                             "max_range_m", "floor_search_height_m", "floor_threshold_m", "max_floor_tilt_rad",
-                             "min_floor_points", "floor_band_m", "min_floor_fraction", "max_residual_rms_m",
-                             "max_angle_std_rad", "max_iterations"});
-  calibration_file_ = param<std::string>(pnh_, "calibration_file", "");
+  const MountCalibrationNodeConfig config = readConfig(pnh_);
+  config_ = config.calibration;
+  base_frame_ = config.base_frame;
+  sweep_timeout_s_ = config.sweep_timeout_s;
+  calibration_file_ = config.calibration_file;
   previous_file_ = calibration_file_;
   if (calibration_file_.empty())
   {
@@ -62,26 +99,6 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
     previous_file_ = std::ifstream(calibration_file_).good() ? calibration_file_
                                                              : common::packageFile("config/calibration.yaml");
   }
-  base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
-  const bool calibrate_on_start = param(pnh_, "calibrate_on_start", false);
-  const bool write_file = param(pnh_, "write_file", true);
-  if (base_frame_.empty())
-    throw ConfigError("~base_frame must not be empty");
-  sweep_timeout_s_ = param(pnh_, "sweep_timeout_s", sweep_timeout_s_);
-  if (!(sweep_timeout_s_ > 0.0))
-    throw ConfigError("~sweep_timeout_s must be > 0");
-  cloud::MountCalibrationConfig& c = config_;
-  c.max_range_m = param(pnh_, "max_range_m", c.max_range_m);
-  c.floor_search_height_m = param(pnh_, "floor_search_height_m", c.floor_search_height_m);
-  c.floor_threshold_m = param(pnh_, "floor_threshold_m", c.floor_threshold_m);
-  c.max_floor_tilt_rad = param(pnh_, "max_floor_tilt_rad", c.max_floor_tilt_rad);
-  c.min_floor_points = countParam(pnh_, "min_floor_points", c.min_floor_points);
-  c.floor_band_m = param(pnh_, "floor_band_m", c.floor_band_m);
-  c.min_floor_fraction = param(pnh_, "min_floor_fraction", c.min_floor_fraction);
-  c.max_residual_rms_m = param(pnh_, "max_residual_rms_m", c.max_residual_rms_m);
-  c.max_angle_std_rad = param(pnh_, "max_angle_std_rad", c.max_angle_std_rad);
-  c.max_iterations = static_cast<int>(countParam(pnh_, "max_iterations", static_cast<std::size_t>(c.max_iterations)));
-  cloud::validate(config_);
   // A malformed file is a configuration error now, not after a calibration; a missing one is a
   // first calibration (zero correction).
   if (std::ifstream(previous_file_).good())
@@ -95,8 +112,8 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
   cloud_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &cloud_queue_);
   cloud_spinner_->start();
   service_ = nh_.advertiseService("calibrate_mount", &MountCalibrationNode::calibrate, this);
-  if (calibrate_on_start)
-    start_thread_ = std::thread([this, write_file] {
+  if (config.calibrate_on_start)
+    start_thread_ = std::thread([this, write_file = config.write_file] {
       rover_turn_assist::CalibrateMount::Request request;
       rover_turn_assist::CalibrateMount::Response response;
       request.write_file = write_file;

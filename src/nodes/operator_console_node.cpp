@@ -11,6 +11,7 @@
 
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/teleop/execution_view.h"
 
@@ -56,17 +57,16 @@ std::string summary(const rover_turn_assist::Maneuver& m)
   return out.str();
 }
 
-std::vector<std::string> methodsParam(const ros::NodeHandle& pnh)
+OperatorConsoleConfig readConfig(const ros::NodeHandle& pnh)
 {
   rejectUnknownParams(pnh, {"console_frame", "server_wait_s", "auto_execute", "methods"});
-  const auto methods = param<std::vector<std::string>>(
-      pnh, "methods", {"auto", "seven_atomic", "six_atomic", "smooth", "turn", "shift", "reeds_shepp"});
-  if (methods.empty())
-    throw ConfigError("~methods must name at least one method");
-  for (const auto& m : methods)
-    if (m.empty() || m.find(' ') != std::string::npos)
-      throw ConfigError("~methods: '" + m + "' is not a method name");
-  return methods;
+  OperatorConsoleConfig c;
+  readParam(pnh, "console_frame", c.console_frame);
+  readParam(pnh, "server_wait_s", c.server_wait_s);
+  readParam(pnh, "auto_execute", c.auto_execute);
+  readParam(pnh, "methods", c.methods);
+  c.validate();
+  return c;
 }
 
 /// An interactive marker whose one control shows visual and opens the menu on right-click.
@@ -94,17 +94,21 @@ visualization_msgs::InteractiveMarker menuMarker(const std::string& frame, const
 }
 }  // namespace
 
-OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh)
-  , console_frame_(param<std::string>(pnh, "console_frame", "base_link"))
-  , server_wait_s_(param(pnh, "server_wait_s", 5.0))
-  , logic_(param(pnh, "auto_execute", false), methodsParam(pnh))
+void OperatorConsoleConfig::validate() const
 {
-  if (!std::isfinite(server_wait_s_) || server_wait_s_ < 0.0)
-    throw ConfigError("~server_wait_s must be finite and >= 0, got " + std::to_string(server_wait_s_));
-  if (console_frame_.empty())
-    throw ConfigError("~console_frame must not be empty");
+  common::requireNonNegative(server_wait_s, "parameter ~server_wait_s");
+  if (console_frame.empty())
+    throw ConfigError("parameter ~console_frame must not be empty");
+  if (methods.empty())
+    throw ConfigError("parameter ~methods must name at least one method");
+  for (const auto& m : methods)
+    if (m.empty() || m.find(' ') != std::string::npos)
+      throw ConfigError("parameter ~methods: '" + m + "' is not a method name");
+}
 
+OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), config_(readConfig(pnh)), logic_(config_.auto_execute, config_.methods)
+{
   status_pub_ = nh_.advertise<rover_turn_assist::OperatorStatus>("operator_status", 10, true);
   progress_pub_ = nh_.advertise<visualization_msgs::Marker>("operator_console/progress", 10, true);
   execution_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("operator_console/execution", 1, true);
@@ -447,7 +451,7 @@ teleop::Decision OperatorConsoleNode::requestSweep()
 {
   // Right after start-up the action client may not have met the driver yet (the spinner's other
   // threads keep connecting it meanwhile).
-  sweep_client_->waitForServer(ros::Duration(server_wait_s_));
+  sweep_client_->waitForServer(ros::Duration(config_.server_wait_s));
   std::lock_guard<std::mutex> lock(mutex_);
   if (!sweep_client_->isServerConnected())
   {
@@ -528,7 +532,7 @@ void OperatorConsoleNode::showConsoleMarker()
   visualization_msgs::Marker sphere;
   sphere.type = visualization_msgs::Marker::SPHERE;
   sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.12;
-  auto marker = menuMarker(console_frame_, CONSOLE_MARKER, "rover - right-click: Request new sweep / Cancel", 0.3f,
+  auto marker = menuMarker(config_.console_frame, CONSOLE_MARKER, "rover - right-click: Request new sweep / Cancel", 0.3f,
                            sphere, 0.2f, 0.6f, 1.0f);
   marker.pose.position.z = 0.7;
   markers_->insert(marker);
@@ -546,11 +550,11 @@ void OperatorConsoleNode::watchExecutor()
     publishStatus(connected ? "execute_maneuver connected"
                             : "execute_maneuver lost: previews cannot be executed until it is back");
   }
-  else if (!connected && !executor_warned_ && (ros::WallTime::now() - started_).toSec() > server_wait_s_)
+  else if (!connected && !executor_warned_ && (ros::WallTime::now() - started_).toSec() > config_.server_wait_s)
   {
     executor_warned_ = true;
     ROS_WARN("operator_console: execute_maneuver not available %.1f s after start: previews cannot be executed",
-             server_wait_s_);
+             config_.server_wait_s);
   }
 }
 
@@ -674,7 +678,7 @@ void OperatorConsoleNode::publishExecution()
 void OperatorConsoleNode::publishProgressText(const std::string& text)
 {
   visualization_msgs::Marker marker;
-  marker.header.frame_id = console_frame_;
+  marker.header.frame_id = config_.console_frame;
   marker.header.stamp = ros::Time();
   marker.ns = "operator_console";
   marker.id = 0;

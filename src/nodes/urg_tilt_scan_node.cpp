@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/nodes/params.h"
 
@@ -15,12 +16,6 @@ namespace rover_turn_assist::nodes
 {
 namespace
 {
-void requireFinite(const std::string& name, double v)
-{
-  if (!std::isfinite(v))
-    throw ConfigError("parameter ~" + name + " must be finite");
-}
-
 double hostNow() { return ros::Time::now().toSec(); }
 
 // robot_state_publisher skips joint states closer than 1/publish_frequency (default 50 Hz) to the
@@ -75,7 +70,58 @@ SweepPlan validateSweepPlan(SweepPlan p, double limit_min_rad, double limit_max_
   return p;
 }
 
-UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+void UrgTiltScanConfig::validate() const
+{
+  if (port.empty())
+    throw ConfigError("parameter ~port must not be empty");
+  // The URG-04LX's RS-232 rates that termios can set [SPEC p4] (250k/750k have no termios speed).
+  if (baud != 19200 && baud != 57600 && baud != 115200 && baud != 500000)
+    throw ConfigError("parameter ~baud must be 19200, 57600, 115200 or 500000, not " + std::to_string(baud));
+  if (frame_id.empty())
+    throw ConfigError("parameter ~frame_id must not be empty");
+  common::requireFinite(angle_min, "parameter ~angle_min");
+  common::requireFinite(angle_max, "parameter ~angle_max");
+  if (angle_min < -M_PI - 1e-9 || angle_max > M_PI + 1e-9 || angle_min >= angle_max)
+    throw ConfigError("parameters ~angle_min/~angle_max must satisfy -pi <= angle_min < angle_max <= pi");
+  if (cluster < 1 || cluster > 99)
+    throw ConfigError("parameter ~cluster must be 1..99, not " + std::to_string(cluster));
+  common::requireFinite(range.gain, "parameter ~range_gain");
+  common::requireFinite(range.offset_m, "parameter ~range_offset");
+  if (range.gain <= 0.5 || range.gain >= 2.0)
+    throw ConfigError("parameter ~range_gain must lie in (0.5, 2)");
+  if (std::fabs(range.offset_m) >= 1.0)
+    throw ConfigError("parameter ~range_offset must lie in (-1, 1) m");
+  common::requireFinite(time_offset_s, "parameter ~time_offset_s");
+  if (std::fabs(time_offset_s) >= 1.0)
+    throw ConfigError("parameter ~time_offset_s must lie in (-1, 1) s");
+  if (interval < 0 || interval > 9)
+    throw ConfigError("parameter ~interval must be 0..9");
+  if (!(reply_timeout_s > 0.0) || reply_timeout_s > 10.0)
+    throw ConfigError("parameter ~reply_timeout_s must lie in (0, 10] s");
+  if (clock_sync_rounds < 1 || clock_sync_rounds > 100)
+    throw ConfigError("parameter ~clock_sync_rounds must be 1..100");
+  if (error_limit < 0)
+    throw ConfigError("parameter ~error_limit must be >= 0");
+  if (!(reconnect_interval_s > 0.0) || reconnect_interval_s > 10.0)
+    throw ConfigError("parameter ~reconnect_interval_s must lie in (0, 10] s");
+  if (!tilt_enabled)
+    return;
+  if (tilt_joint.empty())
+    throw ConfigError("parameter ~tilt/joint must not be empty");
+  common::requireFinite(tilt_min_angle, "parameter ~tilt/min_angle");
+  common::requireFinite(tilt_max_angle, "parameter ~tilt/max_angle");
+  if (tilt_rate_set && !(tilt_rate_rad_s > 0.0))
+    throw ConfigError("parameter ~tilt/rate_rad_s must be > 0 rad/s (omit it to derive it from ~tilt/step)");
+  validateSweepPlan(defaultPlan(), tilt_limit_min, tilt_limit_max, URG_NOMINAL_SCAN_PERIOD_S, PARAMETER_NAMES);
+  if (!(tilt_settle_time >= 0.0) || tilt_settle_time > 10.0)
+    throw ConfigError("parameter ~tilt/settle_time must lie in [0, 10] s");
+  if (!(tilt_tolerance_rad > 0.0) || tilt_tolerance_rad > 0.2)
+    throw ConfigError("parameter ~tilt/tolerance_rad must lie in (0, 0.2] rad");
+  if (!(tilt_timeout_s > 0.0) || tilt_timeout_s > 60.0)
+    throw ConfigError("parameter ~tilt/timeout_s must lie in (0, 60] s");
+}
+
+UrgTiltScanConfig readConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
 {
   UrgTiltScanConfig c;
   rejectUnknownParams(pnh, {"port", "baud", "frame_id", "angle_min", "angle_max", "cluster", "range_gain",
@@ -113,52 +159,14 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
   readParam(pnh, "sweep_on_start", c.sweep_on_start);
   readParam(pnh, "continuous_sweeps", c.continuous_sweeps);
 
-  if (c.port.empty())
-    throw ConfigError("parameter ~port must not be empty");
-  // The URG-04LX's RS-232 rates that termios can set [SPEC p4] (250k/750k have no termios speed).
-  if (c.baud != 19200 && c.baud != 57600 && c.baud != 115200 && c.baud != 500000)
-    throw ConfigError("parameter ~baud must be 19200, 57600, 115200 or 500000, not " + std::to_string(c.baud));
-  if (c.frame_id.empty())
-    throw ConfigError("parameter ~frame_id must not be empty");
-  requireFinite("angle_min", c.angle_min);
-  requireFinite("angle_max", c.angle_max);
-  if (c.angle_min < -M_PI - 1e-9 || c.angle_max > M_PI + 1e-9 || c.angle_min >= c.angle_max)
-    throw ConfigError("parameters ~angle_min/~angle_max must satisfy -pi <= angle_min < angle_max <= pi");
-  if (c.cluster < 1 || c.cluster > 99)
-    throw ConfigError("parameter ~cluster must be 1..99, not " + std::to_string(c.cluster));
-  requireFinite("range_gain", c.range.gain);
-  requireFinite("range_offset", c.range.offset_m);
-  if (c.range.gain <= 0.5 || c.range.gain >= 2.0)
-    throw ConfigError("parameter ~range_gain must lie in (0.5, 2)");
-  if (std::fabs(c.range.offset_m) >= 1.0)
-    throw ConfigError("parameter ~range_offset must lie in (-1, 1) m");
-  requireFinite("time_offset_s", c.time_offset_s);
-  if (std::fabs(c.time_offset_s) >= 1.0)
-    throw ConfigError("parameter ~time_offset_s must lie in (-1, 1) s");
-  if (c.interval < 0 || c.interval > 9)
-    throw ConfigError("parameter ~interval must be 0..9");
-  if (!(c.reply_timeout_s > 0.0) || c.reply_timeout_s > 10.0)
-    throw ConfigError("parameter ~reply_timeout_s must lie in (0, 10] s");
-  if (c.clock_sync_rounds < 1 || c.clock_sync_rounds > 100)
-    throw ConfigError("parameter ~clock_sync_rounds must be 1..100");
-  if (c.error_limit < 0)
-    throw ConfigError("parameter ~error_limit must be >= 0");
-  if (!(c.reconnect_interval_s > 0.0) || c.reconnect_interval_s > 10.0)
-    throw ConfigError("parameter ~reconnect_interval_s must lie in (0, 10] s");
-
   // Tilt range: the URDF's tilt_joint limits are the default and the bound (never repeated here).
   std::string urdf;
   const bool have_urdf = nh.getParam("robot_description", urdf) && !urdf.empty();
-  double lim_min = -std::numeric_limits<double>::infinity(), lim_max = std::numeric_limits<double>::infinity();
   if (have_urdf)
   {
     const common::VehicleGeometry g = common::vehicleGeometryFromUrdf(urdf);
-    lim_min = g.tilt_min_rad;
-    lim_max = g.tilt_max_rad;
-    c.tilt_limit_min = lim_min;
-    c.tilt_limit_max = lim_max;
-    c.tilt_min_angle = lim_min;
-    c.tilt_max_angle = lim_max;
+    c.tilt_limit_min = c.tilt_min_angle = g.tilt_min_rad;
+    c.tilt_limit_max = c.tilt_max_angle = g.tilt_max_rad;
   }
   const bool have_min = pnh.hasParam("tilt/min_angle"), have_max = pnh.hasParam("tilt/max_angle");
   readParam(pnh, "tilt/min_angle", c.tilt_min_angle);
@@ -167,10 +175,6 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
   {
     if (!have_urdf && (!have_min || !have_max))
       throw ConfigError("parameters ~tilt/min_angle and ~tilt/max_angle are required without robot_description");
-    if (c.tilt_joint.empty())
-      throw ConfigError("parameter ~tilt/joint must not be empty");
-    requireFinite("tilt/min_angle", c.tilt_min_angle);
-    requireFinite("tilt/max_angle", c.tilt_max_angle);
     try
     {
       c.tilt_mode = tiltModeFromName(mode);
@@ -185,16 +189,8 @@ UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::No
       c.tilt_limit_max = c.tilt_max_angle;
     }
     c.tilt_rate_set = have_rate;
-    if (have_rate && !(c.tilt_rate_rad_s > 0.0))
-      throw ConfigError("parameter ~tilt/rate_rad_s must be > 0 rad/s (omit it to derive it from ~tilt/step)");
-    validateSweepPlan(c.defaultPlan(), lim_min, lim_max, URG_NOMINAL_SCAN_PERIOD_S, PARAMETER_NAMES);
-    if (!(c.tilt_settle_time >= 0.0) || c.tilt_settle_time > 10.0)
-      throw ConfigError("parameter ~tilt/settle_time must lie in [0, 10] s");
-    if (!(c.tilt_tolerance_rad > 0.0) || c.tilt_tolerance_rad > 0.2)
-      throw ConfigError("parameter ~tilt/tolerance_rad must lie in (0, 0.2] rad");
-    if (!(c.tilt_timeout_s > 0.0) || c.tilt_timeout_s > 60.0)
-      throw ConfigError("parameter ~tilt/timeout_s must lie in (0, 60] s");
   }
+  c.validate();
   return c;
 }
 
@@ -212,7 +208,7 @@ std::vector<double> sweepAngles(double min_rad, double max_rad, double step_rad,
 }
 
 UrgTiltScanNode::UrgTiltScanNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), config_(loadUrgTiltScanConfig(nh, pnh)), updater_(nh, pnh)
+  : nh_(nh), pnh_(pnh), config_(readConfig(nh, pnh)), updater_(nh, pnh)
 {
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
   updater_.setHardwareID("unknown");

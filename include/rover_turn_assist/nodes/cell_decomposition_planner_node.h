@@ -25,11 +25,14 @@ struct PlannerNodeConfig
   int lethal_threshold = 50;         ///< occupancy >= this is an obstacle, 1..100
   double transform_timeout_s = 0.2;  ///< wait for tf when start/goal are not in the map frame
   std::string base_frame = "base_link";  ///< the rover: its footprint at the latest pose is free
+
+  /// @throw ConfigError naming the first bad parameter.
+  void validate() const;
 };
 
 /// Read and validate the private parameters; unknown private keys are rejected.
 /// @throw ConfigError naming the key.
-PlannerNodeConfig loadPlannerNodeConfig(const ros::NodeHandle& pnh);
+PlannerNodeConfig readConfig(const ros::NodeHandle& pnh);
 
 /// Subscribes `traversability`, serves `plan_holonomic`, publishes `holonomic_path` and `decomposition`.
 class CellDecompositionPlannerNode

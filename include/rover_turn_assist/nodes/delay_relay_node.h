@@ -26,6 +26,19 @@ struct RawMessage
 };
 using RawMessageConstPtr = boost::shared_ptr<const RawMessage>;
 
+/// The node's private parameters (docs/teleop.md), read by readConfig() in the node.
+struct DelayRelayConfig
+{
+  double delay_s = 0.0;            ///< [s] of every rule that names none
+  int max_queue = 1000;            ///< messages held per topic
+  double poll_rate_hz = 100.0;     ///< (0, 10000]
+  double connect_timeout_s = 2.0;  ///< [s]
+  std::vector<teleop::RelayRule> rules;  ///< ~topics, then ~operator_ns with ~uplink/~downlink
+
+  /// @throw ConfigError naming the first bad parameter.
+  void validate() const;
+};
+
 /// Subscribes every rule's input topic and republishes on its output after the rule's delay.
 /// The output is advertised with the input's type (and latched if the input publisher latches)
 /// once the first message arrives.

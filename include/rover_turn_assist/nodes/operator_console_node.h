@@ -29,6 +29,18 @@
 
 namespace rover_turn_assist::nodes
 {
+/// The node's private parameters (docs/teleop.md), read by readConfig() in the node.
+struct OperatorConsoleConfig
+{
+  std::string console_frame = "base_link";
+  double server_wait_s = 5.0;  ///< [s] for the action servers at start-up
+  bool auto_execute = false;   ///< execute a preview without the operator's confirmation
+  std::vector<std::string> methods{"auto", "seven_atomic", "six_atomic", "smooth", "turn", "shift", "reeds_shepp"};
+
+  /// @throw ConfigError naming the first bad parameter.
+  void validate() const;
+};
+
 /// See docs/teleop.md for topics, services and parameters. Callbacks may run on several spinner
 /// threads: the state is guarded by one mutex, which is never held across a service call.
 class OperatorConsoleNode
@@ -78,8 +90,7 @@ private:
   void onActionFeedback(std::uint32_t id, const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& feedback);
 
   ros::NodeHandle nh_;
-  std::string console_frame_;
-  double server_wait_s_;
+  const OperatorConsoleConfig config_;
   ros::Subscriber preview_sub_;
   ros::Subscriber command_sub_;
   ros::Subscriber goal_sub_;

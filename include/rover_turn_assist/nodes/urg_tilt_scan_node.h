@@ -96,10 +96,13 @@ struct UrgTiltScanConfig
   bool continuous_sweeps = false;
 
   SweepPlan defaultPlan() const { return {tilt_mode, tilt_min_angle, tilt_max_angle, tilt_step, tilt_rate_rad_s}; }
+  /// @throw ConfigError naming the first bad parameter (the tilt ones only with tilt_enabled).
+  void validate() const;
 };
 
-/// Read and validate every private parameter. @throw ConfigError naming the parameter.
-UrgTiltScanConfig loadUrgTiltScanConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+/// Read and validate every private parameter (the tilt range defaults to and is bounded by the
+/// URDF's tilt_joint limits in nh's robot_description). @throw ConfigError naming the parameter.
+UrgTiltScanConfig readConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
 
 /// Tilt angles of one sweep from min to max (inclusive) in steps of step [rad]; the last step is
 /// shortened to end exactly at max. Reversed when descending.
