@@ -3,9 +3,11 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "mount_calibration_node");
+  // Outside the try: destroying the last handle shuts rosconsole down and would swallow ROS_FATAL.
+  ros::NodeHandle nh, pnh("~");
   try
   {
-    rover_turn_assist::nodes::MountCalibrationNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    rover_turn_assist::nodes::MountCalibrationNode node(nh, pnh);
     ros::spin();
   }
   catch (const std::exception& e)
