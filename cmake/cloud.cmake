@@ -38,7 +38,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(cloud_unit_test range_calibration_tool)
   target_compile_definitions(cloud_unit_test PRIVATE RTA_RANGE_CALIBRATION_TOOL="$<TARGET_FILE:range_calibration_tool>")
   # The ROS layer's projection through a hand-filled tf2::BufferCore: no roscore needed.
-  rta_add_gtest(cloud_ros_unit_test SOURCES test/unit/cloud/cloud_tf_test.cpp LIBS rover_turn_assist_cloud_ros)
+  rta_add_gtest(cloud_ros_unit_test SOURCES test/unit/cloud/cloud_tf_test.cpp test/unit/cloud/node_config_test.cpp
+    LIBS rover_turn_assist_cloud_ros)
   target_include_directories(cloud_ros_unit_test SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(cloud_ros_unit_test ${urdfdom_LIBRARIES})
   # Scans of the simulated laser (scenes, range errors, noise) when the sim area is built.

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 
 namespace rover_turn_assist::cloud
 {
@@ -100,17 +101,13 @@ MountCorrection MountCalibrationResult::correction() const
 
 void validate(const MountCalibrationConfig& c)
 {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw ConfigError(std::string(name) + " must be a positive number");
-  };
-  positive(c.max_range_m, "max_range_m");
-  positive(c.floor_search_height_m, "floor_search_height_m");
-  positive(c.floor_threshold_m, "floor_threshold_m");
-  positive(c.max_floor_tilt_rad, "max_floor_tilt_rad");
-  positive(c.floor_band_m, "floor_band_m");
-  positive(c.max_residual_rms_m, "max_residual_rms_m");
-  positive(c.max_angle_std_rad, "max_angle_std_rad");
+  common::requirePositive(c.max_range_m, "max_range_m");
+  common::requirePositive(c.floor_search_height_m, "floor_search_height_m");
+  common::requirePositive(c.floor_threshold_m, "floor_threshold_m");
+  common::requirePositive(c.max_floor_tilt_rad, "max_floor_tilt_rad");
+  common::requirePositive(c.floor_band_m, "floor_band_m");
+  common::requirePositive(c.max_residual_rms_m, "max_residual_rms_m");
+  common::requirePositive(c.max_angle_std_rad, "max_angle_std_rad");
   if (c.max_floor_tilt_rad >= M_PI / 2)
     throw ConfigError("max_floor_tilt_rad must be below pi/2");
   // The planarity test compares the inliers with the points of a wider band.
