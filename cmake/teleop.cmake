@@ -70,6 +70,9 @@ if(CATKIN_ENABLE_TESTING)
     # The fused map's memory (issue 17): turning around at the end of a long dead end.
     rta_add_rostest_gtest(e2e_memory_rostest TEST test/ros/e2e_dead_end_memory.test
       SOURCES test/ros/e2e_memory_rostest.cpp LIBS rover_turn_assist_teleop_ros)
+    # A chain of goals through the pebble field (issue 23).
+    rta_add_rostest_gtest(e2e_goal_chain_rostest TEST test/ros/e2e_pebbles.test
+      SOURCES test/ros/e2e_goal_chain_rostest.cpp LIBS rover_turn_assist_teleop_ros)
   else()
     roslaunch_add_file_check(launch/operator.launch)
   endif()

@@ -73,7 +73,7 @@ elevation_mapper:
   # 0.14 m) whose bound rises <= max_step_m is traversable by bound at bounded_cost.
   shadow_bounds: true
   shadow_min_height_m: 0.01     # a run is a shadow if the horizon passes this far above the far ground
-  bounded_cost: 30              # below the planner's and customiser's lethal_threshold (50)
+  bounded_cost: 30              # below the planner's and customiser's lethal_threshold (100)
   # The tilting laser never sees the ground under the rover nor the strip ahead of its nose up
   # to where its lowest rays meet the ground; their unknown cells count as free (docs/elevation.md).
   assume_footprint_free: true
@@ -85,7 +85,8 @@ elevation_mapper:
 planner:
   radius_margin_m: 0.05         # robot radius = URDF footprint half width (0.22 m) + this margin
   unknown_is_obstacle: true     # unknown cells (-1) and the outside of the map block the path
-  lethal_threshold: 50          # traversability cost >= this is an obstacle (1..100)
+  lethal_threshold: 100         # traversability cost >= this is an obstacle (1..100); the mapper's
+                                # cost is below 100 exactly where the rover drives (its limits above)
   transform_timeout_s: 0.2      # tf wait when start/goal are not in the map frame
 
 # ackermann_path_customiser_node / plan_tool
@@ -93,3 +94,4 @@ customiser:
   maneuver_speed_mps: 0.15
   cusp_penalty_m: 1.0         # method auto: one direction change costs as much as this much path [m]
   clearance_margin_m: 0.0     # footprint grown by this on every side for collision checks [m]
+  lethal_threshold: 100       # as the planner's

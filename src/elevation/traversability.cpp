@@ -349,8 +349,16 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   const int w = g.width, h = g.height;
   const std::size_t n = g.cells();
 
-  // Lowest known height around each cell (NaN ignored).
-  const std::vector<float> low = detail::windowMin(hgt, w, h, cellsFor(config.step_window_m, g.resolution_m));
+  // Lowest and highest known height around each cell (NaN ignored).
+  const int step_r = cellsFor(config.step_window_m, g.resolution_m);
+  const std::vector<float> low = detail::windowMin(hgt, w, h, step_r);
+  std::vector<float> negated(n);
+  std::transform(hgt.begin(), hgt.end(), negated.begin(), [](float v) { return -v; });
+  const std::vector<float> minus_high = detail::windowMin(negated, w, h, step_r);
+  // The largest rise across the step window that is both a climbable step and no steeper than
+  // the slope limit.
+  const double climbable_rise_m =
+      std::min(config.max_step_m, 2.0 * step_r * g.resolution_m * std::tan(config.max_slope_rad));
   // The ceiling over each cell: a floor under a table.
   const CeilingPatch ceiling =
       map.has(layer::CEILING) ? closeCeilings(confirmedCeilings(map, cls, config.interval_join_m), w, h,
@@ -384,8 +392,16 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
       }
       const double step = hgt[i] - low[i];
       const double slope = std::atan(std::sqrt(static_cast<double>(grad2[i])));
-      const double ratio =
-          std::max({step / config.max_step_m, slope / config.max_slope_rad, rough[i] / config.max_roughness_m});
+      // Where all the heights within the step window lie within a climbable rise of each other,
+      // a steep plane over the (smaller) slope window is the edge of a step the wheels climb and
+      // the chassis clears: it costs what that rise costs. A slope beyond the limit that tilts
+      // the rover spans the step window and rises more than that across it; an obstacle's foot
+      // lies within the relief of its top.
+      const double relief = -minus_high[i] - low[i];
+      const double slope_ratio = relief <= climbable_rise_m
+                                     ? std::min(slope / config.max_slope_rad, relief / climbable_rise_m)
+                                     : slope / config.max_slope_rad;
+      const double ratio = std::max({step / config.max_step_m, slope_ratio, rough[i] / config.max_roughness_m});
       if (ratio > 1.0)
       {
         grid.data[i] = common::OccupancyGrid::LETHAL;

@@ -9,14 +9,18 @@
 namespace rover_turn_assist::elevation
 {
 /// Thresholds (YAML section elevation_mapper). A cell is lethal (100) if it is a vertical
-/// structure, rises more than max_step_m above the lowest known cell within step_window_m, or
-/// its slope or roughness over slope_window_m exceeds the limit, if
+/// structure, rises more than max_step_m above the lowest known cell within step_window_m, its
+/// roughness over slope_window_m exceeds the limit, or its slope over slope_window_m does while
+/// the relief within step_window_m (highest minus lowest known cell) exceeds the climbable rise
+/// R = min(max_step_m, window width x tan(max_slope_rad)) (a steep plane among heights within R of
+/// each other is the edge of a step the rover climbs: its slope term is at most relief / R), if
 /// a ceiling (layer::CEILING closed with a square of radius ceiling_window_m: it covers the cells
 /// between a ceiling's samples, never beyond them) is between max_step_m and gap_clearance_m
 /// above it (under a low table), or it belongs to a plateau: a 4-connected region of
 /// non-lethal cells whose lowest cell is more than max_step_m above the lowest cell within
 /// step_window_m + slope_window_m of the region (the top of a wide box). Otherwise its cost is
-/// 99 x the largest of step/max_step, slope/max_slope, roughness/max_roughness (0 = flat).
+/// 99 x the largest of step/max_step, slope/max_slope, roughness/max_roughness (0 = flat): below
+/// 100 the rover can drive there.
 /// A ceiling only counts where no 8-neighbour without a ceiling of its own has points across
 /// it: a wall face split between two cells leaves false gaps in each, the neighbour fills them.
 struct TraversabilityConfig

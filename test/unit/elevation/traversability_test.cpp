@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "rover_turn_assist/common/errors.h"
@@ -104,6 +105,48 @@ TEST(Traversability, SlopeBeyondTheLimitIsLethal)
       EXPECT_NEAR(grid.at(25, 25), 99.0 * (10.0 * M_PI / 180.0) / c.max_slope_rad, 2.0) << deg;
     }
   }
+}
+
+/// A cylinder of radius r_m and height z_m standing at (cx, cy) on flat ground (1 cm cells).
+ElevationMap pebbleMap(double r_m, float z_m)
+{
+  ElevationMap m = flatMap(80, 80, 0.01);
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 80; ++x)
+      if (std::hypot(x - 40, y - 40) * 0.01 <= r_m)
+        setCell(m, x, y, z_m);
+  return m;
+}
+
+TEST(Traversability, AStepBelowTheClimbableStepIsNoObstacle)
+{
+  // A 4 cm pebble (below the 5 cm step): its steep edge is part of the step the wheels climb,
+  // so no cell is lethal and the worst costs what the step costs (99 x 4 / 5).
+  ElevationMap pebble = pebbleMap(0.06, 0.04f);
+  const auto grid = computeTraversability(pebble, TraversabilityConfig{});
+  int worst = 0;
+  for (auto v : grid.data)
+    worst = std::max(worst, static_cast<int>(v));
+  EXPECT_EQ(worst, 79);
+  // The same pebble 7 cm high is an obstacle: the top and the ground at its foot are lethal.
+  ElevationMap rock = pebbleMap(0.06, 0.07f);
+  const auto lethal = computeTraversability(rock, TraversabilityConfig{});
+  EXPECT_EQ(lethal.at(40, 40), common::OccupancyGrid::LETHAL);
+  EXPECT_EQ(lethal.at(40 + 7, 40), common::OccupancyGrid::LETHAL);
+  EXPECT_EQ(lethal.at(40 + 15, 40), common::OccupancyGrid::FREE);
+}
+
+TEST(Traversability, ASlopeBeyondTheLimitStaysLethalWhateverTheStep)
+{
+  // 25 deg over the whole map (limit 20 deg): the rise across the step window exceeds what a
+  // slope at the limit rises there, so the slope counts even with steps of any height allowed.
+  ElevationMap m = flatMap(60, 60, 0.01);
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 60; ++x)
+      setCell(m, x, y, static_cast<float>(std::tan(25.0 * M_PI / 180.0) * 0.01 * x));
+  TraversabilityConfig c;
+  c.max_step_m = 1.0;
+  EXPECT_EQ(computeTraversability(m, c).at(30, 30), common::OccupancyGrid::LETHAL);
 }
 
 TEST(Traversability, RoughnessBeyondTheLimitIsLethal)
