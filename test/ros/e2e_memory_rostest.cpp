@@ -212,10 +212,8 @@ TEST(EndToEndMemory, TurnsAroundOnRememberedGround)
   MapWatch watch{ros::NodeHandle()};
   const Pose2D reverse{0.0, 0.0, M_PI};
 
-  // 2 m in as two straight goals: at 2.2 m from the first pose the first sweep's scan lines are
-  // 16 cm apart, too far to fill (fill_gaps), so the rover would refuse a single 2 m goal there.
-  ASSERT_TRUE(mission({1.0, 0.0, 0.0}, "drive in").success);
-  ASSERT_TRUE(mission({1.0, 0.0, 0.0}, "drive on").success);
+  // 2 m in, one straight goal through the console.
+  ASSERT_TRUE(mission({2.0, 0.0, 0.0}, "drive in").success);
   const Pose2D in = readTruth(truth_path).back().pose;
   const auto turn = mission(reverse, "turn around");
   ASSERT_TRUE(turn.success);
