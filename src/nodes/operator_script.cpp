@@ -307,8 +307,13 @@ MissionReport OperatorScript::run()
       return false;
 
     rover_turn_assist::Maneuver preview;
+    // A preview made before the goal was sent answers an earlier goal (a latched one can arrive
+    // after known_preview was read).
+    const auto new_preview = [&](std::uint32_t not_id) {
+      return last_preview_ && last_preview_->id != not_id && last_preview_->header.stamp >= goal_msg.header.stamp;
+    };
     const auto wait_preview = [&](std::uint32_t not_id) {
-      if (!waitFor([&] { return last_preview_ && last_preview_->id != not_id; }))
+      if (!waitFor([&] { return new_preview(not_id); }))
         return false;
       std::lock_guard<std::mutex> lock(mutex_);
       preview = *last_preview_;
@@ -325,7 +330,7 @@ MissionReport OperatorScript::run()
     };
     if (!stage(report, "preview", [&] {
           const bool answered =
-              waitFor([&] { return (last_preview_ && last_preview_->id != known_preview) || refusal_of_goal(); });
+              waitFor([&] { return new_preview(known_preview) || refusal_of_goal(); });
           {
             std::lock_guard<std::mutex> lock(mutex_);
             if (const auto* refusal = refusal_of_goal())
