@@ -35,6 +35,11 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/ros/c167_bridge_config_rostest.cpp LIBS rover_turn_assist_base_protocol_ros)
   add_dependencies(c167_bridge_config_rostest c167_bridge_node)
 endif()
+# One bad parameter per node, one FATAL line each: the bridge, the mapper and the customiser.
+if(CATKIN_ENABLE_TESTING AND "elevation" IN_LIST RTA_AREAS AND "maneuvers" IN_LIST RTA_AREAS)
+  add_rostest(test/ros/node_bad_config.test
+    DEPENDENCIES c167_bridge_node elevation_mapper_node ackermann_path_customiser_node)
+endif()
 
 # The rostests need rover_sim (cmake/sim.cmake, included after this file; it needs the scip area's
 # URG emulator too).

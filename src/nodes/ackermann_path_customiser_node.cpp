@@ -12,6 +12,7 @@
 
 #include "rover_turn_assist/PlanHolonomic.h"
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/refusal.h"
 #include "rover_turn_assist/nodes/params.h"
@@ -164,48 +165,70 @@ void addFootprint(visualization_msgs::Marker& m, const mv::VehicleModel& v, cons
 }
 }  // namespace
 
+namespace
+{
+CustomiserNodeConfig readConfig(const ros::NodeHandle& pnh)
+{
+  rejectUnknownParams(pnh, {"maneuver_speed_mps", "cusp_penalty_m", "clearance_margin_m", "lethal_threshold",
+                            "unknown_is_obstacle", "max_turn_pieces", "max_subdivision_depth", "base_frame",
+                            "default_method", "alternatives", "tf_timeout_s", "holonomic_timeout_s", "marker_step_m"});
+  CustomiserNodeConfig c;
+  readParam(pnh, "maneuver_speed_mps", c.limits.maneuver_speed_mps);
+  readParam(pnh, "cusp_penalty_m", c.limits.cusp_penalty_m);
+  readParam(pnh, "clearance_margin_m", c.limits.clearance_margin_m);
+  readParam(pnh, "lethal_threshold", c.planner.checker.lethal_threshold);
+  readParam(pnh, "unknown_is_obstacle", c.planner.checker.unknown_is_obstacle);
+  readParam(pnh, "max_turn_pieces", c.planner.max_turn_pieces);
+  readParam(pnh, "max_subdivision_depth", c.planner.max_subdivision_depth);
+  readParam(pnh, "base_frame", c.base_frame);
+  readParam(pnh, "default_method", c.default_method);
+  readParam(pnh, "alternatives", c.alternatives);
+  readParam(pnh, "tf_timeout_s", c.tf_timeout_s);
+  readParam(pnh, "holonomic_timeout_s", c.holonomic_timeout_s);
+  readParam(pnh, "marker_step_m", c.marker_step_m);
+  c.validate();
+  return c;
+}
+}  // namespace
+
+void CustomiserNodeConfig::validate() const
+{
+  mv::validate(limits);
+  mv::validate(planner);
+  mv::Method unused;
+  if (!mv::parseMethod(default_method, unused))
+    throw ConfigError("parameter ~default_method '" + default_method + "' is not a method");
+  if (alternatives < 0 || alternatives > 32)
+    throw ConfigError("parameter ~alternatives = " + std::to_string(alternatives) + " must be in 0..32");
+  common::requireRange(tf_timeout_s, 0.0, 10.0, "parameter ~tf_timeout_s", "s");
+  common::requireRange(holonomic_timeout_s, 0.0, 60.0, "parameter ~holonomic_timeout_s", "s");
+  // 0 s would fail every request before the planner could answer.
+  common::requirePositive(holonomic_timeout_s, "parameter ~holonomic_timeout_s");
+  common::requireRange(marker_step_m, 0.05, 5.0, "parameter ~marker_step_m", "m");
+  if (base_frame.empty())
+    throw ConfigError("parameter ~base_frame must not be empty");
+}
+
 AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_)
 {
-  rejectUnknownParams(pnh_, {"maneuver_speed_mps", "cusp_penalty_m", "clearance_margin_m", "lethal_threshold",
-                             "unknown_is_obstacle", "max_turn_pieces", "max_subdivision_depth", "base_frame",
-                             "default_method", "alternatives", "tf_timeout_s", "holonomic_timeout_s", "marker_step_m"});
-  limits_.maneuver_speed_mps = param(pnh_, "maneuver_speed_mps", limits_.maneuver_speed_mps);
-  limits_.cusp_penalty_m = param(pnh_, "cusp_penalty_m", limits_.cusp_penalty_m);
-  limits_.clearance_margin_m = param(pnh_, "clearance_margin_m", limits_.clearance_margin_m);
+  const CustomiserNodeConfig config = readConfig(pnh_);
+  limits_ = config.limits;
+  planner_config_ = config.planner;
+  base_frame_ = config.base_frame;
+  default_method_ = config.default_method;
+  alternatives_ = config.alternatives;
+  tf_timeout_s_ = config.tf_timeout_s;
+  holonomic_timeout_s_ = config.holonomic_timeout_s;
+  marker_step_m_ = config.marker_step_m;
+
   geometry_ = vehicleFromParamServer(nh_);
   const mv::VehicleModel vehicle = mv::makeVehicleModel(geometry_, limits_);
-
-  mv::ManeuverPlannerConfig& config = planner_config_;
-  config.checker.lethal_threshold = param(pnh_, "lethal_threshold", config.checker.lethal_threshold);
-  config.checker.unknown_is_obstacle = param(pnh_, "unknown_is_obstacle", config.checker.unknown_is_obstacle);
-  config.max_turn_pieces = param(pnh_, "max_turn_pieces", config.max_turn_pieces);
-  config.max_subdivision_depth = param(pnh_, "max_subdivision_depth", config.max_subdivision_depth);
-  planner_ = std::make_unique<mv::ManeuverPlanner>(vehicle, config);
+  planner_ = std::make_unique<mv::ManeuverPlanner>(vehicle, planner_config_);
   grid_ = std::make_unique<common::FootprintFreeGrid>(
       common::BodyRect{vehicle.footprint_min_x_m, vehicle.footprint_max_x_m, -vehicle.footprint_half_width_m,
                        vehicle.footprint_half_width_m},
       0.0);
-
-  base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
-  default_method_ = param<std::string>(pnh_, "default_method", "auto");
-  alternatives_ = param(pnh_, "alternatives", alternatives_);
-  tf_timeout_s_ = param(pnh_, "tf_timeout_s", tf_timeout_s_);
-  holonomic_timeout_s_ = param(pnh_, "holonomic_timeout_s", holonomic_timeout_s_);
-  marker_step_m_ = param(pnh_, "marker_step_m", marker_step_m_);
-  mv::Method unused;
-  if (!mv::parseMethod(default_method_, unused))
-    throw ConfigError("~default_method '" + default_method_ + "' is not a method");
-  if (alternatives_ < 0 || alternatives_ > 32)
-    throw ConfigError("~alternatives must be in 0..32");
-  if (!(tf_timeout_s_ >= 0.0 && tf_timeout_s_ <= 10.0))
-    throw ConfigError("~tf_timeout_s must be in [0, 10]");
-  if (!(holonomic_timeout_s_ > 0.0 && holonomic_timeout_s_ <= 60.0))
-    throw ConfigError("~holonomic_timeout_s must be in (0, 60]");
-  if (!(marker_step_m_ >= 0.05 && marker_step_m_ <= 5.0))
-    throw ConfigError("~marker_step_m must be in [0.05, 5]");
-  if (base_frame_.empty())
-    throw ConfigError("~base_frame must not be empty");
 
   preview_pub_ = nh_.advertise<Maneuver>("maneuver_preview", 1, true);
   path_pub_ = nh_.advertise<nav_msgs::Path>("ackermann_path", 1, true);

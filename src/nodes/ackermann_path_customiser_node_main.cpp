@@ -5,9 +5,11 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "ackermann_path_customiser");
+  // Outside the try: destroying the last handle shuts rosconsole down and would swallow ROS_FATAL.
+  ros::NodeHandle nh, pnh("~");
   try
   {
-    rover_turn_assist::nodes::AckermannPathCustomiserNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    rover_turn_assist::nodes::AckermannPathCustomiserNode node(nh, pnh);
     ros::spin();
   }
   catch (const std::exception& e)

@@ -12,11 +12,13 @@
 #include <future>
 #include <limits>
 #include <optional>
+#include <sstream>
 
 #include "rover_turn_assist/base_protocol/odometry_covariance.h"
 #include "rover_turn_assist/base_protocol/twist_command.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/serial_port.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/ros_io/geometry.h"
 #include "rover_turn_assist/ros_io/maneuver.h"
@@ -32,11 +34,17 @@ double steadyNowS()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-void requireRange(const ros::NodeHandle& pnh, const std::string& name, double value, double lo, double hi)
+/// (lo, hi]: a zero limit, period or timeout is refused too.
+void requireAboveUpTo(double value, double lo, double hi, const std::string& key, const std::string& unit)
 {
-  if (!std::isfinite(value) || value <= lo || value > hi)
-    throw ConfigError("parameter '" + pnh.resolveName(name) + "' = " + std::to_string(value) + " must lie in (" +
-                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  const std::string name = "parameter ~" + key;
+  common::requireRange(value, lo, hi, name, unit);
+  if (value <= lo)
+  {
+    std::ostringstream s;
+    s << name << " = " << value << " must be > " << lo << " " << unit;
+    throw ConfigError(s.str());
+  }
 }
 
 // Where this node leaves its odometry for a restarted process (same ROS master, same C167 power
@@ -67,7 +75,7 @@ bp::ExecutorConfig executorConfig(const C167BridgeConfig& c, const common::Vehic
 }
 }  // namespace
 
-C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::VehicleGeometry& geometry)
+C167BridgeConfig readConfig(const ros::NodeHandle& pnh, const common::VehicleGeometry& geometry)
 {
   C167BridgeConfig c;
   rejectUnknownParams(pnh, {"port", "baud", "max_speed_mps", "max_reverse_speed_mps", "max_steering_rad",
@@ -94,37 +102,42 @@ C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::
   readParam(pnh, "base_frame", c.base_frame);
   readParam(pnh, "publish_tf", c.publish_tf);
 
-  if (c.port.empty())
-    throw ConfigError("parameter '" + pnh.resolveName("port") + "' is empty");
-  if (!common::SerialPort::isSupportedBaud(c.baud))
-    throw ConfigError("parameter '" + pnh.resolveName("baud") + "' = " + std::to_string(c.baud) +
-                      " is not a supported rate (9600 .. 921600)");
-  // 1.0 m/s is far above anything the rover may do near obstacles; a larger value is a typo.
-  requireRange(pnh, "max_speed_mps", c.max_speed_mps, 0.0, 1.0);
-  requireRange(pnh, "max_reverse_speed_mps", c.max_reverse_speed_mps, 0.0, 1.0);
+  c.urdf_max_steering_rad = geometry.max_steering_rad;
   if (c.max_steering_rad == 0.0)
-    c.max_steering_rad = geometry.max_steering_rad;
-  requireRange(pnh, "max_steering_rad", c.max_steering_rad, 0.0, geometry.max_steering_rad);
-  requireRange(pnh, "maneuver_speed_mps", c.maneuver_speed_mps, 0.0, c.max_speed_mps);
-  requireRange(pnh, "cmd_timeout_s", c.cmd_timeout_s, 0.0, 10.0);
-  // The C167 watchdog is 0.3 s: two heartbeats must fit into it.
-  requireRange(pnh, "heartbeat_period_s", c.heartbeat_period_s, 0.0, 0.15);
-  requireRange(pnh, "telemetry_timeout_s", c.telemetry_timeout_s, 0.05, 10.0);
-  requireRange(pnh, "reconnect_period_s", c.reconnect_period_s, 0.0, 60.0);
-  requireRange(pnh, "handshake_timeout_s", c.handshake_timeout_s, 0.0, 10.0);
-  requireRange(pnh, "command_timeout_s", c.command_timeout_s, 0.0, 2.0);
-  requireRange(pnh, "tilt_tolerance_rad", c.tilt_tolerance_rad, 0.0, 0.2);
-  requireRange(pnh, "tilt_timeout_s", c.tilt_timeout_s, 0.0, 60.0);
-  if (c.odom_frame.empty() || c.base_frame.empty() || c.odom_frame == c.base_frame)
-    throw ConfigError("parameters 'odom_frame' and 'base_frame' must be distinct and non-empty");
+    c.max_steering_rad = c.urdf_max_steering_rad;
+  c.validate();
   return c;
+}
+
+void C167BridgeConfig::validate() const
+{
+  if (port.empty())
+    throw ConfigError("parameter ~port is empty");
+  if (!common::SerialPort::isSupportedBaud(baud))
+    throw ConfigError("parameter ~baud = " + std::to_string(baud) + " is not a supported rate (9600 .. 921600)");
+  // 1.0 m/s is far above anything the rover may do near obstacles; a larger value is a typo.
+  requireAboveUpTo(max_speed_mps, 0.0, 1.0, "max_speed_mps", "m/s");
+  requireAboveUpTo(max_reverse_speed_mps, 0.0, 1.0, "max_reverse_speed_mps", "m/s");
+  requireAboveUpTo(max_steering_rad, 0.0, urdf_max_steering_rad, "max_steering_rad", "rad");
+  requireAboveUpTo(maneuver_speed_mps, 0.0, max_speed_mps, "maneuver_speed_mps", "m/s");
+  requireAboveUpTo(cmd_timeout_s, 0.0, 10.0, "cmd_timeout_s", "s");
+  // The C167 watchdog is 0.3 s: two heartbeats must fit into it.
+  requireAboveUpTo(heartbeat_period_s, 0.0, 0.15, "heartbeat_period_s", "s");
+  requireAboveUpTo(telemetry_timeout_s, 0.05, 10.0, "telemetry_timeout_s", "s");
+  requireAboveUpTo(reconnect_period_s, 0.0, 60.0, "reconnect_period_s", "s");
+  requireAboveUpTo(handshake_timeout_s, 0.0, 10.0, "handshake_timeout_s", "s");
+  requireAboveUpTo(command_timeout_s, 0.0, 2.0, "command_timeout_s", "s");
+  requireAboveUpTo(tilt_tolerance_rad, 0.0, 0.2, "tilt_tolerance_rad", "rad");
+  requireAboveUpTo(tilt_timeout_s, 0.0, 60.0, "tilt_timeout_s", "s");
+  if (odom_frame.empty() || base_frame.empty() || odom_frame == base_frame)
+    throw ConfigError("parameters ~odom_frame and ~base_frame must be distinct and non-empty");
 }
 
 C167BridgeNode::C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),
     pnh_(pnh),
     geometry_(vehicleFromParamServer(nh)),
-    config_(loadC167BridgeConfig(pnh, geometry_)),
+    config_(readConfig(pnh, geometry_)),
     updater_(nh, pnh),
     odometry_(geometry_.track_m, geometry_.wheelbase_m, 2000.0),
     executor_(executorConfig(config_, geometry_))

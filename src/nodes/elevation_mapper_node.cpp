@@ -16,6 +16,7 @@
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/package_path.h"
+#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/map_io.h"
 #include "rover_turn_assist/nodes/params.h"
@@ -30,28 +31,43 @@ using elevation::ParamMap;
 
 const std::vector<std::string> NODE_KEYS{"fixed_frame", "robot_frame",  "follow_robot",
                                          "mesh_cell_stride", "map_layers", "elevation_filters"};
-const std::vector<std::string> DEFAULT_LAYERS{"mean", "variance", "count", "min", "max", "filtered", "class"};
-}  // namespace
 
-ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
+ElevationMapperNodeConfig readConfig(const ros::NodeHandle& pnh)
 {
-  vehicle_ = vehicleFromParamServer(nh_);
   std::vector<std::string> known = elevation::mapperConfigKeys();
   known.insert(known.end(), NODE_KEYS.begin(), NODE_KEYS.end());
   // dynamic_reconfigure keeps its values in the private namespace, where a respawned node finds them.
   for (const auto& d : ElevationMapperConfig::__getParamDescriptions__())
     known.push_back(d->name);
-  rejectUnknownParams(pnh_, known);
-  readParam(pnh_, "fixed_frame", fixed_frame_);
-  readParam(pnh_, "robot_frame", robot_frame_);
-  readParam(pnh_, "follow_robot", follow_robot_);
-  readParam(pnh_, "mesh_cell_stride", mesh_cell_stride_);
-  if (fixed_frame_.empty() || robot_frame_.empty())
-    throw ConfigError("~fixed_frame and ~robot_frame must not be empty");
-  if (mesh_cell_stride_ < 1 || mesh_cell_stride_ > 100)
-    throw ConfigError("~mesh_cell_stride = " + std::to_string(mesh_cell_stride_) + " must be in 1..100");
-  map_layers_ = param(pnh_, "map_layers", DEFAULT_LAYERS);
+  rejectUnknownParams(pnh, known);
+  ElevationMapperNodeConfig c;
+  readParam(pnh, "fixed_frame", c.fixed_frame);
+  readParam(pnh, "robot_frame", c.robot_frame);
+  readParam(pnh, "follow_robot", c.follow_robot);
+  readParam(pnh, "mesh_cell_stride", c.mesh_cell_stride);
+  readParam(pnh, "map_layers", c.map_layers);
+  c.validate();
+  return c;
+}
+}  // namespace
+
+void ElevationMapperNodeConfig::validate() const
+{
+  if (fixed_frame.empty() || robot_frame.empty())
+    throw ConfigError("parameters ~fixed_frame and ~robot_frame must not be empty");
+  common::requireRange(mesh_cell_stride, 1, 100, "parameter ~mesh_cell_stride");
+}
+
+ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
+{
+  vehicle_ = vehicleFromParamServer(nh_);
+  const ElevationMapperNodeConfig config = readConfig(pnh_);
+  fixed_frame_ = config.fixed_frame;
+  robot_frame_ = config.robot_frame;
+  follow_robot_ = config.follow_robot;
+  mesh_cell_stride_ = config.mesh_cell_stride;
+  map_layers_ = config.map_layers;
 
   settings_ = readSettings();
   mapper_ = std::make_unique<elevation::Mapper>(settings_.mapper, elevation::FilterChain(settings_.filters), 0.0, 0.0);

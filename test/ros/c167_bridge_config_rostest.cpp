@@ -1,4 +1,4 @@
-// loadC167BridgeConfig() and the c167_bridge_node executable on valid and invalid parameters.
+// readConfig() and the c167_bridge_node executable on valid and invalid parameters.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include "rover_turn_assist/nodes/c167_bridge_node.h"
 
 using rover_turn_assist::ConfigError;
-using rover_turn_assist::nodes::loadC167BridgeConfig;
+using rover_turn_assist::nodes::readConfig;
 
 namespace
 {
@@ -47,7 +47,7 @@ int runBridge(const std::vector<std::string>& args)
 TEST(C167BridgeConfig, DefaultsAreValidAndTakeTheSteeringLimitFromTheUrdf)
 {
   const auto g = c167_test::geometry();
-  const auto c = loadC167BridgeConfig(freshNamespace(), g);
+  const auto c = readConfig(freshNamespace(), g);
   EXPECT_EQ(c.max_steering_rad, g.max_steering_rad);
   EXPECT_EQ(c.baud, 115200);
   EXPECT_EQ(c.odom_frame, "odom");
@@ -59,7 +59,7 @@ TEST(C167BridgeConfig, ValuesAreRead)
   pnh.setParam("port", std::string("/dev/ttyS7"));
   pnh.setParam("max_steering_rad", 0.3);
   pnh.setParam("maneuver_speed_mps", 0.1);
-  const auto c = loadC167BridgeConfig(pnh, c167_test::geometry());
+  const auto c = readConfig(pnh, c167_test::geometry());
   EXPECT_EQ(c.port, "/dev/ttyS7");
   EXPECT_DOUBLE_EQ(c.max_steering_rad, 0.3);
   EXPECT_DOUBLE_EQ(c.maneuver_speed_mps, 0.1);
@@ -73,7 +73,7 @@ TEST(C167BridgeConfig, InvalidValuesAreConfigErrorsNamingTheParameter)
     pnh.setParam(name, value);
     try
     {
-      loadC167BridgeConfig(pnh, g);
+      readConfig(pnh, g);
       ADD_FAILURE() << name << " accepted";
     }
     catch (const ConfigError& e)

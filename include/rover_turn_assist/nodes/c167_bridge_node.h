@@ -54,11 +54,15 @@ struct C167BridgeConfig
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   bool publish_tf = true;
+  double urdf_max_steering_rad = 0.0;  ///< not a parameter: the URDF's limit, max_steering_rad's bound
+
+  /// @throw ConfigError naming the first invalid parameter.
+  void validate() const;
 };
 
-/// Read and validate the private parameters against the rover geometry.
+/// Read the private parameters (max_steering_rad 0 becomes the URDF limit), then validate().
 /// @throw ConfigError naming the first invalid parameter.
-C167BridgeConfig loadC167BridgeConfig(const ros::NodeHandle& pnh, const common::VehicleGeometry& geometry);
+C167BridgeConfig readConfig(const ros::NodeHandle& pnh, const common::VehicleGeometry& geometry);
 
 /// The ROS node. Construct, spin(), destroy to stop (the destructor sends ABORT).
 /// One I/O thread owns the C167Device; callbacks hand it commands and read the shared state.

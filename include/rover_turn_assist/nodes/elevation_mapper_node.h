@@ -24,6 +24,20 @@
 
 namespace rover_turn_assist::nodes
 {
+/// The node's own private parameters (docs/elevation.md), read by readConfig() in the node; the
+/// mapper's thresholds and the filter chain are the core's (readSettings(), also on reload_config).
+struct ElevationMapperNodeConfig
+{
+  std::string fixed_frame = "odom";
+  std::string robot_frame = "base_link";
+  bool follow_robot = true;
+  int mesh_cell_stride = 4;  ///< cells between mesh vertices, 1..100
+  std::vector<std::string> map_layers{"mean", "variance", "count", "min", "max", "filtered", "class"};
+
+  /// @throw ConfigError naming the first bad parameter.
+  void validate() const;
+};
+
 /// Subscribes `sweep_cloud` and `odom` (ages the fused map, marks the driven path); publishes `elevation_map`, `traversability` (latched),
 /// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`; dynamic_reconfigure
 /// (cfg/ElevationMapper.cfg). Parameters: docs/elevation.md. Single-threaded: every callback
