@@ -27,12 +27,24 @@ class BadConfig(unittest.TestCase):
     def test_elevation_mapper_mesh_stride(self):
         self.expect_refused('elevation_mapper_node', '~mesh_cell_stride', '_mesh_cell_stride:=0')
 
+    def test_elevation_mapper_layers_wrong_type(self):
+        self.expect_refused('elevation_mapper_node', 'map_layers', '_map_layers:=5')
+
+    def test_customiser_core_limit(self):
+        # Checked by the embedded ManeuverPlannerConfig, in its own wording.
+        self.expect_refused('ackermann_path_customiser_node', 'lethal_threshold', '_lethal_threshold:=0')
+
     def test_customiser_marker_step(self):
         self.expect_refused('ackermann_path_customiser_node', '~marker_step_m', '_marker_step_m:=10.0')
 
     def test_c167_bridge_heartbeat(self):
         # The port does not exist: a bridge that got past its parameters would retry until the timeout.
         self.expect_refused('c167_bridge_node', '~heartbeat_period_s', '_heartbeat_period_s:=0.3',
+                            '_port:=/tmp/rta_no_such_c167')
+
+    def test_c167_bridge_telemetry_timeout_at_its_lower_bound(self):
+        # (0.05, 10] s: the bound itself is refused.
+        self.expect_refused('c167_bridge_node', '~telemetry_timeout_s', '_telemetry_timeout_s:=0.05',
                             '_port:=/tmp/rta_no_such_c167')
 
 
