@@ -27,8 +27,10 @@ namespace rover_turn_assist::nodes
 /// The node's private parameters (docs/maneuvers.md), read by readConfig() in the node.
 struct CustomiserNodeConfig
 {
-  maneuvers::VehicleLimits limits;           ///< ~maneuver_speed_mps, ~cusp_penalty_m, ~clearance_margin_m
-  maneuvers::ManeuverPlannerConfig planner;  ///< ~lethal_threshold, ~unknown_is_obstacle, ~max_turn_pieces, ~max_subdivision_depth
+  /// ~maneuver_speed_mps, ~cusp_penalty_m, ~clearance_margin_m
+  maneuvers::VehicleLimits limits;
+  /// ~lethal_threshold, ~unknown_is_obstacle, ~max_turn_pieces, ~max_subdivision_depth
+  maneuvers::ManeuverPlannerConfig planner;
   std::string base_frame = "base_link";
   std::string default_method = "auto";  ///< a maneuvers::parseMethod name
   int alternatives = 3;                 ///< holonomic paths asked for, 0..32
