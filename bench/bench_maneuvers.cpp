@@ -1,6 +1,7 @@
 // bench_maneuvers --output FILE.json: every customiser method on the shared Moving AI street maps
 // (0.1 m per cell), on rover_sim's corridor_turn and on an 8 x 8 m map at 1 cm, next to OMPL's
-// RRT* and BIT* in the Reeds-Shepp space with the same footprint check and a 2 s budget.
+// RRT* and BIT* in the Reeds-Shepp space with the same footprint check and a 2 s budget. smooth
+// (Jiang et al.) beside lattice (the search-based method that was `smooth` before issue 21).
 #include <nlohmann/json.hpp>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -220,8 +221,8 @@ int main(int argc, char** argv)
     cases.push_back(c);
   }
 
-  const std::vector<Method> methods{Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp,
-                                    Method::Auto};
+  const std::vector<Method> methods{Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice,
+                                    Method::ReedsShepp, Method::Auto};
   std::map<std::string, std::vector<Outcome>> outcomes;  // key: method name
   std::vector<Bound> bounds;                               // per scenario
   std::vector<double> mask_ms;                             // per map
@@ -273,7 +274,8 @@ int main(int argc, char** argv)
       std::cerr << q.map << " (" << q.start.x_m << ", " << q.start.y_m << ") -> (" << q.goal.x_m << ", " << q.goal.y_m
                 << "): direct curve " << (b.direct_blocked ? "blocked" : "free") << ", bound "
                 << b.lower.length_m / b.lower.reeds_shepp_m << " x Reeds-Shepp; auto " << describe(outcomes["auto"].back())
-                << "; BIT* " << describe(outcomes["ompl_bit_star"].back()) << "\n";
+                << "; smooth " << describe(outcomes["smooth"].back()) << "; lattice "
+                << describe(outcomes["lattice"].back()) << "; BIT* " << describe(outcomes["ompl_bit_star"].back()) << "\n";
     }
   }
 
@@ -350,6 +352,20 @@ int main(int argc, char** argv)
                                    "worst auto length / BIT* length " + std::to_string(worst_length_vs_bit)));
   }
 
+  // Issue 21's target for smooth (Jiang et al.): no more cusps than lattice where both solve.
+  {
+    const auto &sm = outcomes["smooth"], &la = outcomes["lattice"];
+    int more_cusps = 0, both = 0;
+    for (std::size_t i = 0; i < sm.size(); ++i)
+      if (sm[i].success && la[i].success)
+      {
+        ++both;
+        more_cusps += sm[i].cusps > la[i].cusps;
+      }
+    results.push_back(bench::entry("smooth vs lattice: scenarios where smooth has more cusps", "scenarios",
+                                   count(more_cusps), both, "scenarios both solved", both, "0", where));
+  }
+
   // Where the Reeds-Shepp curve is blocked, the detour is forced: the length against the
   // obstacle-aware lower bound (docs/maneuvers.md, "Lower bound"), and how far that bound lies
   // above the Reeds-Shepp distance, which no path can come within.
@@ -418,7 +434,7 @@ int main(int argc, char** argv)
       blocked += b.direct_blocked;
       const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
       const double lower = b.lower.reeds_shepp_m;
-      for (Method m : {Method::Smooth, Method::Auto})
+      for (Method m : {Method::Smooth, Method::Lattice, Method::Auto})
       {
         const auto r = planner.plan(m, start, goal, paths);
         ratios[m].push_back(r.error == ManeuverError::Ok ? r.path.lengthM() / lower : 0.0);
@@ -466,7 +482,7 @@ int main(int argc, char** argv)
     planner.setMap(g);
     const double set_map_ms = ms(Clock::now() - s0);
     const Pose2 start{2.0, 1.5, M_PI / 2}, goal{6.0, 1.5, -M_PI / 2};
-    for (Method m : {Method::Smooth, Method::Auto})
+    for (Method m : {Method::Smooth, Method::Lattice, Method::Auto})
     {
       std::vector<double> t;
       bool ok = true;

@@ -15,7 +15,7 @@ target_sources(rover_turn_assist_maneuvers PRIVATE
   src/maneuvers/planning_context.cpp src/maneuvers/lattice_search.cpp src/maneuvers/shortcut.cpp
   src/maneuvers/cusp_repair.cpp src/maneuvers/methods/registry.cpp src/maneuvers/methods/turn.cpp
   src/maneuvers/methods/shift.cpp src/maneuvers/methods/six_atomic.cpp src/maneuvers/methods/seven_atomic.cpp
-  src/maneuvers/methods/smooth.cpp src/maneuvers/methods/reeds_shepp.cpp src/maneuvers/methods/auto.cpp)
+  src/maneuvers/methods/smooth.cpp src/maneuvers/methods/lattice.cpp src/maneuvers/methods/reeds_shepp.cpp src/maneuvers/methods/auto.cpp)
 target_include_directories(rover_turn_assist_maneuvers PRIVATE ${PROJECT_SOURCE_DIR}/src/maneuvers)
 
 # The customiser node and plan_tool need the holonomic planner (area "planning").
@@ -29,12 +29,6 @@ if(TARGET rover_turn_assist_planning)
   target_compile_options(bench_maneuvers PRIVATE -O3)
   target_link_libraries(bench_maneuvers rover_turn_assist_maneuvers rover_turn_assist_planning)
   target_compile_definitions(bench_maneuvers PRIVATE RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
-  # Jiang et al.'s construction beside today's methods (issue 21).
-  add_executable(bench_maneuvers_jiang bench/bench_maneuvers_jiang.cpp)
-  rta_source_dir(bench_maneuvers_jiang)
-  target_compile_options(bench_maneuvers_jiang PRIVATE -O3)
-  target_link_libraries(bench_maneuvers_jiang rover_turn_assist_maneuvers rover_turn_assist_planning)
-  target_compile_definitions(bench_maneuvers_jiang PRIVATE RTA_BENCH_MAPS_DIR="${PROJECT_SOURCE_DIR}/test/data/bench_maps")
 endif()
 
 add_library(rover_turn_assist_customiser_node src/nodes/ackermann_path_customiser_node.cpp)

@@ -10,7 +10,7 @@
   <arg name="vehicle_config" default="$(find rover_turn_assist)/config/outdoor_merlin.yaml"/>
   <arg name="filters" default="$(find rover_turn_assist)/config/elevation_filters.yaml"/>
   <arg name="method" default="auto" doc="customiser's default maneuver method"/>
-  <arg name="methods" default="[auto, seven_atomic, six_atomic, smooth, turn, shift, reeds_shepp]"
+  <arg name="methods" default="[auto, seven_atomic, six_atomic, smooth, lattice, turn, shift, reeds_shepp]"
        doc="methods offered by the console's Replan menu"/>
   <arg name="auto_execute" default="false" doc="execute previews without the operator's confirmation"/>
   <arg name="sweep_on_start" default="true" doc="take one tilt sweep as soon as the laser is up"/>

@@ -9,7 +9,7 @@
   <arg name="delay_s" default="0"/>
   <arg name="auto_execute" default="false"/>
   <arg name="method" default="auto"/>
-  <arg name="methods" default="[auto, seven_atomic, six_atomic, smooth, turn, shift, reeds_shepp]"/>
+  <arg name="methods" default="[auto, seven_atomic, six_atomic, smooth, lattice, turn, shift, reeds_shepp]"/>
   <arg name="sweep_on_start" default="true"/>
   <arg name="continuous_sweeps" default="false"/>
   <arg name="unknown_is_obstacle" default="true"/>

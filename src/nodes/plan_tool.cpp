@@ -25,7 +25,7 @@ const char* USAGE =
     "usage: plan_tool --map MAP.yaml --start X,Y,YAW --goal X,Y,YAW --method METHOD --json OUT.json\n"
     "                 [--png OUT.png] [--urdf URDF] [--vehicle VEHICLE.yaml] [--alternatives N]\n"
     "  X, Y in metres in the map frame, YAW in radians (REP-103).\n"
-    "  METHOD: turn, shift, six_atomic, seven_atomic, smooth, reeds_shepp, auto, holonomic.\n"
+    "  METHOD: turn, shift, six_atomic, seven_atomic, smooth, lattice, reeds_shepp, auto, holonomic.\n"
     "  exit 0: path found; 1: no path (JSON still written); 2: bad input.\n";
 
 struct BadInput : std::runtime_error

@@ -18,7 +18,8 @@ enum class Method
   Shift,        ///< shifting maneuver (goal heading = start heading)
   SixAtomic,    ///< shift then turn between consecutive waypoints
   SevenAtomic,  ///< turn - straight - turn between consecutive waypoints
-  Smooth,       ///< Jiang et al.: configurations along the waypoints joined by RS transfers
+  Smooth,       ///< Jiang et al. as the thesis describes it: direct, indirect, reversal transfers (jiang_smooth.h)
+  Lattice,      ///< configurations along the waypoints, RS transfers, lattice search, shortcuts (`smooth` before issue 21)
   ReedsShepp,   ///< OMPL Reeds-Shepp, direct or between waypoints
   Auto          ///< cheapest (length + cusp penalty) collision-free result of the above
 };
@@ -71,7 +72,7 @@ struct ManeuverPlannerConfig
 {
   CheckerConfig checker;
   int max_turn_pieces = 24;       ///< most repetitions of the turning maneuver tried, >= 1
-  int max_subdivision_depth = 5;  ///< smooth: halvings of a blocked transfer, >= 0
+  int max_subdivision_depth = 5;  ///< smooth, lattice: halvings of a blocked transfer, 0..8
 };
 /// @throw ConfigError naming the bad field.
 void validate(const ManeuverPlannerConfig& config);

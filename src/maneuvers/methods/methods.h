@@ -37,6 +37,7 @@ Attempt planShift(const PlanningContext& ctx, const MethodRequest& request);    
 Attempt planSixAtomic(const PlanningContext& ctx, const MethodRequest& request);    // six_atomic.cpp
 Attempt planSevenAtomic(const PlanningContext& ctx, const MethodRequest& request);  // seven_atomic.cpp
 Attempt planSmooth(const PlanningContext& ctx, const MethodRequest& request);       // smooth.cpp
+Attempt planLattice(const PlanningContext& ctx, const MethodRequest& request);      // lattice.cpp
 Attempt planReedsShepp(const PlanningContext& ctx, const MethodRequest& request);   // reeds_shepp.cpp
 Attempt planAuto(const PlanningContext& ctx, const MethodRequest& request);         // auto.cpp
 

@@ -11,7 +11,10 @@ const std::vector<MethodEntry>& methodRegistry()
       {Method::Turn, "turn", planTurn, true},
       {Method::Shift, "shift", planShift, true},
       {Method::ReedsShepp, "reeds_shepp", planReedsShepp, true},
-      {Method::Smooth, "smooth", planSmooth, true},
+      {Method::Lattice, "lattice", planLattice, true},
+      // Not in auto: its cheaper paths trade length for cusps (open ground: 1.21 x the bound where
+      // auto promises 1.1) and it takes 0.7 s at 1 cm (bench_maneuvers; docs/maneuvers.md).
+      {Method::Smooth, "smooth", planSmooth, false},
       {Method::SevenAtomic, "seven_atomic", planSevenAtomic, true},
       {Method::SixAtomic, "six_atomic", planSixAtomic, true},
       {Method::Auto, "auto", planAuto, false},

@@ -92,7 +92,8 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
       continue;
     ++checked;
     const auto paths = map.paths(start, goal, 2);
-    for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp, Method::Auto})
+    for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp,
+                     Method::Auto})
     {
       const auto r = planner.plan(m, start, goal, paths);
       if (r.error != ManeuverError::Ok)
@@ -116,7 +117,7 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
 
 INSTANTIATE_TEST_SUITE_P(SharedMaps, BenchMaps, ::testing::Values("Berlin_0_256", "Boston_2_512"));
 
-// Boston_2_512, a drive along a street with two bends (a bench scenario): Jiang's transfers leave
+// Boston_2_512, a drive along a street with two bends (a bench scenario): lattice's transfers leave
 // one reversal at a bend; searching the stretch around it again finds the forward swing OMPL's
 // BIT* also finds (0 cusps), and a shorter path.
 TEST(BenchMapsCusps, ABendNeedsNoReversal)
@@ -126,7 +127,7 @@ TEST(BenchMapsCusps, ABendNeedsNoReversal)
   const Pose2 start{20.55, 46.05, yaw}, goal{9.85, 27.75, yaw};
   const auto paths = map.paths(start, goal, 3);
   ASSERT_FALSE(paths.empty());
-  const auto r = map.planner.plan(Method::Smooth, start, goal, paths);
+  const auto r = map.planner.plan(Method::Lattice, start, goal, paths);
   ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
   EXPECT_EQ(t::pathViolation(r.path, start, goal, map.grid, map.v), "");
   EXPECT_EQ(r.path.cusps(), 0) << r.message;
@@ -187,7 +188,7 @@ TEST(BenchMapsBound, ThePoseSpaceBoundClosesAGapNoPoseReaches)
 
 // The benchmark's open ground (test/data/maneuvers/open_ground.*): where the scattered blocks cut
 // the direct Reeds-Shepp curve, auto stays within 10 % of the obstacle-aware lower bound on
-// every pair (the lattice search with Reeds-Shepp shots; smooth alone is up to 16 % above it).
+// every pair (the lattice search with Reeds-Shepp shots; lattice alone is up to 16 % above it).
 TEST(OpenGround, AutoStaysWithinTenPercentOfTheLowerBoundWhereTheDirectCurveIsBlocked)
 {
   const std::string data = std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/";

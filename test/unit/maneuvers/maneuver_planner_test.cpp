@@ -16,8 +16,8 @@ using rover_turn_assist::maneuvers::test::fillRect;
 
 namespace
 {
-const Method ALL_METHODS[] = {Method::Turn,   Method::Shift,      Method::SixAtomic, Method::SevenAtomic,
-                              Method::Smooth, Method::ReedsShepp, Method::Auto};
+const Method ALL_METHODS[] = {Method::Turn,    Method::Shift,      Method::SixAtomic, Method::SevenAtomic,
+                              Method::Smooth,  Method::Lattice,    Method::ReedsShepp, Method::Auto};
 
 ManeuverPlanner makePlanner(const OccupancyGrid& grid)
 {
@@ -117,7 +117,7 @@ TEST(ManeuverPlanner, TurnAndShiftOnOpenGround)
   EXPECT_EQ(planner.plan(Method::Shift, start, {3.5, 3, 1.0}, {}).error, ManeuverError::NoPath);
 }
 
-TEST(ManeuverPlanner, SevenAtomicAndSmoothReverseTheHeadingInTheCorridor)
+TEST(ManeuverPlanner, SevenAtomicAndLatticeReverseTheHeadingInTheCorridor)
 {
   const OccupancyGrid g = t::corridorGrid();
   const auto planner = makePlanner(g);
@@ -126,7 +126,7 @@ TEST(ManeuverPlanner, SevenAtomicAndSmoothReverseTheHeadingInTheCorridor)
   const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
   // The direct Reeds-Shepp curve needs about 2 rho of width: it must not fit.
   EXPECT_FALSE(planner.checker().pathFree(reedsSheppPath(planner.vehicle(), start, goal, planner.vehicle().min_radius_m)));
-  for (Method m : {Method::SevenAtomic, Method::Smooth, Method::Auto})
+  for (Method m : {Method::SevenAtomic, Method::Lattice, Method::Auto})
   {
     const auto r = planChecked(planner, g, m, start, goal, holonomic);
     EXPECT_EQ(r.error, ManeuverError::Ok) << toString(m) << ": " << r.message;
@@ -141,7 +141,8 @@ TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
   const auto planner = makePlanner(g);
   const Pose2 start{1.0, 1.2, 0.0}, goal{6.8, 6.5, M_PI / 2};
   const std::vector<Waypoints> holonomic{{{1.0, 1.2}, {6.7, 1.2}, {6.8, 6.5}}};
-  for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp, Method::Auto})
+  for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp,
+                  Method::Auto})
   {
     const auto r = planChecked(planner, g, m, start, goal, holonomic);
     EXPECT_EQ(r.error, ManeuverError::Ok) << toString(m) << ": " << r.message;
@@ -149,7 +150,7 @@ TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
   // auto is never worse than a method it could have picked.
   const double penalty = planner.vehicle().limits.cusp_penalty_m;
   const auto best = planner.plan(Method::Auto, start, goal, holonomic);
-  for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp})
+  for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Lattice, Method::ReedsShepp})
   {
     const auto r = planner.plan(m, start, goal, holonomic);
     if (r.error == ManeuverError::Ok)
@@ -184,7 +185,7 @@ TEST(ManeuverPlanner, AtomicMethodsTurnWhereThereIsRoom)
   }
 }
 
-TEST(ManeuverPlanner, SmoothRetriesOnTheNextShortestPath)
+TEST(ManeuverPlanner, LatticeRetriesOnTheNextShortestPath)
 {
   OccupancyGrid g = t::freeGrid(10.0, 6.0, 0.05);
   fillRect(g, 4.0, 0.0, 6.0, 2.8);  // a block with a 0.3 m slit above it
@@ -193,13 +194,13 @@ TEST(ManeuverPlanner, SmoothRetriesOnTheNextShortestPath)
   const Pose2 start{1.5, 3.0, 0.0}, goal{8.5, 3.0, 0.0};
   const Waypoints through_slit{{1.5, 3.0}, {4.0, 2.95}, {6.0, 2.95}, {8.5, 3.0}};
   const Waypoints around{{1.5, 3.0}, {3.8, 5.1}, {6.2, 5.1}, {8.5, 3.0}};
-  const auto r = planChecked(planner, g, Method::Smooth, start, goal, {through_slit, around});
+  const auto r = planChecked(planner, g, Method::Lattice, start, goal, {through_slit, around});
   ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
   EXPECT_NE(r.message.find("holonomic path 2/2"), std::string::npos) << r.message;
   ASSERT_EQ(r.holonomic.size(), around.size());
-  const auto only_slit = planner.plan(Method::Smooth, start, goal, {through_slit});
+  const auto only_slit = planner.plan(Method::Lattice, start, goal, {through_slit});
   EXPECT_EQ(only_slit.error, ManeuverError::NoPath);
-  EXPECT_NE(only_slit.message.find("local free space"), std::string::npos) << only_slit.message;
+  EXPECT_EQ(only_slit.message.rfind("lattice: local free space", 0), 0u) << only_slit.message;
 }
 
 TEST(ManeuverPlanner, PropertiesOnSeededRandomMaps)
@@ -227,7 +228,8 @@ TEST(ManeuverPlanner, PropertiesOnSeededRandomMaps)
         goal = {pos(rng), pos(rng), yaw(rng)};
       while (planner.checker().collides(goal));
       const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
-      for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::ReedsShepp, Method::Auto})
+      for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp,
+                  Method::Auto})
         solved += planChecked(planner, g, m, start, goal, holonomic).error == ManeuverError::Ok;
     }
   }
