@@ -221,8 +221,8 @@ int main(int argc, char** argv)
     cases.push_back(c);
   }
 
-  const std::vector<Method> methods{Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice,
-                                    Method::ReedsShepp, Method::Auto};
+  const std::vector<Method> methods{Method::SixAtomic, Method::SevenAtomic, Method::Smooth,
+                                    Method::Lattice,   Method::ReedsShepp,  Method::Auto};
   std::map<std::string, std::vector<Outcome>> outcomes;  // key: method name
   std::vector<Bound> bounds;                               // per scenario
   std::vector<double> mask_ms;                             // per map
@@ -273,9 +273,10 @@ int main(int argc, char** argv)
       };
       std::cerr << q.map << " (" << q.start.x_m << ", " << q.start.y_m << ") -> (" << q.goal.x_m << ", " << q.goal.y_m
                 << "): direct curve " << (b.direct_blocked ? "blocked" : "free") << ", bound "
-                << b.lower.length_m / b.lower.reeds_shepp_m << " x Reeds-Shepp; auto " << describe(outcomes["auto"].back())
-                << "; smooth " << describe(outcomes["smooth"].back()) << "; lattice "
-                << describe(outcomes["lattice"].back()) << "; BIT* " << describe(outcomes["ompl_bit_star"].back()) << "\n";
+                << b.lower.length_m / b.lower.reeds_shepp_m << " x Reeds-Shepp; auto "
+                << describe(outcomes["auto"].back()) << "; smooth " << describe(outcomes["smooth"].back())
+                << "; lattice " << describe(outcomes["lattice"].back()) << "; BIT* "
+                << describe(outcomes["ompl_bit_star"].back()) << "\n";
     }
   }
 
@@ -363,7 +364,8 @@ int main(int argc, char** argv)
         more_cusps += sm[i].cusps > la[i].cusps;
       }
     results.push_back(bench::entry("smooth vs lattice: scenarios where smooth has more cusps", "scenarios",
-                                   count(more_cusps), both, "scenarios both solved", both, "0", where));
+                                   count(more_cusps), both, "scenarios both solved", both, "0",
+                                   std::string(more_cusps == 0 ? "target met; " : "target NOT met; ") + where));
   }
 
   // Where the Reeds-Shepp curve is blocked, the detour is forced: the length against the
@@ -448,13 +450,17 @@ int main(int argc, char** argv)
     for (const auto& [m, v] : ratios)
     {
       const int solved = static_cast<int>(std::count_if(v.begin(), v.end(), [](double r) { return r > 0.0; }));
-      results.push_back(bench::entry(std::string(toString(m)) + ": length / Reeds-Shepp lower bound, open ground",
-                                     "ratio", v, "Reeds-Shepp lower bound (obstacle-free shortest path)", 1.0,
-                                     m == Method::Smooth ? "<= 1.3 on open maps" : "",
-                                     "20 x 20 m at 0.1 m, 2 % in scattered 0.3 m blocks, " + std::to_string(pairs.size()) +
-                                         " random pose pairs >= 5 m apart (test/data/maneuvers/open_ground*); solved " +
-                                         std::to_string(solved) + ", direct curve blocked in " +
-                                         std::to_string(blocked) + " (a failure counts as 0)"));
+      // smooth's target (issue 21) on the median, and only with every pair solved (a failure
+      // counts as 0 and would lower the median).
+      const bool met = solved == static_cast<int>(v.size()) && bench::stats(v).median <= 1.3;
+      const std::string verdict = m != Method::Smooth ? "" : met ? "target met; " : "target NOT met; ";
+      results.push_back(bench::entry(
+          std::string(toString(m)) + ": length / Reeds-Shepp lower bound, open ground", "ratio", v,
+          "Reeds-Shepp lower bound (obstacle-free shortest path)", 1.0,
+          m == Method::Smooth ? "<= 1.3 on open maps" : "",
+          verdict + "20 x 20 m at 0.1 m, 2 % in scattered 0.3 m blocks, " + std::to_string(pairs.size()) +
+              " random pose pairs >= 5 m apart (test/data/maneuvers/open_ground*); solved " + std::to_string(solved) +
+              ", direct curve blocked in " + std::to_string(blocked) + " (a failure counts as 0)"));
     }
     results.push_back(bench::entry("auto: length / obstacle-aware lower bound, open ground, direct curve blocked",
                                    "ratio", auto_vs_bound, "obstacle-aware lower bound", 1.0,

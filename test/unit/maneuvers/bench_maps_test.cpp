@@ -92,8 +92,8 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
       continue;
     ++checked;
     const auto paths = map.paths(start, goal, 2);
-    for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp,
-                     Method::Auto})
+    for (Method m :
+         {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp, Method::Auto})
     {
       const auto r = planner.plan(m, start, goal, paths);
       if (r.error != ManeuverError::Ok)

@@ -16,8 +16,8 @@ using rover_turn_assist::maneuvers::test::fillRect;
 
 namespace
 {
-const Method ALL_METHODS[] = {Method::Turn,    Method::Shift,      Method::SixAtomic, Method::SevenAtomic,
-                              Method::Smooth,  Method::Lattice,    Method::ReedsShepp, Method::Auto};
+const Method ALL_METHODS[] = {Method::Turn,   Method::Shift,   Method::SixAtomic,  Method::SevenAtomic,
+                              Method::Smooth, Method::Lattice, Method::ReedsShepp, Method::Auto};
 
 ManeuverPlanner makePlanner(const OccupancyGrid& grid)
 {
@@ -141,8 +141,8 @@ TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
   const auto planner = makePlanner(g);
   const Pose2 start{1.0, 1.2, 0.0}, goal{6.8, 6.5, M_PI / 2};
   const std::vector<Waypoints> holonomic{{{1.0, 1.2}, {6.7, 1.2}, {6.8, 6.5}}};
-  for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp,
-                  Method::Auto})
+  for (Method m :
+       {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp, Method::Auto})
   {
     const auto r = planChecked(planner, g, m, start, goal, holonomic);
     EXPECT_EQ(r.error, ManeuverError::Ok) << toString(m) << ": " << r.message;
@@ -228,8 +228,8 @@ TEST(ManeuverPlanner, PropertiesOnSeededRandomMaps)
         goal = {pos(rng), pos(rng), yaw(rng)};
       while (planner.checker().collides(goal));
       const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
-      for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp,
-                  Method::Auto})
+      for (Method m :
+           {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp, Method::Auto})
         solved += planChecked(planner, g, m, start, goal, holonomic).error == ManeuverError::Ok;
     }
   }
