@@ -19,9 +19,9 @@ enum class Method
   SixAtomic,    ///< shift then turn between consecutive waypoints
   SevenAtomic,  ///< turn - straight - turn between consecutive waypoints
   Smooth,       ///< Jiang et al. as the thesis describes it: direct, indirect, reversal transfers (jiang_smooth.h)
-  Lattice,      ///< configurations along the waypoints, RS transfers, lattice search, shortcuts (`smooth` before issue 21)
+  Lattice,      ///< RS transfers along the waypoints, lattice search, shortcuts (`smooth` before issue 21)
   ReedsShepp,   ///< OMPL Reeds-Shepp, direct or between waypoints
-  Auto          ///< cheapest (length + cusp penalty) collision-free result of the above
+  Auto          ///< cheapest (length + cusp penalty) collision-free result of the above but Smooth
 };
 /// Name used in messages, JSON and the CLI ("turn", "shift", "six_atomic", ...).
 const char* toString(Method method);
