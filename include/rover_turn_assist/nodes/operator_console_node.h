@@ -35,7 +35,8 @@ struct OperatorConsoleConfig
   std::string console_frame = "base_link";
   double server_wait_s = 5.0;  ///< [s] for the action servers at start-up
   bool auto_execute = false;   ///< execute a preview without the operator's confirmation
-  std::vector<std::string> methods{"auto", "seven_atomic", "six_atomic", "smooth", "lattice", "turn", "shift", "reeds_shepp"};
+  std::vector<std::string> methods{"auto",    "seven_atomic", "six_atomic", "smooth",
+                                   "lattice", "turn",         "shift",      "reeds_shepp"};
 
   /// @throw ConfigError naming the first bad parameter.
   void validate() const;
