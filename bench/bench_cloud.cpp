@@ -25,18 +25,15 @@ using rover_turn_assist::cloud::test::stamped;
 namespace rn = rover_turn_assist::nodes;
 
 namespace
-{
-
-
-}  // namespace
+{}  // namespace
 
 int main(int argc, char** argv)
 {
   const auto cli = rover_turn_assist::bench::parseArgs(argc, argv, "cloud");
   if (!cli)
     return 2;
-  const auto g = rover_turn_assist::common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) +
-                                                                        "/urdf/outdoor_merlin.urdf");
+  const auto g =
+      rover_turn_assist::common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
   const auto sweep = rc::test::synthesiseSweep(g, 91, {{3.0, -3.0, 3.0, 1.0}}, {{1.5, 1.0}, {-1.5, 1.0}});
 
   // tf as on the rover: odom -> base_link at 50 Hz (driving at 0.1 m/s), the tilt joint per scan.
@@ -110,14 +107,14 @@ int main(int argc, char** argv)
     anchor_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
   }
   namespace rb = rover_turn_assist::bench;
-  const nlohmann::json result = rb::entry(
-      "assemble sweep 91 scans x 682 rays incl. tf", "ms", ours_ms,
-      "laser_geometry::LaserProjection::transformLaserScanToPointCloud (tf2::BufferCore, high fidelity) on "
-      "the same 91 scans, one cloud per scan, no channels",
-      rb::stats(anchor_ms).median, "<= 5 ms",
-      "ours: 4 tf lookups per scan (odom and tilt_base at first and last ray), per-ray slerp, tilt and time "
-      "fields, sweep gathering and PointCloud2; " +
-          std::to_string(ours_points) + " points (laser_geometry " + std::to_string(anchor_points) + ")");
+  const nlohmann::json result =
+      rb::entry("assemble sweep 91 scans x 682 rays incl. tf", "ms", ours_ms,
+                "laser_geometry::LaserProjection::transformLaserScanToPointCloud (tf2::BufferCore, high fidelity) on "
+                "the same 91 scans, one cloud per scan, no channels",
+                rb::stats(anchor_ms).median, "<= 5 ms",
+                "ours: 4 tf lookups per scan (odom and tilt_base at first and last ray), per-ray slerp, tilt and time "
+                "fields, sweep gathering and PointCloud2; " +
+                    std::to_string(ours_points) + " points (laser_geometry " + std::to_string(anchor_points) + ")");
   if (!rb::writeResults("cloud", nlohmann::json::array({result}), cli->output))
     return 1;
   return 0;

@@ -80,12 +80,18 @@ nlohmann::json entry(const std::string& name, const std::vector<double>& v, cons
                      double anchor_median, const std::string& target, const std::string& note = "")
 {
   const double med = median(v);
-  return {{"name", name}, {"unit", "ms"}, {"repeats", v.size()}, {"min", *std::min_element(v.begin(), v.end())},
-          {"median", med}, {"max", *std::max_element(v.begin(), v.end())}, {"anchor", anchor},
-          {"anchor_median", anchor_median}, {"ratio", anchor_median > 0.0 ? med / anchor_median : 0.0},
-          {"target", target}, {"note", note}};
+  return {{"name", name},
+          {"unit", "ms"},
+          {"repeats", v.size()},
+          {"min", *std::min_element(v.begin(), v.end())},
+          {"median", med},
+          {"max", *std::max_element(v.begin(), v.end())},
+          {"anchor", anchor},
+          {"anchor_median", anchor_median},
+          {"ratio", anchor_median > 0.0 ? med / anchor_median : 0.0},
+          {"target", target},
+          {"note", note}};
 }
-
 
 /// Rolling terrain with rocks: 62k points scattered over an 8 m x 8 m map.
 std::vector<Point3f> terrainPoints(std::size_t n, std::mt19937& rng)
@@ -164,14 +170,14 @@ int main(int argc, char** argv)
                           "every kept cell's motion variance and knowledge; the anchor visits the last sweep's cells"));
   const RobotBox footprint = assumedFreeBoxes(vehicle, true, false, 0.0).front();
   int step = 0;
-  const auto marking = timeInterleaved(
-      {[&] {
-         // A new pose each time (1 cm, 1 deg), so every call writes the footprint's cells.
-         ++step;
-         fused.updateOdometry({0.01 * (step % 100), 0.0, 0.0175 * (step % 7), 1e-3, 4e-3});
-         fused.markDrivenOver(footprint);
-       },
-       [&] { grid.integrate(pts); }});
+  const auto marking =
+      timeInterleaved({[&] {
+                         // A new pose each time (1 cm, 1 deg), so every call writes the footprint's cells.
+                         ++step;
+                         fused.updateOdometry({0.01 * (step % 100), 0.0, 0.0175 * (step % 7), 1e-3, 4e-3});
+                         fused.markDrivenOver(footprint);
+                       },
+                       [&] { grid.integrate(pts); }});
   results.push_back(entry("driven-over marking of the footprint (0.62 x 0.44 m at 1 cm)", marking[0],
                           "bin 62k points (one sweep)", median(marking[1]), "<= 0.1 x the anchor",
                           "once per half cell driven; odometry comes every 20 ms"));
@@ -214,7 +220,8 @@ int main(int argc, char** argv)
   const std::vector<Case> cases{
       {"mean", {{"cv::blur 3x3", blur}}, "<= 5 ms and <= 1.5x OpenCV"},
       {"median", {{"cv::medianBlur 3", median3}}, "<= 5 ms and <= 1.5x OpenCV"},
-      {"convolution", {{"cv::sepFilter2D thesis kernel", sep2d}, {"cv::filter2D", filter2d}},
+      {"convolution",
+       {{"cv::sepFilter2D thesis kernel", sep2d}, {"cv::filter2D", filter2d}},
        "<= 5 ms and <= 1.5x OpenCV"},
       {"weighted_convolution",
        {{"OpenCV weighted: max, divide, multiply, 2 x sepFilter2D, divide", weighted_cv}, {"cv::filter2D", filter2d}},
@@ -244,15 +251,17 @@ int main(int argc, char** argv)
   }
 
   // Full update: bin + two filters + traversability + the two map messages.
-  const MapperConfig config = loadMapperConfigFile(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml", vehicle);
-  Mapper mapper(config, FilterChain({{"cas", "certainty", ParamMap()}, {"smooth", "weighted_convolution", ParamMap()}}), g);
+  const MapperConfig config =
+      loadMapperConfigFile(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml", vehicle);
+  Mapper mapper(config, FilterChain({{"cas", "certainty", ParamMap()}, {"smooth", "weighted_convolution", ParamMap()}}),
+                g);
   std::size_t bytes = 0;
   const auto full_ms = time(
       [&] {
         mapper.integrate(pts);
         const auto out = mapper.compute("odom");
-        const auto map_msg = ros_io::toMsg(out.map, {"mean", "variance", "count", "min", "max", "filtered", "class"},
-                                           ros::Time(0));
+        const auto map_msg =
+            ros_io::toMsg(out.map, {"mean", "variance", "count", "min", "max", "filtered", "class"}, ros::Time(0));
         const auto grid_msg = ros_io::toMsg(out.traversability, ros::Time(0));
         bytes = map_msg.layers.size() * map_msg.layers[0].data.size() * 4 + grid_msg.data.size();
       },
@@ -275,8 +284,8 @@ int main(int argc, char** argv)
     lap(2);
     const auto trav = computeTraversability(snapshot, mapper.config().traversability);
     lap(3);
-    const auto map_msg = ros_io::toMsg(snapshot, {"mean", "variance", "count", "min", "max", "filtered", "class"},
-                                       ros::Time(0));
+    const auto map_msg =
+        ros_io::toMsg(snapshot, {"mean", "variance", "count", "min", "max", "filtered", "class"}, ros::Time(0));
     const auto grid_msg = ros_io::toMsg(trav, ros::Time(0));
     lap(4);
   }
@@ -287,7 +296,7 @@ int main(int argc, char** argv)
   results.push_back(entry("full update: bin + certainty + weighted_convolution + traversability + messages", full_ms,
                           "bin only", median(bin_ms), "<= 25 ms",
                           std::string(stages) + "; messages " + std::to_string(bytes / 1000000) +
-                    " MB (7 layers + grid); allocator as in the node (keepFreedMemory)"));
+                              " MB (7 layers + grid); allocator as in the node (keepFreedMemory)"));
 
   // Shadows: rays from a laser at the rover's over the whole grid, against traversability on the
   // same map (each starts from a copy of it).
@@ -305,10 +314,10 @@ int main(int argc, char** argv)
                                        computeTraversability(b, config.traversability);
                                      }},
                                     20);
-    results.push_back(entry("shadow classification over 800x800 (a ray per cell at the far corner)", ms[0],
-                            "traversability on the same map", median(ms[1]), "<= 3 x traversability",
-                            std::to_string(found.shadowed) + " shadowed, " + std::to_string(found.bounded) +
-                                " bounded cells"));
+    results.push_back(
+        entry("shadow classification over 800x800 (a ray per cell at the far corner)", ms[0],
+              "traversability on the same map", median(ms[1]), "<= 3 x traversability",
+              std::to_string(found.shadowed) + " shadowed, " + std::to_string(found.bounded) + " bounded cells"));
   }
 
   return bench::writeResults("elevation", results, cli->output) ? 0 : 1;

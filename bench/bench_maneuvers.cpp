@@ -82,9 +82,7 @@ Bound boundOf(PoseSpaceBound& bound, const FootprintChecker& checker, const Vehi
   return b;
 }
 
-
 double median(const std::vector<double>& v) { return bench::stats(v).median; }
-
 
 // Path length with rejection-based informed sampling: OMPL's direct informed sampler treats SE2 as
 // Euclidean and, with the Reeds-Shepp metric, hands out headings outside SO2's bounds (assertion).
@@ -200,14 +198,14 @@ int main(int argc, char** argv)
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(1);
 
-  const VehicleModel vehicle = makeVehicleModel(
-      common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf"),
-      loadVehicleLimits(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml"));
+  const VehicleModel vehicle =
+      makeVehicleModel(common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf"),
+                       loadVehicleLimits(std::string(RTA_SOURCE_DIR) + "/config/outdoor_merlin.yaml"));
 
   std::vector<MapCase> cases;
   {
-    MapCase c{"corridor_turn @0.05 m", planning::loadMapServerMap(std::string(RTA_SOURCE_DIR) +
-                                                                  "/test/data/maneuvers/corridor_turn.yaml"),
+    MapCase c{"corridor_turn @0.05 m",
+              planning::loadMapServerMap(std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/corridor_turn.yaml"),
               {}};
     c.queries.push_back({c.name, {1.0, 0.0, 0.0}, {1.0, 0.0, M_PI}});
     cases.push_back(c);
@@ -224,8 +222,8 @@ int main(int argc, char** argv)
   const std::vector<Method> methods{Method::SixAtomic, Method::SevenAtomic, Method::Smooth,
                                     Method::Lattice,   Method::ReedsShepp,  Method::Auto};
   std::map<std::string, std::vector<Outcome>> outcomes;  // key: method name
-  std::vector<Bound> bounds;                               // per scenario
-  std::vector<double> mask_ms;                             // per map
+  std::vector<Bound> bounds;                             // per scenario
+  std::vector<double> mask_ms;                           // per map
   for (const auto& c : cases)
   {
     planning::PlannerConfig hconfig;
@@ -289,37 +287,46 @@ int main(int argc, char** argv)
     return x;
   };
   const auto& bit = outcomes["ompl_bit_star"];
-  const double bit_solved = static_cast<double>(values(bit, [](const Outcome&) { return 1.0; }, true).size());
+  const double bit_solved = static_cast<double>(values(
+                                                    bit, [](const Outcome&) { return 1.0; }, true)
+                                                    .size());
   // A count as a figure: min = median = max.
   auto count = [](int n) { return bench::Stats{double(n), double(n), double(n)}; };
-  const std::string where = "Berlin_0_256 + Boston_2_512 (0.1 m per cell, " + std::to_string(SCENARIOS_PER_MAP) +
-                            " Moving AI scenarios each, start and goal heading = start->goal direction) + corridor_turn "
-                            "U-turn (0.05 m)";
+  const std::string where =
+      "Berlin_0_256 + Boston_2_512 (0.1 m per cell, " + std::to_string(SCENARIOS_PER_MAP) +
+      " Moving AI scenarios each, start and goal heading = start->goal direction) + corridor_turn "
+      "U-turn (0.05 m)";
   for (const auto& [name, v] : outcomes)
   {
-    const auto times = values(v, [](const Outcome& o) { return o.time_ms; }, false);
-    const auto ratios = values(v, [](const Outcome& o) { return o.length_ratio; }, true);
-    const auto cusps = values(v, [](const Outcome& o) { return double(o.cusps); }, true);
+    const auto times = values(
+        v, [](const Outcome& o) { return o.time_ms; }, false);
+    const auto ratios = values(
+        v, [](const Outcome& o) { return o.length_ratio; }, true);
+    const auto cusps = values(
+        v, [](const Outcome& o) { return double(o.cusps); }, true);
     int solved = 0;
     for (const auto& o : v)
       solved += o.success;
-    const double bit_time = median(values(bit, [](const Outcome& o) { return o.time_ms; }, false));
+    const double bit_time = median(values(
+        bit, [](const Outcome& o) { return o.time_ms; }, false));
     const bool is_ompl = name.rfind("ompl", 0) == 0;
     results.push_back(bench::entry(name + ": planning time", "ms", times,
                                    "OMPL BIT* (Reeds-Shepp space, same footprint check, 2 s budget), median time",
                                    bit_time, is_ompl ? "reference" : "a fraction of BIT*'s time",
                                    where + (is_ompl ? "" : "; includes the holonomic planner")));
-    results.push_back(bench::entry(name + ": solved", "scenarios", count(solved),
-                                   v.size(), "OMPL BIT* solved", bit_solved, "auto solves every scenario BIT* solves",
+    results.push_back(bench::entry(name + ": solved", "scenarios", count(solved), v.size(), "OMPL BIT* solved",
+                                   bit_solved, "auto solves every scenario BIT* solves",
                                    "success rate = ratio; collision-free under the full footprint"));
     results.back()["ratio"] = double(solved) / std::max<std::size_t>(1, v.size());
     results.push_back(bench::entry(name + ": length / Reeds-Shepp lower bound", "ratio", ratios,
                                    "OMPL BIT* length ratio (solved scenarios)",
-                                   median(values(bit, [](const Outcome& o) { return o.length_ratio; }, true)),
+                                   median(values(
+                                       bit, [](const Outcome& o) { return o.length_ratio; }, true)),
                                    "", "solved scenarios only"));
     // A ratio of cusp counts says nothing (0 / 2 = 0 / 13): no ratio.
     results.push_back(bench::entry(name + ": cusps", "cusps", cusps, "OMPL BIT* cusps (solved scenarios)",
-                                   median(values(bit, [](const Outcome& o) { return double(o.cusps); }, true)),
+                                   median(values(
+                                       bit, [](const Outcome& o) { return double(o.cusps); }, true)),
                                    name == "auto" ? "no more cusps than BIT*" : "", "solved scenarios only"));
     results.back()["ratio"] = 0.0;
   }
@@ -394,8 +401,8 @@ int main(int argc, char** argv)
                                    auto_ratio, "OMPL BIT* length / the same bound (median)",
                                    bit_ratio.empty() ? 0.0 : median(bit_ratio),
                                    "<= 1.1 where the direct curve is blocked", note));
-    results.push_back(bench::entry("ompl_bit_star: length / obstacle-aware lower bound, direct curve blocked",
-                                   "ratio", bit_ratio, "OMPL BIT* length / the same bound (median)",
+    results.push_back(bench::entry("ompl_bit_star: length / obstacle-aware lower bound, direct curve blocked", "ratio",
+                                   bit_ratio, "OMPL BIT* length / the same bound (median)",
                                    bit_ratio.empty() ? 0.0 : median(bit_ratio), "", note));
     results.push_back(bench::entry(
         "obstacle-aware lower bound / Reeds-Shepp distance, direct curve blocked", "ratio", bound_vs_rs,
@@ -403,13 +410,17 @@ int main(int argc, char** argv)
         "in " + std::to_string(out_of_reach) +
             " scenarios the bound exceeds 1.1 x the Reeds-Shepp distance: no path can be within 1.1 x of it there"));
     results.push_back(bench::entry("obstacle-aware lower bound: computation time", "ms", bound_ms,
-                                   "auto: planning time (median)", median(values(outcomes["auto"],
-                                   [](const Outcome& o) { return o.time_ms; }, false)), "",
+                                   "auto: planning time (median)",
+                                   median(values(
+                                       outcomes["auto"], [](const Outcome& o) { return o.time_ms; }, false)),
+                                   "",
                                    "pose-space bound per scenario (windows flood-filled at 1 cm x 1 deg around the "
                                    "path's bends, kept per map for later scenarios), after the map's heading mask"));
     results.push_back(bench::entry("obstacle-aware lower bound: heading mask, per map", "ms", mask_ms,
-                                   "auto: planning time (median)", median(values(outcomes["auto"],
-                                   [](const Outcome& o) { return o.time_ms; }, false)), "",
+                                   "auto: planning time (median)",
+                                   median(values(
+                                       outcomes["auto"], [](const Outcome& o) { return o.time_ms; }, false)),
+                                   "",
                                    "cells where the rectangle fits at no heading (1 cm x 2 deg probes, 0.5 cm x 1 deg "
                                    "where needed), once per map"));
   }
@@ -465,8 +476,9 @@ int main(int argc, char** argv)
     results.push_back(bench::entry("auto: length / obstacle-aware lower bound, open ground, direct curve blocked",
                                    "ratio", auto_vs_bound, "obstacle-aware lower bound", 1.0,
                                    "<= 1.1 where the direct curve is blocked",
-                                   "the " + std::to_string(blocked) + " open ground pairs whose Reeds-Shepp curve "
-                                   "is blocked (a failure counts as 0)"));
+                                   "the " + std::to_string(blocked) +
+                                       " open ground pairs whose Reeds-Shepp curve "
+                                       "is blocked (a failure counts as 0)"));
   }
 
   // 8 x 8 m at 1 cm: customiser time for a U-shaped route, with and without the holonomic planner.
@@ -499,11 +511,10 @@ int main(int argc, char** argv)
         ok = ok && planner.plan(m, start, goal, paths).error == ManeuverError::Ok;
         t.push_back(ms(Clock::now() - t0));
       }
-      results.push_back(bench::entry(std::string(toString(m)) + ": 8 x 8 m map at 1 cm, U-turn around a wall", "ms", t,
-                                     "FootprintChecker construction (distance transform) on the same map", set_map_ms,
-                                     "<= 50 ms",
-                                     std::string(ok ? "solved" : "NOT solved") +
-                                         "; holonomic query + customiser, map preprocessing excluded"));
+      results.push_back(bench::entry(
+          std::string(toString(m)) + ": 8 x 8 m map at 1 cm, U-turn around a wall", "ms", t,
+          "FootprintChecker construction (distance transform) on the same map", set_map_ms, "<= 50 ms",
+          std::string(ok ? "solved" : "NOT solved") + "; holonomic query + customiser, map preprocessing excluded"));
     }
   }
 

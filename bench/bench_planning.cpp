@@ -90,7 +90,8 @@ double gridAStar(const OccupancyGrid& cs, int sx, int sy, int gx, int gy)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
       {
-        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy) || (dx != 0 && dy != 0 && (!free(x + dx, y) || !free(x, y + dy))))
+        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy) ||
+            (dx != 0 && dy != 0 && (!free(x + dx, y) || !free(x, y + dy))))
           continue;
         const int j = (y + dy) * w + x + dx;
         const double cost = g[i] + ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
@@ -233,9 +234,11 @@ int main(int argc, char** argv)
     if (ok && rrt.solved)
       length_ratio_rrt.push_back(r.paths[0].length_m / rrt.length_m);
   }
-  const std::string map_note = "800 x 800 cells at 0.05 m, 15 % lethal in random 2-12 cell blocks (seed 33), point "
-                               "robot; " + std::to_string(planner.cells().size()) + " cells, " +
-                               std::to_string(planner.portals().size()) + " portals; queries >= 10 m apart";
+  const std::string map_note =
+      "800 x 800 cells at 0.05 m, 15 % lethal in random 2-12 cell blocks (seed 33), point "
+      "robot; " +
+      std::to_string(planner.cells().size()) + " cells, " + std::to_string(planner.portals().size()) +
+      " portals; queries >= 10 m apart";
   const double astar_median = stats(astar_ms).median;
   nlohmann::json results = nlohmann::json::array();
   results.push_back(entry("decomposition + search (800x800, 15 %)", "ms", total_ms,
@@ -243,8 +246,8 @@ int main(int argc, char** argv)
                           "<= 20 ms", "fresh planner: setMap + one query; " + map_note));
   results.push_back(entry("search with the decomposition reused", "ms", search_ms, "8-connected grid A*", astar_median,
                           "", "start/goal change only; " + map_note));
-  results.push_back(entry("search with 3 alternatives (Yen)", "ms", alt_ms, "8-connected grid A*", astar_median, "",
-                          map_note));
+  results.push_back(
+      entry("search with 3 alternatives (Yen)", "ms", alt_ms, "8-connected grid A*", astar_median, "", map_note));
   results.push_back(entry("setMap: configuration space + decomposition", "ms", build_ms, "8-connected grid A*",
                           astar_median, "", map_note));
   results.push_back(entry("setMap with robot radius 0.27 m (distance transform + decomposition)", "ms", grown_ms,
@@ -254,19 +257,26 @@ int main(int argc, char** argv)
                           "8-connected grid A* (no corner cutting) length on the same grid = 1", 1.0, "",
                           "per query; median lengths: decomposition " + std::to_string(stats(ours_len).median) +
                               " m, grid A* " + std::to_string(stats(astar_len).median) + " m"));
-  results.push_back(entry("path length ratio decomposition / OMPL RRT*", "ratio", length_ratio_rrt,
-                          "OMPL RRT* (R2, " + std::to_string(static_cast<int>(OMPL_BUDGET_S * 1000.0)) +
-                              " ms budget) length = 1", 1.0, "", "queries both solved: " +
-                              std::to_string(length_ratio_rrt.size()) + " of " + std::to_string(QUERIES)));
+  results.push_back(entry(
+      "path length ratio decomposition / OMPL RRT*", "ratio", length_ratio_rrt,
+      "OMPL RRT* (R2, " + std::to_string(static_cast<int>(OMPL_BUDGET_S * 1000.0)) + " ms budget) length = 1", 1.0, "",
+      "queries both solved: " + std::to_string(length_ratio_rrt.size()) + " of " + std::to_string(QUERIES)));
   const double rrt_rate = 100.0 * std::count(rrt_success.begin(), rrt_success.end(), 100.0) / rrt_success.size();
   const double ours_rate = 100.0 * std::count(ours_success.begin(), ours_success.end(), 100.0) / ours_success.size();
-  results.push_back({{"name", "success rate decomposition vs OMPL RRT*"}, {"unit", "%"}, {"repeats", QUERIES},
-                     {"min", ours_rate}, {"median", ours_rate}, {"max", ours_rate},
-                     {"anchor", "OMPL RRT* R2, " + std::to_string(static_cast<int>(OMPL_BUDGET_S * 1000.0)) + " ms budget"},
-                     {"anchor_median", rrt_rate}, {"ratio", rrt_rate > 0.0 ? ours_rate / rrt_rate : 0.0},
-                     {"target", ""}, {"note", "RRT* is anytime: it always uses its whole budget"}});
-  results.push_back(entry("decomposition + search vs OMPL RRT* budget", "ms", total_ms,
-                          "OMPL RRT* time budget [ms]", OMPL_BUDGET_S * 1000.0, "", map_note));
+  results.push_back(
+      {{"name", "success rate decomposition vs OMPL RRT*"},
+       {"unit", "%"},
+       {"repeats", QUERIES},
+       {"min", ours_rate},
+       {"median", ours_rate},
+       {"max", ours_rate},
+       {"anchor", "OMPL RRT* R2, " + std::to_string(static_cast<int>(OMPL_BUDGET_S * 1000.0)) + " ms budget"},
+       {"anchor_median", rrt_rate},
+       {"ratio", rrt_rate > 0.0 ? ours_rate / rrt_rate : 0.0},
+       {"target", ""},
+       {"note", "RRT* is anytime: it always uses its whole budget"}});
+  results.push_back(entry("decomposition + search vs OMPL RRT* budget", "ms", total_ms, "OMPL RRT* time budget [ms]",
+                          OMPL_BUDGET_S * 1000.0, "", map_note));
   if (!rover_turn_assist::bench::writeResults("planning", results, cli->output))
     return 1;
   return 0;

@@ -49,7 +49,8 @@ inline int freePort()
 class OwnLaunch
 {
 public:
-  OwnLaunch(const std::string& launch_file, const std::string& log_path, const std::vector<std::string>& launch_args = {})
+  OwnLaunch(const std::string& launch_file, const std::string& log_path,
+            const std::vector<std::string>& launch_args = {})
   {
     const int port = freePort();
     if (port == 0)
@@ -124,8 +125,9 @@ public:
     preview_sub_ = nh.subscribe<rover_turn_assist::Maneuver>("maneuver_preview", 10, [this](const auto& m) {
       answered({true, 0.0, 1e3 * m->metrics.planning_time_s, m->method});
     });
-    refusal_sub_ = nh.subscribe<rover_turn_assist::ManeuverRefusal>(
-        "maneuver_refusal", 10, [this](const auto& m) { answered({false, 0.0, 1e3 * m->planning_time_s, m->error_name}); });
+    refusal_sub_ = nh.subscribe<rover_turn_assist::ManeuverRefusal>("maneuver_refusal", 10, [this](const auto& m) {
+      answered({false, 0.0, 1e3 * m->planning_time_s, m->error_name});
+    });
   }
 
   /// @return true once the customiser is connected both ways (within timeout_s).
@@ -162,7 +164,7 @@ public:
   };
   struct Times
   {
-    std::vector<double> latency_ms, own_ms;  ///< of the answers wanted
+    std::vector<double> latency_ms, own_ms;    ///< of the answers wanted
     int previews = 0, refusals = 0, lost = 0;  ///< lost: no answer, or not the one wanted
     std::string what;                          ///< of the last answer wanted
   };

@@ -106,10 +106,10 @@ int run(const std::string& output)
 
   // Issue 16's targets: continuous within 1.2 x the sensor's limit; the default sweep knows 90 %
   // of every band (the 1 deg quick look does not reach 2-3 m: its lines lie 16-40 cm apart there).
-  const std::vector<Mode> modes{
-      {"stop_and_scan 1 deg", "stop_and_scan", 1 * DEG, "", ""},
-      {"continuous 1 deg (quick look)", "continuous", 1 * DEG, "<= 1.2 x the limit", ""},
-      {"continuous 0.25 deg (default)", "continuous", 0.25 * DEG, "<= 1.2 x the limit", ">= 90 % (measured or interpolated)"}};
+  const std::vector<Mode> modes{{"stop_and_scan 1 deg", "stop_and_scan", 1 * DEG, "", ""},
+                                {"continuous 1 deg (quick look)", "continuous", 1 * DEG, "<= 1.2 x the limit", ""},
+                                {"continuous 0.25 deg (default)", "continuous", 0.25 * DEG, "<= 1.2 x the limit",
+                                 ">= 90 % (measured or interpolated)"}};
   std::vector<Run> runs(modes.size());
   int rc = 0;
   for (std::size_t i = 0; i < modes.size(); ++i)
@@ -174,16 +174,15 @@ int run(const std::string& output)
                                 "the sensor's physical limit: scans x 0.1 s at 10 Hz", r.scans * SCAN_PERIOD_S,
                                 modes[i].time_target,
                                 std::to_string(r.scans) + " scans; goal sent -> result, including the move to the "
-                                "start angle and settling"));
+                                                          "start angle and settling"));
     results.push_back(rb::entry("sweep request -> traversability: " + m, "s", std::vector<double>{r.to_map_s},
                                 "the sweep itself (goal sent -> result)", r.sweep_s, "",
                                 "the ratio's excess over 1 is the cloud assembler, the mapper and the messages"));
     for (int b = 0; b < 3; ++b)
-      results.push_back(rb::entry("known cells " + std::string(band_name[b]) + " from the laser: " + m, "%",
-                                  std::vector<double>{r.known[b]},
-                                  "stop_and_scan 1 deg (the sweep before issue 16), same run", runs[0].known[b],
-                                  modes[i].coverage_target,
-                                  "flat_floor, traversability cells within +-60 deg of the heading"));
+      results.push_back(rb::entry(
+          "known cells " + std::string(band_name[b]) + " from the laser: " + m, "%", std::vector<double>{r.known[b]},
+          "stop_and_scan 1 deg (the sweep before issue 16), same run", runs[0].known[b], modes[i].coverage_target,
+          "flat_floor, traversability cells within +-60 deg of the heading"));
     const auto& t = r.goals;
     if (t.latency_ms.empty())
       rc = 1;

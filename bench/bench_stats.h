@@ -68,11 +68,17 @@ inline nlohmann::json entry(const std::string& name, const std::string& unit, co
                             const std::string& anchor, double anchor_median, const std::string& target,
                             const std::string& note)
 {
-  return {{"name", name},     {"unit", unit},     {"repeats", repeats},
-          {"min", s.min},     {"median", s.median}, {"max", s.max},
-          {"anchor", anchor}, {"anchor_median", anchor_median},
+  return {{"name", name},
+          {"unit", unit},
+          {"repeats", repeats},
+          {"min", s.min},
+          {"median", s.median},
+          {"max", s.max},
+          {"anchor", anchor},
+          {"anchor_median", anchor_median},
           {"ratio", anchor_median != 0.0 ? s.median / anchor_median : 0.0},
-          {"target", target}, {"note", note}};
+          {"target", target},
+          {"note", note}};
 }
 
 inline nlohmann::json entry(const std::string& name, const std::string& unit, const std::vector<double>& values,

@@ -84,7 +84,9 @@ int main(int argc, char** argv)
       ros::WallDuration(0.1).sleep();
 
     // Warm-up, not timed: the customiser must have the map (a goal before it is refused).
-    const auto goal_msg = [](const Goal& g) { return rb::goalMessage("map", g.x_m, g.y_m, g.yaw_rad, ros::Time::now()); };
+    const auto goal_msg = [](const Goal& g) {
+      return rb::goalMessage("map", g.x_m, g.y_m, g.yaw_rad, ros::Time::now());
+    };
     deadline = ros::WallTime::now() + ros::WallDuration(60.0);
     for (std::optional<rb::GoalTimer::Answer> a; !(a && a->preview) && ros::WallTime::now() < deadline;)
       a = timer.time(goal_msg({"warm-up", 1.5, 0.0, 0.0}), 1.0);

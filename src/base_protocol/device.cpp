@@ -25,13 +25,15 @@ C167Device::C167Device(std::unique_ptr<common::ByteStream> stream, double timeou
     throw DeviceError("C167: no transport given");
   // Bytes of a previous session (stale telemetry) would otherwise be parsed as the reply.
   stream_->flush();
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   while (!have_hello_ack_)
   {
     if (Clock::now() >= deadline)
       throw TimeoutError("C167 on '" + stream_->name() + "': no HELLO_ACK within " + std::to_string(timeout_s) + " s");
     const std::uint8_t seq = send(Hello{});
-    const auto repeat = std::min(deadline, Clock::now() + std::chrono::milliseconds(static_cast<int>(HELLO_REPEAT_S * 1000)));
+    const auto repeat =
+        std::min(deadline, Clock::now() + std::chrono::milliseconds(static_cast<int>(HELLO_REPEAT_S * 1000)));
     while (!have_hello_ack_ && Clock::now() < repeat)
     {
       readOnce(secondsUntil(repeat));
@@ -59,7 +61,8 @@ std::uint8_t C167Device::sendFrame(std::uint8_t id, const std::string& payload)
 
 std::optional<Nack> C167Device::awaitReply(std::uint8_t id, std::uint8_t seq, double timeout_s)
 {
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   while (true)
   {
     for (auto it = acks_.begin(); it != acks_.end(); ++it)

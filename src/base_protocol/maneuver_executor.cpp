@@ -7,9 +7,7 @@
 
 namespace rover_turn_assist::base_protocol
 {
-ManeuverExecutor::ManeuverExecutor(const ExecutorConfig& config) : config_(config)
-{
-}
+ManeuverExecutor::ManeuverExecutor(const ExecutorConfig& config) : config_(config) {}
 
 std::string ManeuverExecutor::start(const std::vector<ManeuverSegmentSpec>& segments, const LinkCondition& link,
                                     const PlanarPose& odom_pose)

@@ -45,12 +45,14 @@ std::vector<PlannedSegment> planManeuver(const std::vector<ManeuverSegmentSpec>&
     if (s.direction != 1 && s.direction != -1)
       reject(i, "direction must be +1 or -1, got " + std::to_string(s.direction));
     if (std::abs(s.steering_rad) > limits.max_steering_rad + LIMIT_SLACK_RAD)
-      reject(i, "|steering_rad| = " + num(std::abs(s.steering_rad)) + " exceeds the limit " + num(limits.max_steering_rad));
+      reject(i, "|steering_rad| = " + num(std::abs(s.steering_rad)) + " exceeds the limit " +
+                    num(limits.max_steering_rad));
     if (std::abs(s.curvature_1pm) > max_curvature)
       reject(i, "|curvature_1pm| = " + num(std::abs(s.curvature_1pm)) + " exceeds the limit " + num(max_curvature));
     const double implied = std::tan(s.steering_rad) / limits.wheelbase_m;
     if (std::abs(implied - s.curvature_1pm) > limits.curvature_consistency_1pm)
-      reject(i, "curvature_1pm = " + num(s.curvature_1pm) + " disagrees with tan(steering)/wheelbase = " + num(implied));
+      reject(i,
+             "curvature_1pm = " + num(s.curvature_1pm) + " disagrees with tan(steering)/wheelbase = " + num(implied));
     if (s.type == 1 && std::abs(s.steering_rad) > LIMIT_SLACK_RAD)
       reject(i, "a STRAIGHT with steering_rad = " + num(s.steering_rad));
     if (s.length_m < MIN_SEGMENT_M)

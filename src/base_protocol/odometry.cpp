@@ -132,7 +132,10 @@ OdometryCheckpoint decodeCheckpoint(const std::vector<double>& v)
 }
 
 WheelOdometry::WheelOdometry(double track_m, double wheelbase_m, double ticks_per_m, double max_step_m)
-  : track_m_(track_m), wheelbase_m_(wheelbase_m), ticks_per_m_(ticks_per_m), max_step_m_(max_step_m)
+  : track_m_(track_m),
+    wheelbase_m_(wheelbase_m),
+    ticks_per_m_(ticks_per_m),
+    max_step_m_(max_step_m)
 {
   if (!positive(track_m) || !positive(wheelbase_m) || !positive(ticks_per_m) || !positive(max_step_m))
     throw ConfigError("odometry: track, wheelbase, encoder resolution and max step must be positive");
@@ -150,8 +153,9 @@ void WheelOdometry::setOutageLimits(const OutageLimits& limits)
   const auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   if (!positive(limits.max_speed_mps) || !positive(limits.max_curvature_1pm) || !positive(limits.clock_tolerance_s) ||
       !nonNegative(limits.unknown_motion_m) || !nonNegative(limits.margin_m))
-    throw ConfigError("odometry: outage limits must be positive (speed, curvature, clock tolerance) or >= 0 "
-                      "(unknown motion, margin)");
+    throw ConfigError(
+        "odometry: outage limits must be positive (speed, curvature, clock tolerance) or >= 0 "
+        "(unknown motion, margin)");
   limits_ = limits;
 }
 

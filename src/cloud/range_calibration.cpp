@@ -48,7 +48,7 @@ RangeCalibration fitRangeCalibration(const std::vector<RangeSample>& samples)
   if (!(sxx > 1e-18))
     throw DataError("range calibration: the mean measurements do not vary, the gain is undetermined");
   RangeCalibration c;
-  c.gain = sxy / sxx;                  // eq. 3.7
+  c.gain = sxy / sxx;                      // eq. 3.7
   c.offset_m = y_mean - c.gain * mu_mean;  // eq. 3.8
   double ss = 0.0;
   for (std::size_t i = 0; i < y.size(); ++i)

@@ -14,10 +14,7 @@ void SweepAssembler::Config::validate() const
     throw ConfigError("max_buffered_scans must be > 0");
 }
 
-SweepAssembler::SweepAssembler(const Config& config) : config_(config)
-{
-  config.validate();
-}
+SweepAssembler::SweepAssembler(const Config& config) : config_(config) { config.validate(); }
 
 void SweepAssembler::addScan(std::uint64_t stamp_ns, std::vector<SweepPoint> points)
 {

@@ -33,8 +33,7 @@ Eigen::Vector3d closedFormPoint(const TiltUnitModel& model, double range_m, doub
   const double sa = std::sin(alpha), ca = std::cos(alpha);
   // eq. 3.1 in the sensor frame, then the misaligned sensor's frame turned into the servo's
   // rotating frame (the thesis' T32 of eq. 3.9 and 3.12, inverted).
-  const Eigen::Vector3d p =
-      model.R_mount * Eigen::Vector3d(range_m * std::sin(theta), range_m * std::cos(theta), 0.0);
+  const Eigen::Vector3d p = model.R_mount * Eigen::Vector3d(range_m * std::sin(theta), range_m * std::cos(theta), 0.0);
   // eq. 3.4: P2 = T21 * p with T21 = R_y(alpha) * Trans(a, b, c) (eq. 3.2); p.z() is 0 for an
   // aligned sensor, which leaves the thesis' expression.
   const Eigen::Vector3d p2(ca * (p.x() + a) + sa * (p.z() + c), p.y() + b, -sa * (p.x() + a) + ca * (p.z() + c));
@@ -45,7 +44,8 @@ Eigen::Vector3d closedFormPoint(const TiltUnitModel& model, double range_m, doub
 Eigen::Matrix3d MountCorrection::rotation() const
 {
   return (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
+          Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 

@@ -58,13 +58,15 @@ bool zExtent(const urdf::Collision& c, const Eigen::Isometry3d& T_base_link, dou
   {
     const auto& b = static_cast<const urdf::Box&>(*c.geometry);
     for (int i = 0; i < 8; ++i)
-      corners.emplace_back((i & 1 ? 0.5 : -0.5) * b.dim.x, (i & 2 ? 0.5 : -0.5) * b.dim.y, (i & 4 ? 0.5 : -0.5) * b.dim.z);
+      corners.emplace_back((i & 1 ? 0.5 : -0.5) * b.dim.x, (i & 2 ? 0.5 : -0.5) * b.dim.y,
+                           (i & 4 ? 0.5 : -0.5) * b.dim.z);
   }
   else if (c.geometry->type == urdf::Geometry::CYLINDER)
   {
     const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
     for (int i = 0; i < 8; ++i)
-      corners.emplace_back((i & 1 ? 1 : -1) * cy.radius, (i & 2 ? 1 : -1) * cy.radius, (i & 4 ? 0.5 : -0.5) * cy.length);
+      corners.emplace_back((i & 1 ? 1 : -1) * cy.radius, (i & 2 ? 1 : -1) * cy.radius,
+                           (i & 4 ? 0.5 : -0.5) * cy.length);
   }
   else if (c.geometry->type == urdf::Geometry::SPHERE)
   {
@@ -128,8 +130,8 @@ VehicleGeometry vehicleGeometryFromUrdf(const std::string& urdf_xml)
   const Eigen::Vector3d p_rl = poses.at(rl->child_link_name).translation();
   g.wheelbase_m = 0.5 * (p_fl.x() + p_fr.x()) - p_rl.x();
   g.track_m = std::abs(p_fl.y() - p_fr.y());
-  g.max_steering_rad = std::min({std::abs(fl->limits->lower), std::abs(fl->limits->upper),
-                                 std::abs(fr->limits->lower), std::abs(fr->limits->upper)});
+  g.max_steering_rad = std::min({std::abs(fl->limits->lower), std::abs(fl->limits->upper), std::abs(fr->limits->lower),
+                                 std::abs(fr->limits->upper)});
   if (!(g.wheelbase_m > 0.0) || !(g.track_m > 0.0))
     throw ConfigError("URDF: wheelbase and track must be positive (front steering joints ahead of the rear axle)");
   if (!(g.max_steering_rad > 0.0) || g.max_steering_rad >= M_PI / 2)

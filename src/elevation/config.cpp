@@ -10,13 +10,35 @@ namespace rover_turn_assist::elevation
 {
 const std::vector<std::string>& mapperConfigKeys()
 {
-  static const std::vector<std::string> keys{
-      "resolution_m",      "length_x_m",       "length_y_m",        "fuse_sweeps",      "mahalanobis_threshold",
-      "point_noise_m",     "min_variance_m2",  "max_variance_m2",   "multi_height_noise_m2",
-      "vertical_spread_m", "vertical_std_m",   "interval_join_m",   "overhang_margin_m", "max_step_m",
-      "step_window_m",     "max_slope_rad",    "max_roughness_m",   "slope_window_m",   "unknown_value",   "ceiling_window_m", "overhang_search_m",
-      "assume_footprint_free", "assume_blind_zone_free", "assumed_free_margin_m", "shadow_bounds",
-      "shadow_min_height_m", "bounded_cost", "max_remembered_sigma_m", "mark_driven_over"};
+  static const std::vector<std::string> keys{"resolution_m",
+                                             "length_x_m",
+                                             "length_y_m",
+                                             "fuse_sweeps",
+                                             "mahalanobis_threshold",
+                                             "point_noise_m",
+                                             "min_variance_m2",
+                                             "max_variance_m2",
+                                             "multi_height_noise_m2",
+                                             "vertical_spread_m",
+                                             "vertical_std_m",
+                                             "interval_join_m",
+                                             "overhang_margin_m",
+                                             "max_step_m",
+                                             "step_window_m",
+                                             "max_slope_rad",
+                                             "max_roughness_m",
+                                             "slope_window_m",
+                                             "unknown_value",
+                                             "ceiling_window_m",
+                                             "overhang_search_m",
+                                             "assume_footprint_free",
+                                             "assume_blind_zone_free",
+                                             "assumed_free_margin_m",
+                                             "shadow_bounds",
+                                             "shadow_min_height_m",
+                                             "bounded_cost",
+                                             "max_remembered_sigma_m",
+                                             "mark_driven_over"};
   return keys;
 }
 
@@ -63,9 +85,9 @@ MapperConfig mapperConfigFromParams(const ParamMap& p, const common::VehicleGeom
   // is bridged if the wheels sink into it no deeper than the step they climb out of.
   sh.max_rise_m = std::min(t.max_step_m, vehicle.ground_clearance_m);
   sh.crossable_gap_m = vehicle.crossableGapM(t.max_step_m);
-  c.assumed_free = assumedFreeBoxes(vehicle, p.getBool("assume_footprint_free", true),
-                                    p.getBool("assume_blind_zone_free", true),
-                                    p.getDouble("assumed_free_margin_m", 0.03, 0.0, 1.0));
+  c.assumed_free =
+      assumedFreeBoxes(vehicle, p.getBool("assume_footprint_free", true), p.getBool("assume_blind_zone_free", true),
+                       p.getDouble("assumed_free_margin_m", 0.03, 0.0, 1.0));
   try
   {
     g.validate();

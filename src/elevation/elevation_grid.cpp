@@ -58,14 +58,18 @@ ElevationGrid::ElevationGrid(const GridConfig& config, double center_x_m, double
   geometry_.resolution_m = config_.resolution_m;
   geometry_.width = static_cast<int>(wx);
   geometry_.height = static_cast<int>(wy);
-  geometry_.origin_x_m = std::floor((center_x_m - 0.5 * geometry_.width * geometry_.resolution_m) / geometry_.resolution_m) *
-                         geometry_.resolution_m;
-  geometry_.origin_y_m = std::floor((center_y_m - 0.5 * geometry_.height * geometry_.resolution_m) / geometry_.resolution_m) *
-                         geometry_.resolution_m;
+  geometry_.origin_x_m =
+      std::floor((center_x_m - 0.5 * geometry_.width * geometry_.resolution_m) / geometry_.resolution_m) *
+      geometry_.resolution_m;
+  geometry_.origin_y_m =
+      std::floor((center_y_m - 0.5 * geometry_.height * geometry_.resolution_m) / geometry_.resolution_m) *
+      geometry_.resolution_m;
   allocate();
 }
 
-ElevationGrid::ElevationGrid(const GridConfig& config, const GridGeometry& geometry) : config_(config), geometry_(geometry)
+ElevationGrid::ElevationGrid(const GridConfig& config, const GridGeometry& geometry)
+  : config_(config),
+    geometry_(geometry)
 {
   config_.resolution_m = geometry.resolution_m;
   config_.validate();
@@ -85,10 +89,7 @@ void ElevationGrid::allocate()
 }
 
 // inline: these run per point or cell, and a shared library call (PLT) costs more than they do.
-inline void ElevationGrid::resetCell(std::size_t s)
-{
-  cells_[s] = Cell{};
-}
+inline void ElevationGrid::resetCell(std::size_t s) { cells_[s] = Cell{}; }
 
 void ElevationGrid::updateThresholds(const GridConfig& config)
 {
@@ -104,15 +105,9 @@ void ElevationGrid::updateThresholds(const GridConfig& config)
   config_.max_cells = max_cells;
 }
 
-void ElevationGrid::clear()
-{
-  allocate();
-}
+void ElevationGrid::clear() { allocate(); }
 
-GridGeometry ElevationGrid::geometry() const
-{
-  return geometry_;
-}
+GridGeometry ElevationGrid::geometry() const { return geometry_; }
 
 inline std::size_t ElevationGrid::storageIndex(int cx, int cy) const
 {
@@ -270,8 +265,8 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
       {
         // Lower than the estimate: grow its uncertainty instead of averaging two surfaces, so a
         // persistent change is fused after a few sweeps (elevation_mapping's rule).
-        cells_[s].est_var = static_cast<float>(std::min(cells_[s].est_var + config_.multi_height_noise_m2,
-                                                        config_.max_variance_m2));
+        cells_[s].est_var =
+            static_cast<float>(std::min(cells_[s].est_var + config_.multi_height_noise_m2, config_.max_variance_m2));
         ++stats.cells_rejected;
         continue;
       }
@@ -318,11 +313,13 @@ BinningStats ElevationGrid::integrate(const std::vector<Point3f>& points)
 
 bool ElevationGrid::updateOdometry(const OdometrySample& o)
 {
-  if (!std::isfinite(o.x_m) || !std::isfinite(o.y_m) || !std::isfinite(o.yaw_rad) || !std::isfinite(o.position_var_m2) ||
-      !std::isfinite(o.yaw_var_rad2) || o.position_var_m2 < 0.0 || o.yaw_var_rad2 < 0.0)
+  if (!std::isfinite(o.x_m) || !std::isfinite(o.y_m) || !std::isfinite(o.yaw_rad) ||
+      !std::isfinite(o.position_var_m2) || !std::isfinite(o.yaw_var_rad2) || o.position_var_m2 < 0.0 ||
+      o.yaw_var_rad2 < 0.0)
     return false;
   // Dead reckoning's variances only grow; lower ones are a new odometry whose frame has jumped.
-  if (o.position_var_m2 < odometry_.position_var_m2 * (1.0 - 1e-6) || o.yaw_var_rad2 < odometry_.yaw_var_rad2 * (1.0 - 1e-6))
+  if (o.position_var_m2 < odometry_.position_var_m2 * (1.0 - 1e-6) ||
+      o.yaw_var_rad2 < odometry_.yaw_var_rad2 * (1.0 - 1e-6))
     allocate();
   odometry_ = o;
   pos_sigma_ = static_cast<float>(std::sqrt(o.position_var_m2));
@@ -330,7 +327,8 @@ bool ElevationGrid::updateOdometry(const OdometrySample& o)
   return true;
 }
 
-inline double ElevationGrid::motionVariance(double x_m, double y_m, float position_sigma_then, float yaw_sigma_then) const
+inline double ElevationGrid::motionVariance(double x_m, double y_m, float position_sigma_then,
+                                            float yaw_sigma_then) const
 {
   const double dx = x_m - odometry_.x_m, dy = y_m - odometry_.y_m;
   const double dp = std::max(0.0f, pos_sigma_ - position_sigma_then), dh = std::max(0.0f, yaw_sigma_ - yaw_sigma_then);
@@ -344,8 +342,9 @@ void ElevationGrid::markDrivenOver(const RobotBox& footprint)
   const auto& g = geometry_;
   const double c = std::cos(odometry_.yaw_rad), sn = std::sin(odometry_.yaw_rad);
   // The footprint's circumscribed square around the pose, in cells.
-  const double reach = std::max({std::hypot(footprint.min_x_m, footprint.min_y_m), std::hypot(footprint.min_x_m, footprint.max_y_m),
-                                 std::hypot(footprint.max_x_m, footprint.min_y_m), std::hypot(footprint.max_x_m, footprint.max_y_m)});
+  const double reach =
+      std::max({std::hypot(footprint.min_x_m, footprint.min_y_m), std::hypot(footprint.min_x_m, footprint.max_y_m),
+                std::hypot(footprint.max_x_m, footprint.min_y_m), std::hypot(footprint.max_x_m, footprint.max_y_m)});
   int x0, y0, x1, y1;
   g.worldToCell(odometry_.x_m - reach, odometry_.y_m - reach, x0, y0);
   g.worldToCell(odometry_.x_m + reach, odometry_.y_m + reach, x1, y1);
@@ -358,14 +357,16 @@ void ElevationGrid::markDrivenOver(const RobotBox& footprint)
     {
       const double dx = g.cellCenterX(cx) - odometry_.x_m, dy = g.cellCenterY(cy) - odometry_.y_m;
       const double rx = c * dx + sn * dy, ry = -sn * dx + c * dy;
-      const double inset = std::min({rx - footprint.min_x_m, footprint.max_x_m - rx, ry - footprint.min_y_m, footprint.max_y_m - ry});
+      const double inset =
+          std::min({rx - footprint.min_x_m, footprint.max_x_m - rx, ry - footprint.min_y_m, footprint.max_y_m - ry});
       if (inset <= 0.0)
         continue;
       Cell& cell = cells_[storageIndex(cx, cy)];
       // Keep the older marking while it still lies deeper inside, after its own uncertainty.
       if (std::isfinite(cell.drove_pos_sigma) &&
-          1e-3 * cell.drove_inset_mm - std::sqrt(motionVariance(g.cellCenterX(cx), g.cellCenterY(cy), cell.drove_pos_sigma,
-                                                                cell.drove_yaw_sigma)) > inset)
+          1e-3 * cell.drove_inset_mm - std::sqrt(motionVariance(g.cellCenterX(cx), g.cellCenterY(cy),
+                                                                cell.drove_pos_sigma, cell.drove_yaw_sigma)) >
+              inset)
         continue;
       cell.drove_pos_sigma = pos_sigma_;
       cell.drove_yaw_sigma = yaw_sigma_;
@@ -463,10 +464,10 @@ ElevationMap ElevationGrid::toMap() const
     KNOW,
     LAYERS
   };
-  const std::string* names[LAYERS] = {&layer::MEAN,      &layer::VARIANCE,          &layer::COUNT,
-                                      &layer::MIN,       &layer::MAX,               &layer::ESTIMATE_VARIANCE,
-                                      &layer::GAP_FLOOR, &layer::CEILING,           &layer::CLASS,
-                                      &layer::ELEVATION, &layer::MOTION_VARIANCE,   &layer::KNOWLEDGE};
+  const std::string* names[LAYERS] = {
+      &layer::MEAN,  &layer::VARIANCE,          &layer::COUNT,           &layer::MIN,
+      &layer::MAX,   &layer::ESTIMATE_VARIANCE, &layer::GAP_FLOOR,       &layer::CEILING,
+      &layer::CLASS, &layer::ELEVATION,         &layer::MOTION_VARIANCE, &layer::KNOWLEDGE};
   const int w = geometry_.width, h = geometry_.height;
   const std::size_t W = static_cast<std::size_t>(w);
   // Row by row: a row of every layer is filled and written while it is in cache, then appended
@@ -495,22 +496,21 @@ ElevationMap ElevationGrid::toMap() const
     at(CLS, cx) = c.cls;
     switch (static_cast<CellClass>(c.cls))
     {
-      case CellClass::VERTICAL:
-        at(ELEV, cx) = c.max;
-        break;
+      case CellClass::VERTICAL: at(ELEV, cx) = c.max; break;
       case CellClass::GAP:
         at(ELEV, cx) = c.gap_floor;
         any_gap = true;
         break;
-      default:
-        at(ELEV, cx) = c.h;
+      default: at(ELEV, cx) = c.h;
     }
   };
   for (int cy = 0; cy < h; ++cy)
   {
     for (int l = 0; l < LAYERS; ++l)
       std::fill_n(row.begin() + l * W, W,
-                  l == COUNT ? 0.0f : l == KNOW ? static_cast<float>(Knowledge::NEVER_SEEN) : NaNf);
+                  l == COUNT  ? 0.0f
+                  : l == KNOW ? static_cast<float>(Knowledge::NEVER_SEEN)
+                              : NaNf);
     if (!config_.fuse_sweeps)
     {
       // Replace mode: only the last sweep's cells hold data, so visit just those of this row.
@@ -518,8 +518,7 @@ ElevationMap ElevationGrid::toMap() const
       for (auto it = std::lower_bound(last_touched_.begin(), last_touched_.end(), first);
            it != last_touched_.end() && *it < first + W; ++it)
         if (cells_[*it].count > 0)  // not cleared by a move since
-          write(cells_[*it], positiveMod(static_cast<int>(*it - first) - offset_x_, w), Knowledge::MEASURED, 0.0,
-                0.0);
+          write(cells_[*it], positiveMod(static_cast<int>(*it - first) - offset_x_, w), Knowledge::MEASURED, 0.0, 0.0);
     }
     else
     {

@@ -19,8 +19,8 @@ cv::Mat toImage(const std::vector<float>& layer, int w, int h)
 {
   cv::Mat img(h, w, CV_32FC1);
   for (int y = 0; y < h; ++y)
-    std::copy(layer.begin() + static_cast<std::ptrdiff_t>(y) * w, layer.begin() + static_cast<std::ptrdiff_t>(y + 1) * w,
-              img.ptr<float>(h - 1 - y));
+    std::copy(layer.begin() + static_cast<std::ptrdiff_t>(y) * w,
+              layer.begin() + static_cast<std::ptrdiff_t>(y + 1) * w, img.ptr<float>(h - 1 - y));
   return img;
 }
 

@@ -28,14 +28,18 @@ void keepFreedMemory()
 }
 
 Mapper::Mapper(const MapperConfig& config, FilterChain chain, double center_x_m, double center_y_m)
-  : config_(config), chain_(std::move(chain)), grid_(config.grid, center_x_m, center_y_m)
+  : config_(config),
+    chain_(std::move(chain)),
+    grid_(config.grid, center_x_m, center_y_m)
 {
   config_.traversability.validate();
   config_.shadows.validate();
 }
 
 Mapper::Mapper(const MapperConfig& config, FilterChain chain, const GridGeometry& geometry)
-  : config_(config), chain_(std::move(chain)), grid_(config.grid, geometry)
+  : config_(config),
+    chain_(std::move(chain)),
+    grid_(config.grid, geometry)
 {
   config_.traversability.validate();
   config_.shadows.validate();
@@ -56,7 +60,8 @@ void Mapper::reconfigure(const MapperConfig& config, FilterChain chain)
   if (!keepsGrid(config_.grid, b))
   {
     const GridGeometry g = grid_.geometry();
-    grid_ = ElevationGrid(b, g.origin_x_m + 0.5 * g.width * g.resolution_m, g.origin_y_m + 0.5 * g.height * g.resolution_m);
+    grid_ =
+        ElevationGrid(b, g.origin_x_m + 0.5 * g.width * g.resolution_m, g.origin_y_m + 0.5 * g.height * g.resolution_m);
   }
   else
     grid_.updateThresholds(b);

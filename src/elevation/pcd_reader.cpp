@@ -64,22 +64,18 @@ double readBinary(const unsigned char* p, const Field& f)
     case 'I':
       switch (f.size)
       {
-        case 1:
-          return static_cast<std::int8_t>(p[0]);
-        case 2:
-        {
+        case 1: return static_cast<std::int8_t>(p[0]);
+        case 2: {
           std::int16_t v;
           std::memcpy(&v, p, 2);
           return v;
         }
-        case 4:
-        {
+        case 4: {
           std::int32_t v;
           std::memcpy(&v, p, 4);
           return v;
         }
-        default:
-        {
+        default: {
           std::int64_t v;
           std::memcpy(&v, p, 8);
           return static_cast<double>(v);
@@ -88,22 +84,18 @@ double readBinary(const unsigned char* p, const Field& f)
     default:
       switch (f.size)
       {
-        case 1:
-          return p[0];
-        case 2:
-        {
+        case 1: return p[0];
+        case 2: {
           std::uint16_t v;
           std::memcpy(&v, p, 2);
           return v;
         }
-        case 4:
-        {
+        case 4: {
           std::uint32_t v;
           std::memcpy(&v, p, 4);
           return v;
         }
-        default:
-        {
+        default: {
           std::uint64_t v;
           std::memcpy(&v, p, 8);
           return static_cast<double>(v);
@@ -173,7 +165,8 @@ std::vector<Point3f> parsePcd(const std::string& bytes, const std::string& name)
     throw DataError(name + ": WIDTH/HEIGHT missing or negative");
   if (points < 0)
     points = width * height;
-  if (static_cast<std::size_t>(points) > MAX_POINTS || (height > 0 && width > static_cast<long>(MAX_POINTS) / std::max(height, 1L)))
+  if (static_cast<std::size_t>(points) > MAX_POINTS ||
+      (height > 0 && width > static_cast<long>(MAX_POINTS) / std::max(height, 1L)))
     throw DataError(name + ": POINTS = " + std::to_string(points) + " is too large");
   if (points != width * height)
     throw DataError(name + ": POINTS " + std::to_string(points) + " != WIDTH x HEIGHT");
@@ -188,8 +181,9 @@ std::vector<Point3f> parsePcd(const std::string& bytes, const std::string& name)
       throw DataError(name + ": bad TYPE '" + types[i] + "'");
     f.type = types[i][0];
     f.count = counts.empty() ? 1 : static_cast<int>(toLong(counts[i], "COUNT", name));
-    const bool ok_type = (f.type == 'F' && (f.size == 4 || f.size == 8)) ||
-                         ((f.type == 'I' || f.type == 'U') && (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8));
+    const bool ok_type =
+        (f.type == 'F' && (f.size == 4 || f.size == 8)) ||
+        ((f.type == 'I' || f.type == 'U') && (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8));
     if (!ok_type)
       throw DataError(name + ": field '" + f.name + "' has unsupported TYPE " + types[i] + " SIZE " + sizes[i]);
     if (f.count < 1 || f.count > 4096)
@@ -219,9 +213,12 @@ std::vector<Point3f> parsePcd(const std::string& bytes, const std::string& name)
     for (std::size_t i = 0; i < n; ++i)
     {
       const unsigned char* p = base + i * point_bytes;
-      out[i].x = static_cast<float>(readBinary(p + fields[static_cast<std::size_t>(ix)].offset, fields[static_cast<std::size_t>(ix)]));
-      out[i].y = static_cast<float>(readBinary(p + fields[static_cast<std::size_t>(iy)].offset, fields[static_cast<std::size_t>(iy)]));
-      out[i].z = static_cast<float>(readBinary(p + fields[static_cast<std::size_t>(iz)].offset, fields[static_cast<std::size_t>(iz)]));
+      out[i].x = static_cast<float>(
+          readBinary(p + fields[static_cast<std::size_t>(ix)].offset, fields[static_cast<std::size_t>(ix)]));
+      out[i].y = static_cast<float>(
+          readBinary(p + fields[static_cast<std::size_t>(iy)].offset, fields[static_cast<std::size_t>(iy)]));
+      out[i].z = static_cast<float>(
+          readBinary(p + fields[static_cast<std::size_t>(iz)].offset, fields[static_cast<std::size_t>(iz)]));
     }
   }
   else if (data_kind == "ascii")
@@ -263,7 +260,8 @@ std::vector<Point3f> parsePcd(const std::string& bytes, const std::string& name)
         char* end = nullptr;
         vals[k] = std::strtod(tok[k].c_str(), &end);
         if (end == tok[k].c_str() || *end != '\0')
-          throw DataError(name + ": data line " + std::to_string(line_no) + ": bad number '" + tok[k].substr(0, 40) + "'");
+          throw DataError(name + ": data line " + std::to_string(line_no) + ": bad number '" + tok[k].substr(0, 40) +
+                          "'");
       }
       out.push_back(Point3f{static_cast<float>(vals[static_cast<std::size_t>(vx)]),
                             static_cast<float>(vals[static_cast<std::size_t>(vy)]),

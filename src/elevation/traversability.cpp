@@ -33,7 +33,15 @@ void planeFit(const std::vector<float>& hgt, int w, int h, int k, double resolut
   const std::size_t W = static_cast<std::size_t>(w);
   const int ring = 2 * k + 2;
   // Row sums per channel: box of m, mh, mh^2, ramp of mh, ramp of m.
-  enum { BM, BMH, BMH2, RMH, RM, CH };
+  enum
+  {
+    BM,
+    BMH,
+    BMH2,
+    RMH,
+    RM,
+    CH
+  };
   std::vector<float> rows(static_cast<std::size_t>(CH * ring) * W);
   auto rowSums = [&](int c, int y) { return rows.data() + (static_cast<std::size_t>(y % ring) * CH + c) * W; };
   // Row sums from prefix sums in double over the row padded with k unknown cells each side:
@@ -360,10 +368,10 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   const double climbable_rise_m =
       std::min(config.max_step_m, 2.0 * step_r * g.resolution_m * std::tan(config.max_slope_rad));
   // The ceiling over each cell: a floor under a table.
-  const CeilingPatch ceiling =
-      map.has(layer::CEILING) ? closeCeilings(confirmedCeilings(map, cls, config.interval_join_m), w, h,
-                                              cellsFor(config.ceiling_window_m, g.resolution_m))
-                              : CeilingPatch{};
+  const CeilingPatch ceiling = map.has(layer::CEILING)
+                                   ? closeCeilings(confirmedCeilings(map, cls, config.interval_join_m), w, h,
+                                                   cellsFor(config.ceiling_window_m, g.resolution_m))
+                                   : CeilingPatch{};
 
   // Local plane fit over the slope window: slope and roughness.
   std::vector<float> grad2, rough;
@@ -414,8 +422,8 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
   // Plateaus: the top of an obstacle wider than the step window passes the local tests, but
   // it is a region of non-lethal cells (cut off by the lethal rim) whose lowest cell is still a
   // step above the ground just beyond the rim. Such a region is lethal as a whole.
-  const std::vector<float> ground = detail::windowMin(
-      hgt, w, h, cellsFor(config.step_window_m + config.slope_window_m, g.resolution_m) + 1);
+  const std::vector<float> ground =
+      detail::windowMin(hgt, w, h, cellsFor(config.step_window_m + config.slope_window_m, g.resolution_m) + 1);
   std::vector<std::size_t> stack, members;
   for (std::size_t start = 0; start < n; ++start)
   {
@@ -434,7 +442,7 @@ common::OccupancyGrid computeTraversability(ElevationMap& map, const Traversabil
       ground_min = std::min(ground_min, ground[c]);
       const int x = static_cast<int>(c % w), y = static_cast<int>(c / w);
       const std::size_t nb[4] = {c - 1, c + 1, c - w, c + w};
-      const bool ok[4] = {x > 0, x < w - 1, y > 0, y < h - 1};
+      const bool ok[4] = {x > 0, x<w - 1, y> 0, y < h - 1};
       for (int k = 0; k < 4; ++k)
         if (ok[k] && open[nb[k]])
         {

@@ -96,8 +96,8 @@ std::optional<Path> shiftTo(const ManeuverFit& fit, const Pose2& pose, const Poi
   for (bool straight_first : {true, false})
     for (bool reverse_arcs : {false, true})
     {
-      Path p = shiftManeuver(fit.vehicle, pose, forward, std::abs(left) < 1e-9 ? 0.0 : left, reverse_arcs,
-                             straight_first);
+      Path p =
+          shiftManeuver(fit.vehicle, pose, forward, std::abs(left) < 1e-9 ? 0.0 : left, reverse_arcs, straight_first);
       if (fit.checker.pathFree(p))
         return p;
     }

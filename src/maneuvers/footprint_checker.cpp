@@ -12,7 +12,9 @@ namespace rover_turn_assist::maneuvers
 {
 FootprintChecker::FootprintChecker(const common::OccupancyGrid& grid, const VehicleModel& vehicle,
                                    const CheckerConfig& config)
-  : grid_(grid), vehicle_(vehicle), config_(config)
+  : grid_(grid),
+    vehicle_(vehicle),
+    config_(config)
 {
   if (!grid.consistent())
     throw DataError("occupancy grid is inconsistent (size, resolution or data length)");
@@ -119,10 +121,7 @@ FootprintContact FootprintChecker::contact(const Pose2& pose) const
   return out;
 }
 
-double FootprintChecker::sampleStepM() const
-{
-  return std::min(0.02, 0.5 * grid_.resolution_m);
-}
+double FootprintChecker::sampleStepM() const { return std::min(0.02, 0.5 * grid_.resolution_m); }
 
 bool FootprintChecker::pathFree(const Path& path) const
 {

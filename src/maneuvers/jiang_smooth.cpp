@@ -34,10 +34,7 @@ double mod2pi(double a)
   return a > TWO_PI - 1e-9 ? 0.0 : a;
 }
 
-bool finite(const Pose2& p)
-{
-  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
-}
+bool finite(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad); }
 
 bool samePose(const Pose2& a, const Pose2& b)
 {
@@ -208,7 +205,8 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
         const double curvature = sense * gear / rho;
         const int max_steps = static_cast<int>(std::floor(M_PI * rho / step));
         int free_steps = 0;
-        while (free_steps < max_steps && !checker.collides(integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
+        while (free_steps < max_steps &&
+               !checker.collides(integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
           ++free_steps;
         if (free_steps < 2)
           break;  // wedged: this variant cannot swing
@@ -257,8 +255,7 @@ public:
       }
     }
     if (samples_.empty())  // start and goal at one point
-      samples_.push_back({0.0, pts_[0].x_m, pts_[0].y_m,
-                          freeWidthM(checker, pts_[0].x_m, pts_[0].y_m, 0.0, 1.0, cap)});
+      samples_.push_back({0.0, pts_[0].x_m, pts_[0].y_m, freeWidthM(checker, pts_[0].x_m, pts_[0].y_m, 0.0, 1.0, cap)});
   }
 
   struct Sample
@@ -333,9 +330,11 @@ class Construction
 {
 public:
   Construction(const VehicleModel& v, const FootprintChecker& checker, const HolonomicPath& path, const JiangConfig& c)
-    : v_(v), checker_(checker), path_(path), config_(c)
-  {
-  }
+    : v_(v),
+      checker_(checker),
+      path_(path),
+      config_(c)
+  {}
 
   // Step 3: start, for each corner the tangent points of the arc the corner's steering limit
   // allows (on both legs, headings along them), goal.
@@ -365,7 +364,8 @@ public:
       {
         // Along its leg; where that collides (corners hug obstacles), the corner's bisector.
         const double leg = s < sk ? path_.legHeading(k - 1) : path_.legHeading(k);
-        const double bisector = path_.legHeading(k - 1) + 0.5 * wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1));
+        const double bisector =
+            path_.legHeading(k - 1) + 0.5 * wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1));
         Pose2 p = path_.at(s);
         if (s <= MIN_CONFIG_GAP_M || s >= path_.length() - MIN_CONFIG_GAP_M || !freeHeading(p, {leg, bisector}))
           continue;
@@ -386,8 +386,7 @@ public:
   {
     if (forward(a, b, q, pieces, transfers))
       return true;
-    if (depth < config_.max_subdivision_depth &&
-        b.path_s_m - a.path_s_m > 2.0 * checker_.grid().resolution_m)
+    if (depth < config_.max_subdivision_depth && b.path_s_m - a.path_s_m > 2.0 * checker_.grid().resolution_m)
     {
       const double s = 0.5 * (a.path_s_m + b.path_s_m);
       JiangConfiguration mid{path_.at(s), s, 0.0, 0.0};
@@ -497,12 +496,9 @@ const char* toString(TransferKind kind)
 {
   switch (kind)
   {
-    case TransferKind::Direct:
-      return "direct";
-    case TransferKind::Indirect:
-      return "indirect";
-    case TransferKind::Reversal:
-      return "reversal";
+    case TransferKind::Direct: return "direct";
+    case TransferKind::Indirect: return "indirect";
+    case TransferKind::Reversal: return "reversal";
   }
   return "?";
 }
@@ -640,8 +636,8 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   for (const auto& t : r.report.transfers)
     ++count[static_cast<int>(t.kind)];
   std::ostringstream m;
-  m << "jiang: " << count[0] << " direct, " << count[1] << " indirect, " << count[2] << " reversal, "
-    << r.path.cusps() << " cusps";
+  m << "jiang: " << count[0] << " direct, " << count[1] << " indirect, " << count[2] << " reversal, " << r.path.cusps()
+    << " cusps";
   r.message = m.str();
   r.ok = true;
   return r;

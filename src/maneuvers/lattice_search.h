@@ -13,6 +13,6 @@ namespace rover_turn_assist::maneuvers
 /// straights, both gears) on a grid of poses, with the Reeds-Shepp distance as heuristic and a
 /// Reeds-Shepp shot to qb as the last piece. bound: nothing costing this much or more is wanted
 /// (A* stops there). nullopt if nothing is found within max_expansions.
-std::optional<Path> latticeSearch(const PlanningContext& ctx, const Pose2& qa, const Pose2& qb, int max_expansions = 4000,
-                                  double bound = std::numeric_limits<double>::infinity());
+std::optional<Path> latticeSearch(const PlanningContext& ctx, const Pose2& qa, const Pose2& qb,
+                                  int max_expansions = 4000, double bound = std::numeric_limits<double>::infinity());
 }  // namespace rover_turn_assist::maneuvers

@@ -35,14 +35,10 @@ bool strictlyInside(std::uint8_t quadrant, double dx, double dy)
 {
   switch (quadrant)
   {
-    case NE:
-      return dx > 0 && dy > 0;
-    case NW:
-      return dx < 0 && dy > 0;
-    case SW:
-      return dx < 0 && dy < 0;
-    default:
-      return dx > 0 && dy < 0;
+    case NE: return dx > 0 && dy > 0;
+    case NW: return dx < 0 && dy > 0;
+    case SW: return dx < 0 && dy < 0;
+    default: return dx > 0 && dy < 0;
   }
 }
 
@@ -211,7 +207,8 @@ ReferencePoint referencePoint(const VehicleModel& v)
   const double min_x = v.footprint_min_x_m, max_x = v.footprint_max_x_m;
   const double r = std::min(v.footprint_half_width_m, 0.5 * (max_x - min_x));
   const double d = std::clamp(0.0, min_x + r, max_x - r);
-  const double reach = std::max(std::hypot(max_x - d, v.footprint_half_width_m), std::hypot(min_x - d, v.footprint_half_width_m));
+  const double reach =
+      std::max(std::hypot(max_x - d, v.footprint_half_width_m), std::hypot(min_x - d, v.footprint_half_width_m));
   return {r, d, std::sqrt(1.0 + (d / v.min_radius_m) * (d / v.min_radius_m)), reach};
 }
 
@@ -269,9 +266,9 @@ public:
   {
     const double half_step = 0.5 * checker.sampleStepM();
     auto shrunk = [&](double probe_m, int bins) {
-      return shrunkFootprintChecker(checker.grid(), v, probe_m * M_SQRT1_2 + half_step * ref.stretch +
-                                                           ref.reach_m * (M_PI / bins + half_step / v.min_radius_m) +
-                                                           1e-4);
+      return shrunkFootprintChecker(checker.grid(), v,
+                                    probe_m * M_SQRT1_2 + half_step * ref.stretch +
+                                        ref.reach_m * (M_PI / bins + half_step / v.min_radius_m) + 1e-4);
     };
     coarse_ = shrunk(probe_m_, BINS);
     fine_ = shrunk(0.5 * probe_m_, 2 * BINS);

@@ -13,32 +13,21 @@ namespace rover_turn_assist::maneuvers
 {
 namespace
 {
-bool finitePose(const Pose2& p)
-{
-  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
-}
+bool finitePose(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad); }
 }  // namespace
 
 const char* toString(ManeuverError error)
 {
   switch (error)
   {
-    case ManeuverError::Ok:
-      return "ok";
-    case ManeuverError::StartInvalid:
-      return "start invalid";
-    case ManeuverError::GoalInvalid:
-      return "goal invalid";
-    case ManeuverError::StartInObstacle:
-      return "start in obstacle";
-    case ManeuverError::GoalInObstacle:
-      return "goal in obstacle";
-    case ManeuverError::GoalUnknown:
-      return "goal unknown";
-    case ManeuverError::NoPath:
-      return "no path";
-    case ManeuverError::NoMap:
-      return "no map";
+    case ManeuverError::Ok: return "ok";
+    case ManeuverError::StartInvalid: return "start invalid";
+    case ManeuverError::GoalInvalid: return "goal invalid";
+    case ManeuverError::StartInObstacle: return "start in obstacle";
+    case ManeuverError::GoalInObstacle: return "goal in obstacle";
+    case ManeuverError::GoalUnknown: return "goal unknown";
+    case ManeuverError::NoPath: return "no path";
+    case ManeuverError::NoMap: return "no map";
   }
   return "unknown";
 }
@@ -65,7 +54,8 @@ struct ManeuverPlanner::Impl
 };
 
 ManeuverPlanner::ManeuverPlanner(const VehicleModel& vehicle, const ManeuverPlannerConfig& config)
-  : vehicle_(vehicle), config_(config)
+  : vehicle_(vehicle),
+    config_(config)
 {
   validate(config_);
   validate(vehicle_.limits);
@@ -82,15 +72,9 @@ void ManeuverPlanner::setMap(const common::OccupancyGrid& grid)
   impl_->checker.emplace(grid, vehicle_, config_.checker);
 }
 
-bool ManeuverPlanner::hasMap() const
-{
-  return impl_->checker.has_value();
-}
+bool ManeuverPlanner::hasMap() const { return impl_->checker.has_value(); }
 
-const FootprintChecker& ManeuverPlanner::checker() const
-{
-  return *impl_->checker;
-}
+const FootprintChecker& ManeuverPlanner::checker() const { return *impl_->checker; }
 
 ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Pose2& goal,
                                      const std::vector<Waypoints>& holonomic_paths) const
@@ -132,8 +116,8 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
   }
 
   const PlanningContext ctx{{impl_->vehicle, *impl_->checker, impl_->config.max_turn_pieces}, impl_->config};
-  const Attempt a = runMethod(ctx, method, {start, goal, holonomic_paths, std::numeric_limits<double>::infinity(),
-                                            false});
+  const Attempt a =
+      runMethod(ctx, method, {start, goal, holonomic_paths, std::numeric_limits<double>::infinity(), false});
   if (!a.path)
     return fail(ManeuverError::NoPath, a.reason);
   r.method = a.method;

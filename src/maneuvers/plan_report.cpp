@@ -15,22 +15,14 @@ const char* errorCodeName(ManeuverError error)
 {
   switch (error)
   {
-    case ManeuverError::Ok:
-      return "OK";
-    case ManeuverError::StartInvalid:
-      return "START_INVALID";
-    case ManeuverError::GoalInvalid:
-      return "GOAL_INVALID";
-    case ManeuverError::StartInObstacle:
-      return "START_IN_OBSTACLE";
-    case ManeuverError::GoalInObstacle:
-      return "GOAL_IN_OBSTACLE";
-    case ManeuverError::GoalUnknown:
-      return "GOAL_UNKNOWN";
-    case ManeuverError::NoPath:
-      return "NO_PATH";
-    case ManeuverError::NoMap:
-      return "NO_MAP";
+    case ManeuverError::Ok: return "OK";
+    case ManeuverError::StartInvalid: return "START_INVALID";
+    case ManeuverError::GoalInvalid: return "GOAL_INVALID";
+    case ManeuverError::StartInObstacle: return "START_IN_OBSTACLE";
+    case ManeuverError::GoalInObstacle: return "GOAL_IN_OBSTACLE";
+    case ManeuverError::GoalUnknown: return "GOAL_UNKNOWN";
+    case ManeuverError::NoPath: return "NO_PATH";
+    case ManeuverError::NoMap: return "NO_MAP";
   }
   return "UNKNOWN";
 }
@@ -81,14 +73,16 @@ void writeReportPng(const std::string& path, const common::OccupancyGrid& grid, 
     for (int cx = 0; cx < grid.width; ++cx)
     {
       const int v = grid.at(cx, cy);
-      const cv::Scalar colour = v < 0 ? cv::Scalar(160, 160, 160) : v >= 50 ? cv::Scalar(0, 0, 0)
-                                                                          : cv::Scalar(255, 255, 255);
+      const cv::Scalar colour = v < 0     ? cv::Scalar(160, 160, 160)
+                                : v >= 50 ? cv::Scalar(0, 0, 0)
+                                          : cv::Scalar(255, 255, 255);
       const int row = (grid.height - 1 - cy) * scale;
       cv::rectangle(img, cv::Rect(cx * scale, row, scale, scale), colour, cv::FILLED);
     }
   auto px = [&](double x, double y) {
-    return cv::Point(static_cast<int>(std::lround((x - grid.origin_x_m) / grid.resolution_m * scale)),
-                     static_cast<int>(std::lround(grid.height * scale - (y - grid.origin_y_m) / grid.resolution_m * scale)));
+    return cv::Point(
+        static_cast<int>(std::lround((x - grid.origin_x_m) / grid.resolution_m * scale)),
+        static_cast<int>(std::lround(grid.height * scale - (y - grid.origin_y_m) / grid.resolution_m * scale)));
   };
   for (std::size_t i = 1; i < result.holonomic.size(); ++i)
     cv::line(img, px(result.holonomic[i - 1].x_m, result.holonomic[i - 1].y_m),

@@ -17,8 +17,9 @@ std::vector<Point2> PlanningContext::turnPoints(const Point2& p, std::optional<d
 {
   const double res = checker.grid().resolution_m;
   const double step = std::max(res, 0.05);
-  const double swing = std::hypot(std::max(vehicle.footprint_max_x_m, -vehicle.footprint_min_x_m),
-                                  vehicle.footprint_half_width_m) + 0.5 * res;
+  const double swing =
+      std::hypot(std::max(vehicle.footprint_max_x_m, -vehicle.footprint_min_x_m), vehicle.footprint_half_width_m) +
+      0.5 * res;
   std::vector<std::pair<double, Point2>> found;
   auto consider = [&](double x, double y) {
     const double d = std::hypot(x - p.x_m, y - p.y_m);

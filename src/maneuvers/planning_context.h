@@ -54,8 +54,8 @@ struct Attempt
 {
   std::optional<Path> path;
   std::string reason;
-  Waypoints holonomic;  ///< the holonomic path followed (empty for direct methods)
-  std::string detail;   ///< method-specific note for the result message
+  Waypoints holonomic;           ///< the holonomic path followed (empty for direct methods)
+  std::string detail;            ///< method-specific note for the result message
   Method method = Method::Auto;  ///< who made the path (set by runMethod; auto: the winner)
 };
 

@@ -25,7 +25,8 @@ std::vector<PosePair> loadPosePairs(const std::string& csv_path)
     Pose2 start, goal;
     std::string rest;
     if (!(in >> start.x_m >> start.y_m >> start.yaw_rad >> goal.x_m >> goal.y_m >> goal.yaw_rad) || (in >> rest))
-      throw DataError(csv_path + ":" + std::to_string(number) + ": expected six numbers (start x, y, yaw, goal x, y, yaw)");
+      throw DataError(csv_path + ":" + std::to_string(number) +
+                      ": expected six numbers (start x, y, yaw, goal x, y, yaw)");
     pairs.push_back({start, goal});
   }
   return pairs;

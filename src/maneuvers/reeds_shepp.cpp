@@ -70,17 +70,10 @@ Path reedsSheppPath(const VehicleModel& vehicle, const Pose2& from, const Pose2&
     const double s = rs.length_[i] * radius_m;
     switch (rs.type_[i])
     {
-      case RS::RS_LEFT:
-        b.drive(1.0 / radius_m, s);
-        break;
-      case RS::RS_RIGHT:
-        b.drive(-1.0 / radius_m, s);
-        break;
-      case RS::RS_STRAIGHT:
-        b.drive(0.0, s);
-        break;
-      case RS::RS_NOP:
-        break;
+      case RS::RS_LEFT: b.drive(1.0 / radius_m, s); break;
+      case RS::RS_RIGHT: b.drive(-1.0 / radius_m, s); break;
+      case RS::RS_STRAIGHT: b.drive(0.0, s); break;
+      case RS::RS_NOP: break;
     }
   }
   return b.path();

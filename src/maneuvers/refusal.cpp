@@ -6,16 +6,11 @@ const char* toString(RefusedBy part)
 {
   switch (part)
   {
-    case RefusedBy::Input:
-      return "input";
-    case RefusedBy::HolonomicPlanner:
-      return "holonomic_planner";
-    case RefusedBy::GoalFootprint:
-      return "goal_footprint";
-    case RefusedBy::StartFootprint:
-      return "start_footprint";
-    case RefusedBy::Customiser:
-      return "customiser";
+    case RefusedBy::Input: return "input";
+    case RefusedBy::HolonomicPlanner: return "holonomic_planner";
+    case RefusedBy::GoalFootprint: return "goal_footprint";
+    case RefusedBy::StartFootprint: return "start_footprint";
+    case RefusedBy::Customiser: return "customiser";
   }
   return "unknown";
 }
@@ -31,17 +26,14 @@ Refusal explainRefusal(ManeuverError error, const std::string& planner_message, 
     case ManeuverError::StartInObstacle:
       return {RefusedBy::StartFootprint,
               "the rover's footprint where it stands touches an obstacle: request a sweep or drive it clear"};
-    case ManeuverError::NoMap:
-      return {RefusedBy::Input, "no traversability map yet: request a sweep"};
+    case ManeuverError::NoMap: return {RefusedBy::Input, "no traversability map yet: request a sweep"};
     case ManeuverError::NoPath:
       if (!holonomic_failure.empty())
         return {RefusedBy::HolonomicPlanner, "no drivable way: every passage to the goal is narrower than the rover"};
-      return {RefusedBy::Customiser,
-              "no drivable way: the passage to the goal is too tight for every maneuver method"};
+      return {RefusedBy::Customiser, "no drivable way: the passage to the goal is too tight for every maneuver method"};
     case ManeuverError::StartInvalid:
     case ManeuverError::GoalInvalid:
-    case ManeuverError::Ok:
-      break;
+    case ManeuverError::Ok: break;
   }
   return {RefusedBy::Input, planner_message};
 }

@@ -14,7 +14,8 @@ void validate(const VehicleLimits& limits)
     throw ConfigError("customiser.maneuver_speed_mps must be > 0");
   if (!(std::isfinite(limits.cusp_penalty_m) && limits.cusp_penalty_m >= 0.0))
     throw ConfigError("customiser.cusp_penalty_m must be >= 0");
-  if (!(std::isfinite(limits.clearance_margin_m) && limits.clearance_margin_m >= 0.0 && limits.clearance_margin_m < 1.0))
+  if (!(std::isfinite(limits.clearance_margin_m) && limits.clearance_margin_m >= 0.0 &&
+        limits.clearance_margin_m < 1.0))
     throw ConfigError("customiser.clearance_margin_m must be in [0, 1)");
 }
 

@@ -31,22 +31,14 @@ uint8_t toSrvCode(mv::ManeuverError e)
 {
   switch (e)
   {
-    case mv::ManeuverError::Ok:
-      return Response::OK;
-    case mv::ManeuverError::StartInvalid:
-      return Response::START_INVALID;
-    case mv::ManeuverError::GoalInvalid:
-      return Response::GOAL_INVALID;
-    case mv::ManeuverError::StartInObstacle:
-      return Response::START_IN_OBSTACLE;
-    case mv::ManeuverError::GoalInObstacle:
-      return Response::GOAL_IN_OBSTACLE;
-    case mv::ManeuverError::GoalUnknown:
-      return Response::GOAL_UNKNOWN;
-    case mv::ManeuverError::NoPath:
-      return Response::NO_PATH;
-    case mv::ManeuverError::NoMap:
-      return Response::NO_MAP;
+    case mv::ManeuverError::Ok: return Response::OK;
+    case mv::ManeuverError::StartInvalid: return Response::START_INVALID;
+    case mv::ManeuverError::GoalInvalid: return Response::GOAL_INVALID;
+    case mv::ManeuverError::StartInObstacle: return Response::START_IN_OBSTACLE;
+    case mv::ManeuverError::GoalInObstacle: return Response::GOAL_IN_OBSTACLE;
+    case mv::ManeuverError::GoalUnknown: return Response::GOAL_UNKNOWN;
+    case mv::ManeuverError::NoPath: return Response::NO_PATH;
+    case mv::ManeuverError::NoMap: return Response::NO_MAP;
   }
   return Response::NO_PATH;
 }
@@ -55,28 +47,17 @@ const char* codeName(uint8_t code)
 {
   switch (code)
   {
-    case Response::OK:
-      return "OK";
-    case Response::START_INVALID:
-      return "START_INVALID";
-    case Response::GOAL_INVALID:
-      return "GOAL_INVALID";
-    case Response::START_IN_OBSTACLE:
-      return "START_IN_OBSTACLE";
-    case Response::GOAL_IN_OBSTACLE:
-      return "GOAL_IN_OBSTACLE";
-    case Response::NO_PATH:
-      return "NO_PATH";
-    case Response::NO_MAP:
-      return "NO_MAP";
-    case Response::UNKNOWN_METHOD:
-      return "UNKNOWN_METHOD";
-    case Response::NO_POSE:
-      return "NO_POSE";
-    case Response::GOAL_UNKNOWN:
-      return "GOAL_UNKNOWN";
-    default:
-      return "UNKNOWN";
+    case Response::OK: return "OK";
+    case Response::START_INVALID: return "START_INVALID";
+    case Response::GOAL_INVALID: return "GOAL_INVALID";
+    case Response::START_IN_OBSTACLE: return "START_IN_OBSTACLE";
+    case Response::GOAL_IN_OBSTACLE: return "GOAL_IN_OBSTACLE";
+    case Response::NO_PATH: return "NO_PATH";
+    case Response::NO_MAP: return "NO_MAP";
+    case Response::UNKNOWN_METHOD: return "UNKNOWN_METHOD";
+    case Response::NO_POSE: return "NO_POSE";
+    case Response::GOAL_UNKNOWN: return "GOAL_UNKNOWN";
+    default: return "UNKNOWN";
   }
 }
 
@@ -84,16 +65,11 @@ uint8_t refusedByCode(mv::RefusedBy part)
 {
   switch (part)
   {
-    case mv::RefusedBy::Input:
-      return ManeuverRefusal::INPUT;
-    case mv::RefusedBy::HolonomicPlanner:
-      return ManeuverRefusal::HOLONOMIC_PLANNER;
-    case mv::RefusedBy::GoalFootprint:
-      return ManeuverRefusal::GOAL_FOOTPRINT;
-    case mv::RefusedBy::StartFootprint:
-      return ManeuverRefusal::START_FOOTPRINT;
-    case mv::RefusedBy::Customiser:
-      return ManeuverRefusal::CUSTOMISER;
+    case mv::RefusedBy::Input: return ManeuverRefusal::INPUT;
+    case mv::RefusedBy::HolonomicPlanner: return ManeuverRefusal::HOLONOMIC_PLANNER;
+    case mv::RefusedBy::GoalFootprint: return ManeuverRefusal::GOAL_FOOTPRINT;
+    case mv::RefusedBy::StartFootprint: return ManeuverRefusal::START_FOOTPRINT;
+    case mv::RefusedBy::Customiser: return ManeuverRefusal::CUSTOMISER;
   }
   return ManeuverRefusal::INPUT;
 }
@@ -210,7 +186,9 @@ void CustomiserNodeConfig::validate() const
 }
 
 AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_)
+  : nh_(nh),
+    pnh_(pnh),
+    tf_listener_(tf_buffer_)
 {
   const CustomiserNodeConfig config = readConfig(pnh_);
   limits_ = config.limits;
@@ -242,8 +220,8 @@ AckermannPathCustomiserNode::AckermannPathCustomiserNode(ros::NodeHandle nh, ros
   pnh_.setParam("default_method", default_method_);
   pnh_.setParam("cusp_penalty_m", limits_.cusp_penalty_m);
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<CustomiserConfig>>(reconfigure_mutex_, pnh_);
-  reconfigure_->setCallback(boost::bind(&AckermannPathCustomiserNode::onReconfigure, this, boost::placeholders::_1,
-                                        boost::placeholders::_2));
+  reconfigure_->setCallback(
+      boost::bind(&AckermannPathCustomiserNode::onReconfigure, this, boost::placeholders::_1, boost::placeholders::_2));
   diagnostics_.setHardwareID("none");
   diagnostics_.add("planning", this, &AckermannPathCustomiserNode::diagnose);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
@@ -451,8 +429,8 @@ AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::plan(
   {
     // Where the rover stands now: its footprint there is free whatever the age of the grid.
     // A given start does not wait for the pose.
-    const auto T = tf_buffer_.lookupTransform(grid_frame_, base_frame_, ros::Time(0),
-                                              start_msg ? ros::Duration(0) : timeout);
+    const auto T =
+        tf_buffer_.lookupTransform(grid_frame_, base_frame_, ros::Time(0), start_msg ? ros::Duration(0) : timeout);
     start = {T.transform.translation.x, T.transform.translation.y, tf2::getYaw(T.transform.rotation)};
     followRover(start);
   }
@@ -565,8 +543,8 @@ void AckermannPathCustomiserNode::publish(const Maneuver& maneuver, const mv::Pa
   markers.markers.push_back(deleteAll(maneuver.header.frame_id));
   // The "planning ..." note by name too: it must not outlive the answer even where a viewer
   // handles the DELETEALL late.
-  auto planning_note = marker(maneuver.header, "goal_note", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.0, 0.0f,
-                              0.0f, 0.0f, 0.0f);
+  auto planning_note =
+      marker(maneuver.header, "goal_note", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.0, 0.0f, 0.0f, 0.0f, 0.0f);
   planning_note.action = visualization_msgs::Marker::DELETE;
   markers.markers.push_back(planning_note);
   auto line = [&](const std::string& ns, double width, float r, float g, float b, float a) {
@@ -587,8 +565,7 @@ void AckermannPathCustomiserNode::publish(const Maneuver& maneuver, const mv::Pa
   const auto& v = planner_->vehicle();
   for (const auto& s : mv::samplePath(path, marker_step_m_))
     addFootprint(sparse, v, s.pose);
-  auto cusps = marker(maneuver.header, "cusps", visualization_msgs::Marker::SPHERE_LIST, 0.08, 1.0f, 0.2f,
-                      1.0f, 1.0f);
+  auto cusps = marker(maneuver.header, "cusps", visualization_msgs::Marker::SPHERE_LIST, 0.08, 1.0f, 0.2f, 1.0f, 1.0f);
   for (std::size_t i = 1; i < path.segments.size(); ++i)
     if (path.segments[i].direction != path.segments[i - 1].direction)
     {
@@ -596,8 +573,8 @@ void AckermannPathCustomiserNode::publish(const Maneuver& maneuver, const mv::Pa
       addFootprint(at_cusps, v, path.segments[i].start);
     }
   addFootprint(at_goal, v, ros_io::toPose2(maneuver.goal));
-  auto text = marker(maneuver.header, "summary", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.15, 1.0f,
-                     1.0f, 1.0f, 1.0f);
+  auto text =
+      marker(maneuver.header, "summary", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.15, 1.0f, 1.0f, 1.0f, 1.0f);
   text.pose.position.x = maneuver.goal.x;
   text.pose.position.y = maneuver.goal.y;
   text.scale.z = 0.15;

@@ -276,8 +276,7 @@ void C167BridgeNode::ioLoop()
       device_->send(bp::Abort{});
     }
     catch (const DeviceError&)
-    {
-    }
+    {}
   }
 }
 
@@ -334,8 +333,7 @@ void C167BridgeNode::linkLost(const std::string& why)
     device_->send(bp::Abort{});
   }
   catch (const DeviceError&)
-  {
-  }
+  {}
   std::lock_guard<std::mutex> lock(mutex_);
   link_stats_.lost(device_->stats());
   device_.reset();
@@ -410,9 +408,10 @@ void C167BridgeNode::reportJoinLocked(const bp::OutageJoin& join)
   last_join_ = bp::outageJoinName(join.kind);
   if (join.kind == bp::OutageJoin::Kind::BRIDGED)
   {
-    ROS_INFO("c167_bridge: odometry kept the motion of a %.2f s link outage: rear wheels %.4f / %.4f m (model "
-             "error <= %.4f m)",
-             join.duration_s, join.left_m, join.right_m, join.model_error_m);
+    ROS_INFO(
+        "c167_bridge: odometry kept the motion of a %.2f s link outage: rear wheels %.4f / %.4f m (model "
+        "error <= %.4f m)",
+        join.duration_s, join.left_m, join.right_m, join.model_error_m);
     return;
   }
   char why[160];
@@ -422,9 +421,10 @@ void C167BridgeNode::reportJoinLocked(const bp::OutageJoin& join)
     std::snprintf(why, sizeof(why), "rear wheels %.3f / %.3f m, more than the rover can drive in it", join.left_m,
                   join.right_m);
   // Not throttled: one line per reconnect at most.
-  ROS_WARN("c167_bridge: odometry starts a fresh reference after a %.2f s link outage (%s: %s); the motion "
-           "since the last sample is lost and the pose covariance grows by it",
-           join.duration_s, last_join_.c_str(), why);
+  ROS_WARN(
+      "c167_bridge: odometry starts a fresh reference after a %.2f s link outage (%s: %s); the motion "
+      "since the last sample is lost and the pose covariance grows by it",
+      join.duration_s, last_join_.c_str(), why);
 }
 
 void C167BridgeNode::serviceDrive()
@@ -531,9 +531,14 @@ void C167BridgeNode::publishState(const bp::Telemetry& t)
   double fl = 0.0, fr = 0.0;
   bp::frontWheelAngles(t.steering_rad, geometry_.wheelbase_m, geometry_.track_m, fl, fr);
   const double r = geometry_.wheel_radius_m;
-  js.name = {"tilt_joint",           "front_left_steering_joint", "front_right_steering_joint", "rear_left_wheel_joint",
-             "rear_right_wheel_joint", "front_left_wheel_joint",  "front_right_wheel_joint"};
-  js.position = {t.servo_rad, fl, fr, odo.rear_left_m / r, odo.rear_right_m / r, odo.front_left_m / r,
+  js.name = {"tilt_joint",
+             "front_left_steering_joint",
+             "front_right_steering_joint",
+             "rear_left_wheel_joint",
+             "rear_right_wheel_joint",
+             "front_left_wheel_joint",
+             "front_right_wheel_joint"};
+  js.position = {t.servo_rad,          fl, fr, odo.rear_left_m / r, odo.rear_right_m / r, odo.front_left_m / r,
                  odo.front_right_m / r};
   joint_pub_.publish(js);
 
@@ -595,8 +600,10 @@ void C167BridgeNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++refused_commands_;
-    ROS_WARN_THROTTLE(1.0, "c167_bridge: cmd_vel refused: a turn in place (angular.z %.3f rad/s at standstill) "
-                      "cannot be driven by Ackermann steering; give linear.x too", msg->angular.z);
+    ROS_WARN_THROTTLE(1.0,
+                      "c167_bridge: cmd_vel refused: a turn in place (angular.z %.3f rad/s at standstill) "
+                      "cannot be driven by Ackermann steering; give linear.x too",
+                      msg->angular.z);
     return;
   }
   applyDrive(drive->speed_mps, drive->steering_rad, "cmd_vel");

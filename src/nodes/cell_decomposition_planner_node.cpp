@@ -69,8 +69,8 @@ void PlannerNodeConfig::validate() const
 
 PlannerNodeConfig readConfig(const ros::NodeHandle& pnh)
 {
-  rejectUnknownParams(pnh,
-                      {"radius_margin_m", "unknown_is_obstacle", "lethal_threshold", "transform_timeout_s", "base_frame"});
+  rejectUnknownParams(
+      pnh, {"radius_margin_m", "unknown_is_obstacle", "lethal_threshold", "transform_timeout_s", "base_frame"});
   PlannerNodeConfig c;
   readParam(pnh, "radius_margin_m", c.radius_margin_m);
   readParam(pnh, "unknown_is_obstacle", c.unknown_is_obstacle);
@@ -82,7 +82,10 @@ PlannerNodeConfig readConfig(const ros::NodeHandle& pnh)
 }
 
 CellDecompositionPlannerNode::CellDecompositionPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), config_(readConfig(pnh)), tf_listener_(tf_buffer_)
+  : nh_(nh),
+    pnh_(pnh),
+    config_(readConfig(pnh)),
+    tf_listener_(tf_buffer_)
 {
   const common::VehicleGeometry geometry = vehicleFromParamServer(nh_);
   planning::PlannerConfig pc;
@@ -142,7 +145,8 @@ void CellDecompositionPlannerNode::followRover(bool new_map)
   }
   catch (const tf2::TransformException& e)
   {
-    ROS_WARN_THROTTLE(10.0, "cell_decomposition_planner: footprint not marked free at the current pose, no %s -> %s: %s",
+    ROS_WARN_THROTTLE(10.0,
+                      "cell_decomposition_planner: footprint not marked free at the current pose, no %s -> %s: %s",
                       map_frame_.c_str(), config_.base_frame.c_str(), e.what());
   }
   if (!changed)
@@ -166,7 +170,8 @@ bool CellDecompositionPlannerNode::toMapFrame(const geometry_msgs::PoseStamped& 
   }
   catch (const tf2::TransformException& e)
   {
-    error = "cannot transform it from frame '" + in.header.frame_id + "' to the map frame '" + map_frame_ + "': " + e.what();
+    error = "cannot transform it from frame '" + in.header.frame_id + "' to the map frame '" + map_frame_ +
+            "': " + e.what();
     return false;
   }
 }
@@ -198,7 +203,8 @@ bool CellDecompositionPlannerNode::onPlan(PlanHolonomic::Request& req, PlanHolon
       }
       else
       {
-        const int alternatives = static_cast<int>(std::min<std::uint32_t>(req.alternatives, planning::MAX_ALTERNATIVES));
+        const int alternatives =
+            static_cast<int>(std::min<std::uint32_t>(req.alternatives, planning::MAX_ALTERNATIVES));
         const auto result = planner_->plan({start.pose.position.x, start.pose.position.y},
                                            {goal.pose.position.x, goal.pose.position.y}, alternatives);
         res.error_code = toSrvCode(result.error);
@@ -268,8 +274,10 @@ void CellDecompositionPlannerNode::publishMarkers(const planning::HolonomicPath*
     {
       const double x0 = g.origin_x_m + c.min_cx * g.resolution_m, x1 = g.origin_x_m + (c.max_cx + 1) * g.resolution_m;
       const double y0 = g.origin_y_m + c.min_cy * g.resolution_m, y1 = g.origin_y_m + (c.max_cy + 1) * g.resolution_m;
-      for (const auto& [a, b] : {std::pair{point(x0, y0), point(x1, y0)}, {point(x1, y0), point(x1, y1)},
-                                 {point(x1, y1), point(x0, y1)}, {point(x0, y1), point(x0, y0)}})
+      for (const auto& [a, b] : {std::pair{point(x0, y0), point(x1, y0)},
+                                 {point(x1, y0), point(x1, y1)},
+                                 {point(x1, y1), point(x0, y1)},
+                                 {point(x0, y1), point(x0, y0)}})
       {
         cells.points.push_back(a);
         cells.points.push_back(b);
@@ -306,7 +314,8 @@ void CellDecompositionPlannerNode::publishMarkers(const planning::HolonomicPath*
 void CellDecompositionPlannerNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
 {
   if (planner_->hasMap())
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "map with " + std::to_string(planner_->cells().size()) + " cells");
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                   "map with " + std::to_string(planner_->cells().size()) + " cells");
   else
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no map: " + map_problem_);
   status.add("robot radius [m]", planner_->config().robot_radius_m);

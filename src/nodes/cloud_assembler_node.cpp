@@ -109,7 +109,10 @@ void CloudAssemblerConfig::validate() const
 }
 
 CloudAssemblerNode::CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
+  : nh_(nh),
+    pnh_(pnh),
+    tf_listener_(tf_buffer_),
+    diagnostics_(nh, pnh)
 {
   const CloudAssemblerConfig config = readConfig(pnh_);
   fixed_frame_ = config.fixed_frame;
@@ -162,9 +165,9 @@ void CloudAssemblerNode::scanDropped(const sensor_msgs::LaserScanConstPtr& scan,
   ++scans_tf_dropped_;
   ROS_WARN_THROTTLE(5.0, "cloud_assembler: scan from '%s' at %.3f dropped: no transform to %s (%s)",
                     scan->header.frame_id.c_str(), scan->header.stamp.toSec(), fixed_frame_.c_str(),
-                    reason == tf2_ros::filter_failure_reasons::OutTheBack ? "older than the tf buffer" :
-                    reason == tf2_ros::filter_failure_reasons::EmptyFrameID ? "empty frame_id" :
-                                                                              "timed out or queue full");
+                    reason == tf2_ros::filter_failure_reasons::OutTheBack     ? "older than the tf buffer"
+                    : reason == tf2_ros::filter_failure_reasons::EmptyFrameID ? "empty frame_id"
+                                                                              : "timed out or queue full");
 }
 
 void CloudAssemblerNode::sweepCallback(const rover_turn_assist::SweepInfoConstPtr& sweep)

@@ -116,7 +116,8 @@ DelayRelayNode::DelayRelayNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
     ROS_INFO("delay_relay: %s -> %s, delay %.3f s", nh_.resolveName(rule.input).c_str(),
              nh_.resolveName(rule.output).c_str(), rule.delay_s);
   }
-  timer_ = nh_.createSteadyTimer(ros::WallDuration(1.0 / config.poll_rate_hz), [this](const ros::SteadyTimerEvent&) { onTimer(); });
+  timer_ = nh_.createSteadyTimer(ros::WallDuration(1.0 / config.poll_rate_hz),
+                                 [this](const ros::SteadyTimerEvent&) { onTimer(); });
 }
 
 double DelayRelayNode::nowS()
@@ -156,8 +157,8 @@ void DelayRelayNode::publish(Channel& channel, const RawMessageConstPtr& message
   else if (message->datatype != channel.datatype)
   {
     ++channel.type_mismatches;
-    ROS_WARN_THROTTLE(5.0, "delay_relay: %s carried %s after %s; %lu such messages dropped",
-                      channel.rule.input.c_str(), message->datatype.c_str(), channel.datatype.c_str(),
+    ROS_WARN_THROTTLE(5.0, "delay_relay: %s carried %s after %s; %lu such messages dropped", channel.rule.input.c_str(),
+                      message->datatype.c_str(), channel.datatype.c_str(),
                       static_cast<unsigned long>(channel.type_mismatches));
     return;
   }

@@ -82,8 +82,10 @@ int main(int argc, char** argv)
 
   try
   {
-    const common::VehicleGeometry vehicle = common::vehicleGeometryFromUrdfFile(o.urdf.empty() ? common::packageFile("urdf/outdoor_merlin.urdf") : o.urdf);
-    MapperConfig config = loadMapperConfigFile(o.vehicle.empty() ? common::packageFile("config/outdoor_merlin.yaml") : o.vehicle, vehicle);
+    const common::VehicleGeometry vehicle =
+        common::vehicleGeometryFromUrdfFile(o.urdf.empty() ? common::packageFile("urdf/outdoor_merlin.urdf") : o.urdf);
+    MapperConfig config = loadMapperConfigFile(
+        o.vehicle.empty() ? common::packageFile("config/outdoor_merlin.yaml") : o.vehicle, vehicle);
     if (std::isfinite(o.resolution_m))
       config.grid.resolution_m = o.resolution_m;
     std::vector<FilterSpec> specs;

@@ -29,8 +29,8 @@ namespace
 {
 using elevation::ParamMap;
 
-const std::vector<std::string> NODE_KEYS{"fixed_frame", "robot_frame",  "follow_robot",
-                                         "mesh_cell_stride", "map_layers", "elevation_filters"};
+const std::vector<std::string> NODE_KEYS{"fixed_frame",      "robot_frame", "follow_robot",
+                                         "mesh_cell_stride", "map_layers",  "elevation_filters"};
 
 ElevationMapperNodeConfig readConfig(const ros::NodeHandle& pnh)
 {
@@ -59,7 +59,10 @@ void ElevationMapperNodeConfig::validate() const
 }
 
 ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_), diagnostics_(nh, pnh)
+  : nh_(nh),
+    pnh_(pnh),
+    tf_listener_(tf_buffer_),
+    diagnostics_(nh, pnh)
 {
   vehicle_ = vehicleFromParamServer(nh_);
   const ElevationMapperNodeConfig config = readConfig(pnh_);
@@ -88,8 +91,8 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
   // parameters are put there from the chain in force.
   mirrorFilterParams();
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ElevationMapperConfig>>(reconfigure_mutex_, pnh_);
-  reconfigure_->setCallback(boost::bind(&ElevationMapperNode::onReconfigure, this, boost::placeholders::_1,
-                                        boost::placeholders::_2));
+  reconfigure_->setCallback(
+      boost::bind(&ElevationMapperNode::onReconfigure, this, boost::placeholders::_1, boost::placeholders::_2));
   diagnostics_.setHardwareID("elevation_mapper");
   diagnostics_.add("elevation map", this, &ElevationMapperNode::diagnose);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
@@ -379,8 +382,8 @@ void ElevationMapperNode::publishViews()
 {
   if (!last_)
     return;
-  const std::string height = last_->map.has(elevation::layer::FILTERED) ? elevation::layer::FILTERED
-                                                                         : elevation::layer::ELEVATION;
+  const std::string height =
+      last_->map.has(elevation::layer::FILTERED) ? elevation::layer::FILTERED : elevation::layer::ELEVATION;
   try
   {
     if (!cloud_current_ && cloud_pub_.getNumSubscribers() > 0)

@@ -83,7 +83,10 @@ void MountCalibrationNodeConfig::validate() const
 }
 
 MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), tf_buffer_(ros::Duration(300.0)), tf_listener_(tf_buffer_)
+  : nh_(nh),
+    pnh_(pnh),
+    tf_buffer_(ros::Duration(300.0)),
+    tf_listener_(tf_buffer_)
 {
   const MountCalibrationNodeConfig config = readConfig(pnh_);
   config_ = config.calibration;
@@ -96,8 +99,8 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
     // camera_info_manager's convention: calibrations live in ROS_HOME, the package ships a default.
     // Until one is written there, robot_description was built from the default (calibrated_urdf).
     calibration_file_ = common::rosHomeDirectory() + "/rover_turn_assist/calibration.yaml";
-    previous_file_ = std::ifstream(calibration_file_).good() ? calibration_file_
-                                                             : common::packageFile("config/calibration.yaml");
+    previous_file_ =
+        std::ifstream(calibration_file_).good() ? calibration_file_ : common::packageFile("config/calibration.yaml");
   }
   // A malformed file is a configuration error now, not after a calibration; a missing one is a
   // first calibration (zero correction).
@@ -107,7 +110,8 @@ MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle p
   geometry_ = vehicleFromParamServer(nh_);
 
   ros::SubscribeOptions options = ros::SubscribeOptions::create<sensor_msgs::PointCloud2>(
-      "sweep_cloud", 2, [this](const sensor_msgs::PointCloud2ConstPtr& c) { cloudCallback(c); }, ros::VoidPtr(), &cloud_queue_);
+      "sweep_cloud", 2, [this](const sensor_msgs::PointCloud2ConstPtr& c) { cloudCallback(c); }, ros::VoidPtr(),
+      &cloud_queue_);
   cloud_sub_ = nh_.subscribe(options);
   cloud_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &cloud_queue_);
   cloud_spinner_->start();
@@ -199,8 +203,8 @@ void MountCalibrationNode::run(bool write_file, rover_turn_assist::CalibrateMoun
   if (write_file)
   {
     // The running robot_description already contains the file's correction: compose, not replace.
-    const auto previous = std::ifstream(previous_file_).good() ? cloud::readMountCorrection(previous_file_)
-                                                                : cloud::MountCorrection{};
+    const auto previous =
+        std::ifstream(previous_file_).good() ? cloud::readMountCorrection(previous_file_) : cloud::MountCorrection{};
     const auto next = cloud::composeCorrection(previous, result.correction());
     std::filesystem::create_directories(std::filesystem::path(calibration_file_).parent_path());
     cloud::writeMountCorrection(calibration_file_, next, "mount_calibration_node: " + result.message);

@@ -108,7 +108,9 @@ void OperatorConsoleConfig::validate() const
 }
 
 OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), config_(readConfig(pnh)), logic_(config_.auto_execute, config_.methods)
+  : nh_(nh),
+    config_(readConfig(pnh)),
+    logic_(config_.auto_execute, config_.methods)
 {
   status_pub_ = nh_.advertise<rover_turn_assist::OperatorStatus>("operator_status", 10, true);
   progress_pub_ = nh_.advertise<visualization_msgs::Marker>("operator_console/progress", 10, true);
@@ -117,7 +119,8 @@ OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh
   sweep_client_ = std::make_unique<actionlib::SimpleActionClient<rover_turn_assist::SweepAction>>(nh_, "sweep", false);
   action_client_ = std::make_unique<ActionClient>(nh_, "execute_maneuver", false);
   // The operator (and a script) should know before confirming whether a preview can be executed.
-  executor_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { watchExecutor(); });
+  executor_timer_ =
+      nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { watchExecutor(); });
   markers_ = std::make_unique<interactive_markers::InteractiveMarkerServer>(nh_.resolveName("operator_console"));
 
   // The marker server calls these with its own lock held, while our other callbacks take our lock
@@ -252,7 +255,8 @@ void OperatorConsoleNode::onMenu(const visualization_msgs::InteractiveMarkerFeed
       std::lock_guard<std::mutex> lock(mutex_);
       if (id != std::to_string(logic_.previewId()))
       {
-        publishStatus("menu '" + line + "' refused: it was chosen on maneuver " + id + ", which is no longer the preview");
+        publishStatus("menu '" + line + "' refused: it was chosen on maneuver " + id +
+                      ", which is no longer the preview");
         return;
       }
     }
@@ -347,7 +351,8 @@ void OperatorConsoleNode::startExecution()
   publishExecution();
 }
 
-void OperatorConsoleNode::onActionFeedback(std::uint32_t id, const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f)
+void OperatorConsoleNode::onActionFeedback(std::uint32_t id,
+                                           const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   if (logic_.state() != teleop::ConsoleState::Executing || logic_.executingId() != id)
@@ -469,7 +474,8 @@ teleop::Decision OperatorConsoleNode::requestSweep()
         std::lock_guard<std::mutex> l(mutex_);
         const std::string why = result ? result->message : state.getText();
         sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
-        publishProgressText(state == actionlib::SimpleClientGoalState::SUCCEEDED ? "sweep done" : "sweep " + state.toString());
+        publishProgressText(state == actionlib::SimpleClientGoalState::SUCCEEDED ? "sweep done"
+                                                                                 : "sweep " + state.toString());
         publishStatus("sweep " + state.toString() + (why.empty() ? "" : ": " + why));
       },
       actionlib::SimpleActionClient<rover_turn_assist::SweepAction>::SimpleActiveCallback(),
@@ -478,7 +484,8 @@ teleop::Decision OperatorConsoleNode::requestSweep()
         sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_RUNNING;
         sweep_scans_done_ = f->scans_done;
         sweep_scans_total_ = f->scans_expected;
-        sweep_progress_ = f->scans_expected > 0 ? std::min(1.0, static_cast<double>(f->scans_done) / f->scans_expected) : 0.0;
+        sweep_progress_ =
+            f->scans_expected > 0 ? std::min(1.0, static_cast<double>(f->scans_done) / f->scans_expected) : 0.0;
         publishProgressText(teleop::sweepProgressText(f->scans_done, f->scans_expected));
       });
   publishStatus("sweep requested");
@@ -518,9 +525,9 @@ void OperatorConsoleNode::showPreviewMarker()
   arrow.scale.x = 0.5;
   arrow.scale.y = 0.08;
   arrow.scale.z = 0.08;
-  auto marker = menuMarker(preview_.header.frame_id, PREVIEW_PREFIX + std::to_string(preview_.id),
-                           summary(preview_) + " - right-click: Execute / Cancel / Replan", 0.6f, arrow, 1.0f, 0.8f,
-                           0.1f);
+  auto marker =
+      menuMarker(preview_.header.frame_id, PREVIEW_PREFIX + std::to_string(preview_.id),
+                 summary(preview_) + " - right-click: Execute / Cancel / Replan", 0.6f, arrow, 1.0f, 0.8f, 0.1f);
   marker.pose = poseFrom2D(preview_.goal, 0.05);
   markers_->insert(marker);
   preview_menu_.apply(*markers_, marker.name);
@@ -533,8 +540,8 @@ void OperatorConsoleNode::showConsoleMarker()
   visualization_msgs::Marker sphere;
   sphere.type = visualization_msgs::Marker::SPHERE;
   sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.12;
-  auto marker = menuMarker(config_.console_frame, CONSOLE_MARKER, "rover - right-click: Request new sweep / Cancel", 0.3f,
-                           sphere, 0.2f, 0.6f, 1.0f);
+  auto marker = menuMarker(config_.console_frame, CONSOLE_MARKER, "rover - right-click: Request new sweep / Cancel",
+                           0.3f, sphere, 0.2f, 0.6f, 1.0f);
   marker.pose.position.z = 0.7;
   markers_->insert(marker);
   console_menu_.apply(*markers_, marker.name);
@@ -567,15 +574,9 @@ void OperatorConsoleNode::publishStatus(const std::string& message, bool log_inf
   const bool executing = logic_.state() == teleop::ConsoleState::Executing;
   switch (logic_.state())
   {
-    case teleop::ConsoleState::Idle:
-      s.state = Status::IDLE;
-      break;
-    case teleop::ConsoleState::Previewing:
-      s.state = Status::PREVIEWING;
-      break;
-    case teleop::ConsoleState::Executing:
-      s.state = Status::EXECUTING;
-      break;
+    case teleop::ConsoleState::Idle: s.state = Status::IDLE; break;
+    case teleop::ConsoleState::Previewing: s.state = Status::PREVIEWING; break;
+    case teleop::ConsoleState::Executing: s.state = Status::EXECUTING; break;
   }
   s.state_name = teleop::toString(logic_.state());
   s.auto_execute = logic_.autoExecute();
@@ -589,18 +590,10 @@ void OperatorConsoleNode::publishStatus(const std::string& message, bool log_inf
   s.remaining_s = executing ? teleop::remainingS(progress_, executing_.metrics.duration_s) : 0.0;
   switch (logic_.lastOutcome())
   {
-    case teleop::Outcome::None:
-      s.outcome = Status::OUTCOME_NONE;
-      break;
-    case teleop::Outcome::Succeeded:
-      s.outcome = Status::OUTCOME_SUCCEEDED;
-      break;
-    case teleop::Outcome::Failed:
-      s.outcome = Status::OUTCOME_FAILED;
-      break;
-    case teleop::Outcome::Cancelled:
-      s.outcome = Status::OUTCOME_CANCELLED;
-      break;
+    case teleop::Outcome::None: s.outcome = Status::OUTCOME_NONE; break;
+    case teleop::Outcome::Succeeded: s.outcome = Status::OUTCOME_SUCCEEDED; break;
+    case teleop::Outcome::Failed: s.outcome = Status::OUTCOME_FAILED; break;
+    case teleop::Outcome::Cancelled: s.outcome = Status::OUTCOME_CANCELLED; break;
   }
   s.outcome_name = teleop::toString(logic_.lastOutcome());
   s.outcome_message = logic_.lastMessage();

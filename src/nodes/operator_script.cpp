@@ -19,15 +19,9 @@ namespace rover_turn_assist::nodes
 {
 namespace
 {
-nlohmann::json poseJson(const teleop::Pose2D& p)
-{
-  return {{"x_m", p.x_m}, {"y_m", p.y_m}, {"yaw_rad", p.yaw_rad}};
-}
+nlohmann::json poseJson(const teleop::Pose2D& p) { return {{"x_m", p.x_m}, {"y_m", p.y_m}, {"yaw_rad", p.yaw_rad}}; }
 
-nlohmann::json pose2DJson(const geometry_msgs::Pose2D& p)
-{
-  return {{"x_m", p.x}, {"y_m", p.y}, {"yaw_rad", p.theta}};
-}
+nlohmann::json pose2DJson(const geometry_msgs::Pose2D& p) { return {{"x_m", p.x}, {"y_m", p.y}, {"yaw_rad", p.theta}}; }
 }  // namespace
 
 nlohmann::json maneuverToJson(const rover_turn_assist::Maneuver& m)
@@ -102,7 +96,9 @@ nlohmann::json MissionReport::toJson() const
 }
 
 OperatorScript::OperatorScript(ros::NodeHandle nh, teleop::MissionOptions options)
-  : nh_(nh), options_(std::move(options)), tf_listener_(tf_buffer_)
+  : nh_(nh),
+    options_(std::move(options)),
+    tf_listener_(tf_buffer_)
 {
   goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1);
   command_pub_ = nh_.advertise<std_msgs::String>("operator_command", 10);
@@ -130,11 +126,11 @@ OperatorScript::OperatorScript(ros::NodeHandle nh, teleop::MissionOptions option
   }
   subs_.push_back(nh_.subscribe<nav_msgs::OccupancyGrid>(
       "traversability", 1, [grid](const nav_msgs::OccupancyGridConstPtr& m) { grid(m->header.stamp); }));
-  subs_.push_back(nh_.subscribe<rover_turn_assist::Maneuver>(
-      "maneuver_preview", 5, [this](const rover_turn_assist::ManeuverConstPtr& m) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        last_preview_ = *m;
-      }));
+  subs_.push_back(nh_.subscribe<rover_turn_assist::Maneuver>("maneuver_preview", 5,
+                                                             [this](const rover_turn_assist::ManeuverConstPtr& m) {
+                                                               std::lock_guard<std::mutex> lock(mutex_);
+                                                               last_preview_ = *m;
+                                                             }));
   subs_.push_back(nh_.subscribe<rover_turn_assist::ManeuverRefusal>(
       "maneuver_refusal", 5, [this](const rover_turn_assist::ManeuverRefusalConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -223,7 +219,7 @@ std::string OperatorScript::whyNoPreview(const geometry_msgs::PoseStamped& goal)
   if (!client.call(srv))
     return " (plan_maneuver call failed)";
   return srv.response.error_code == srv.response.OK ? " (plan_maneuver now finds one: the topic goal was lost)"
-                                                     : "; plan_maneuver says: " + srv.response.message;
+                                                    : "; plan_maneuver says: " + srv.response.message;
 }
 
 MissionReport OperatorScript::run()
@@ -329,8 +325,7 @@ MissionReport OperatorScript::run()
       return nullptr;
     };
     if (!stage(report, "preview", [&] {
-          const bool answered =
-              waitFor([&] { return new_preview(known_preview) || refusal_of_goal(); });
+          const bool answered = waitFor([&] { return new_preview(known_preview) || refusal_of_goal(); });
           {
             std::lock_guard<std::mutex> lock(mutex_);
             if (const auto* refusal = refusal_of_goal())
@@ -342,8 +337,7 @@ MissionReport OperatorScript::run()
                  std::to_string(preview.metrics.length_m) + " m, " + std::to_string(preview.metrics.cusps) + " cusps";
         }))
       return false;
-    if (!options_.method.empty() && options_.method != preview.method &&
-        !stage(report, "replan", [&] {
+    if (!options_.method.empty() && options_.method != preview.method && !stage(report, "replan", [&] {
           const std::uint32_t before = preview.id;
           command("replan " + options_.method);
           if (!wait_preview(before))

@@ -57,8 +57,8 @@ void writeFile(const std::string& path, const std::string& text)
 int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
   std::map<std::string, std::string> opt{{"--alternatives", "3"}};
-  const char* known[] = {"--map", "--start", "--goal", "--method", "--json", "--png", "--urdf", "--vehicle",
-                         "--alternatives"};
+  const char* known[] = {"--map", "--start", "--goal",    "--method",      "--json",
+                         "--png", "--urdf",  "--vehicle", "--alternatives"};
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     if (args[i] == "--help" || args[i] == "-h")
@@ -127,8 +127,10 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
       return finish(EXIT_BAD_INPUT, "UNKNOWN_METHOD");
     }
     const VehicleModel vehicle =
-        makeVehicleModel(common::vehicleGeometryFromUrdfFile(opt.count("--urdf") ? opt["--urdf"] : common::packageFile("urdf/outdoor_merlin.urdf")),
-                         loadVehicleLimits(opt.count("--vehicle") ? opt["--vehicle"] : common::packageFile("config/outdoor_merlin.yaml")));
+        makeVehicleModel(common::vehicleGeometryFromUrdfFile(
+                             opt.count("--urdf") ? opt["--urdf"] : common::packageFile("urdf/outdoor_merlin.urdf")),
+                         loadVehicleLimits(opt.count("--vehicle") ? opt["--vehicle"]
+                                                                  : common::packageFile("config/outdoor_merlin.yaml")));
     const common::OccupancyGrid grid = planning::loadMapServerMap(opt["--map"]);
 
     // The holonomic path is for the footprint's centre with obstacles grown by the rover's half

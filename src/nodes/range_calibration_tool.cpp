@@ -43,7 +43,8 @@ int main(int argc, char** argv)
     std::ifstream in(input);
     if (!in)
       throw rover_turn_assist::DataError("cannot read '" + input + "'");
-    const auto c = rover_turn_assist::cloud::fitRangeCalibration(rover_turn_assist::cloud::readRangeSamplesCsv(in, input));
+    const auto c =
+        rover_turn_assist::cloud::fitRangeCalibration(rover_turn_assist::cloud::readRangeSamplesCsv(in, input));
     std::cout << std::setprecision(9) << "b (range_gain): " << c.gain << "\n"
               << "a (range_offset): " << c.offset_m << " m\n"
               << "residual RMS: " << c.residual_rms_m << " m over " << c.positions << " distances (" << c.samples

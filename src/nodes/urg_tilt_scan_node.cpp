@@ -27,7 +27,8 @@ constexpr double STATE_PUBLISHER_PERIOD_S = 0.02;
 constexpr double SETPOINT_PERIOD_S = 0.02;
 // A sweep goal that arrives while the laser is (re)connecting waits this long before it is aborted.
 constexpr double GOAL_CONNECT_WAIT_S = 10.0;
-const SweepPlanNames PARAMETER_NAMES{"parameter ", "~tilt/min_angle..~tilt/max_angle", "~tilt/step", "~tilt/rate_rad_s"};
+const SweepPlanNames PARAMETER_NAMES{"parameter ", "~tilt/min_angle..~tilt/max_angle", "~tilt/step",
+                                     "~tilt/rate_rad_s"};
 }  // namespace
 
 TiltMode tiltModeFromName(const std::string& name)
@@ -124,11 +125,33 @@ void UrgTiltScanConfig::validate() const
 UrgTiltScanConfig readConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
 {
   UrgTiltScanConfig c;
-  rejectUnknownParams(pnh, {"port", "baud", "frame_id", "angle_min", "angle_max", "cluster", "range_gain",
-                            "range_offset", "error6_as_inf", "time_offset_s", "timestamp_at_rear", "interval",
-                            "reply_timeout_s", "clock_sync_rounds", "error_limit", "reconnect_interval_s",
-                            "tilt/enabled", "tilt/joint", "tilt/step", "tilt/mode", "tilt/rate_rad_s", "tilt/settle_time", "tilt/tolerance_rad",
-                            "tilt/timeout_s", "sweep_on_start", "continuous_sweeps", "tilt/min_angle",
+  rejectUnknownParams(pnh, {"port",
+                            "baud",
+                            "frame_id",
+                            "angle_min",
+                            "angle_max",
+                            "cluster",
+                            "range_gain",
+                            "range_offset",
+                            "error6_as_inf",
+                            "time_offset_s",
+                            "timestamp_at_rear",
+                            "interval",
+                            "reply_timeout_s",
+                            "clock_sync_rounds",
+                            "error_limit",
+                            "reconnect_interval_s",
+                            "tilt/enabled",
+                            "tilt/joint",
+                            "tilt/step",
+                            "tilt/mode",
+                            "tilt/rate_rad_s",
+                            "tilt/settle_time",
+                            "tilt/tolerance_rad",
+                            "tilt/timeout_s",
+                            "sweep_on_start",
+                            "continuous_sweeps",
+                            "tilt/min_angle",
                             "tilt/max_angle"});
   readParam(pnh, "port", c.port);
   readParam(pnh, "baud", c.baud);
@@ -208,7 +231,10 @@ std::vector<double> sweepAngles(double min_rad, double max_rad, double step_rad,
 }
 
 UrgTiltScanNode::UrgTiltScanNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), pnh_(pnh), config_(readConfig(nh, pnh)), updater_(nh, pnh)
+  : nh_(nh),
+    pnh_(pnh),
+    config_(readConfig(nh, pnh)),
+    updater_(nh, pnh)
 {
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
   updater_.setHardwareID("unknown");
@@ -381,8 +407,8 @@ void UrgTiltScanNode::deviceLoop()
           std::lock_guard<std::mutex> lock(info_mutex_);
           last_error_ = e.what();
         }
-        ROS_WARN_THROTTLE(5.0, "cannot open URG-04LX on %s: %s (retrying every %.1f s)", config_.port.c_str(),
-                          e.what(), config_.reconnect_interval_s);
+        ROS_WARN_THROTTLE(5.0, "cannot open URG-04LX on %s: %s (retrying every %.1f s)", config_.port.c_str(), e.what(),
+                          config_.reconnect_interval_s);
         sleepFor(config_.reconnect_interval_s);
       }
       continue;
@@ -563,7 +589,8 @@ bool UrgTiltScanNode::waitForAngle(double angle_rad, const ros::Time& commanded,
 {
   // Only joint states received after the command count: an old one may sit at the same angle.
   const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(config_.tilt_timeout_s);
-  while (!(have_joint_ && joint_received_ > commanded && std::fabs(joint_position_ - angle_rad) <= config_.tilt_tolerance_rad))
+  while (!(have_joint_ && joint_received_ > commanded &&
+           std::fabs(joint_position_ - angle_rad) <= config_.tilt_tolerance_rad))
   {
     if (!sweepActive() || ros::WallTime::now() > give_up)
     {
@@ -839,8 +866,8 @@ void UrgTiltScanNode::onSweepGoal(SweepServer::GoalHandle gh)
     if (goal_active_ || sweeping_ || goal_pending_)
     {
       ++goals_rejected_;
-      result.message = "a sweep is already running (sweep " + std::to_string(sweep_id_) +
-                       "); cancel it or wait for its end";
+      result.message =
+          "a sweep is already running (sweep " + std::to_string(sweep_id_) + "); cancel it or wait for its end";
       gh.setRejected(result, result.message);
       return;
     }
@@ -964,7 +991,10 @@ void UrgTiltScanNode::sweepLoop()
     else if (running_)
     {
       ++sweeps_aborted_;
-      ROS_WARN_THROTTLE(5.0, "tilt sweep %u %s", sweep_id_, cancel_ ? "cancelled" : why.empty() ? "aborted" : why.c_str());
+      ROS_WARN_THROTTLE(5.0, "tilt sweep %u %s", sweep_id_,
+                        cancel_       ? "cancelled"
+                        : why.empty() ? "aborted"
+                                      : why.c_str());
     }
     if (for_goal)
       finishGoal(ok, info, why);

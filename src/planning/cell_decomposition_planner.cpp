@@ -247,7 +247,10 @@ struct CellDecompositionPlanner::Impl
     return distance(a, b);
   }
 
-  int otherCell(int portal, int c) const { return portals[portal].below == c ? portals[portal].above : portals[portal].below; }
+  int otherCell(int portal, int c) const
+  {
+    return portals[portal].below == c ? portals[portal].above : portals[portal].below;
+  }
 
   // The cell two different portals share, or -1.
   int sharedCell(int p, int q) const
@@ -287,7 +290,9 @@ struct CellDecompositionPlanner::Impl
   bool search(const Point2& from, int from_cell, const Point2& goal, int goal_cell, const std::vector<char>& banned,
               const std::vector<int>& banned_first, const std::vector<double>& to_goal, PortalPath& out) const
   {
-    const auto first_banned = [&](int t) { return std::find(banned_first.begin(), banned_first.end(), t) != banned_first.end(); };
+    const auto first_banned = [&](int t) {
+      return std::find(banned_first.begin(), banned_first.end(), t) != banned_first.end();
+    };
     double best = std::numeric_limits<double>::infinity();
     int best_last = -2;  // -2: none; GOAL_TRANSITION: straight from `from`; else last portal
     if (from_cell == goal_cell && !first_banned(GOAL_TRANSITION))

@@ -49,20 +49,11 @@ elevation::ParamMap toParamMap(const XmlRpc::XmlRpcValue& value_in, const std::s
     XmlRpc::XmlRpcValue& v = it->second;
     switch (v.getType())
     {
-      case XmlRpc::XmlRpcValue::TypeBoolean:
-        p.set(it->first, static_cast<bool>(v));
-        break;
-      case XmlRpc::XmlRpcValue::TypeInt:
-        p.set(it->first, static_cast<long>(static_cast<int>(v)));
-        break;
-      case XmlRpc::XmlRpcValue::TypeDouble:
-        p.set(it->first, static_cast<double>(v));
-        break;
-      case XmlRpc::XmlRpcValue::TypeString:
-        p.set(it->first, static_cast<std::string>(v));
-        break;
-      default:
-        throw ConfigError(context + ": parameter '" + it->first + "' must be a scalar");
+      case XmlRpc::XmlRpcValue::TypeBoolean: p.set(it->first, static_cast<bool>(v)); break;
+      case XmlRpc::XmlRpcValue::TypeInt: p.set(it->first, static_cast<long>(static_cast<int>(v))); break;
+      case XmlRpc::XmlRpcValue::TypeDouble: p.set(it->first, static_cast<double>(v)); break;
+      case XmlRpc::XmlRpcValue::TypeString: p.set(it->first, static_cast<std::string>(v)); break;
+      default: throw ConfigError(context + ": parameter '" + it->first + "' must be a scalar");
     }
   }
   return p;

@@ -16,8 +16,5 @@ geometry_msgs::Quaternion toQuaternionMsg(double roll_rad, double pitch_rad, dou
   return out;
 }
 
-geometry_msgs::Quaternion yawToQuaternionMsg(double yaw_rad)
-{
-  return toQuaternionMsg(0.0, 0.0, yaw_rad);
-}
+geometry_msgs::Quaternion yawToQuaternionMsg(double yaw_rad) { return toQuaternionMsg(0.0, 0.0, yaw_rad); }
 }  // namespace rover_turn_assist::ros_io

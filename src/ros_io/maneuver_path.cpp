@@ -11,10 +11,7 @@ geometry_msgs::Pose2D toPose2DMsg(const maneuvers::Pose2& pose)
   return m;
 }
 
-maneuvers::Pose2 toPose2(const geometry_msgs::Pose2D& msg)
-{
-  return {msg.x, msg.y, msg.theta};
-}
+maneuvers::Pose2 toPose2(const geometry_msgs::Pose2D& msg) { return {msg.x, msg.y, msg.theta}; }
 
 rover_turn_assist::ManeuverSegment toMsg(const maneuvers::Segment& segment)
 {

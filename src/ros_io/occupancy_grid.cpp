@@ -15,7 +15,8 @@ common::OccupancyGrid fromMsg(const nav_msgs::OccupancyGrid& msg)
   const auto& q = msg.info.origin.orientation;
   const double yaw = tf2::getYaw(tf2::Quaternion(q.x, q.y, q.z, q.w));
   if (!std::isfinite(yaw) || std::abs(yaw) > 1e-6)
-    throw DataError("map: origin is rotated (yaw " + std::to_string(yaw) + " rad); only axis-aligned maps are supported");
+    throw DataError("map: origin is rotated (yaw " + std::to_string(yaw) +
+                    " rad); only axis-aligned maps are supported");
   if (msg.header.frame_id.empty())
     throw DataError("map: header.frame_id is empty");
   if (msg.info.width > MAX_GRID_SIDE_CELLS || msg.info.height > MAX_GRID_SIDE_CELLS)

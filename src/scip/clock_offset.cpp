@@ -22,10 +22,7 @@ ClockOffsetEstimator::ClockOffsetEstimator(const ClockOffsetConfig& config) : co
     config_.max_blocks = 2;
 }
 
-void ClockOffsetEstimator::reset()
-{
-  *this = ClockOffsetEstimator(config_);
-}
+void ClockOffsetEstimator::reset() { *this = ClockOffsetEstimator(config_); }
 
 void ClockOffsetEstimator::addSyncSample(std::uint32_t sensor_ms, double host_send_s, double host_receive_s)
 {

@@ -140,7 +140,11 @@ StatusInfo parseStatus(const std::vector<std::string>& lines, bool lenient)
 }
 
 Device::Device(common::ByteStream& stream, const DeviceConfig& config, HostClock clock)
-  : stream_(stream), config_(config), clock_(std::move(clock)), framer_(config.max_line_bytes), read_buffer_(4096)
+  : stream_(stream),
+    config_(config),
+    clock_(std::move(clock)),
+    framer_(config.max_line_bytes),
+    read_buffer_(4096)
 {
   handshake();
 }
@@ -454,8 +458,7 @@ RawScan Device::readScanReply(const std::string& echo_prefix, const char* ok_sta
       break;
     // Anything else (a late MD acknowledgement, an error) is a whole reply: skip to its end.
     while (readLine(line, deadline_s) && !line.empty())
-    {
-    }
+    {}
     if (st == "00" && ok_status[0] == '9')
       continue;
     if (isHardwareStatus(st))

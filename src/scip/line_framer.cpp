@@ -4,10 +4,8 @@
 
 namespace rover_turn_assist::scip
 {
-LineFramer::LineFramer(std::size_t max_line_bytes)
-  : max_line_bytes_(std::max<std::size_t>(max_line_bytes, 1)), ring_(8)
-{
-}
+LineFramer::LineFramer(std::size_t max_line_bytes) : max_line_bytes_(std::max<std::size_t>(max_line_bytes, 1)), ring_(8)
+{}
 
 void LineFramer::complete()
 {

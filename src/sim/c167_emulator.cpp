@@ -51,7 +51,7 @@ struct C167Emulator::Impl
   std::string outbox;  // telemetry due, handed out by advance()
   std::uint8_t tx_seq = 0;
 
-  double t0_s = 0.0;     // start of the battery's discharge
+  double t0_s = 0.0;      // start of the battery's discharge
   double clock0_s = 0.0;  // the C167 clock's zero: its last power-on
   double t_s = 0.0;
   bool session_open = false;
@@ -83,10 +83,17 @@ struct C167Emulator::Impl
   TiltServo servo;
 
   Impl(const common::VehicleGeometry& g, const Terrain* terr, const C167Options& o, const Pose2& p, double now)
-    : geometry(g), terrain(terr), options(o), rng(o.seed), t0_s(now), clock0_s(now), t_s(now), last_valid_frame_s(now),
-      pose(p), servo({o.servo_rate_rad_s, o.servo_accel_rad_s2, o.servo_settle_s}, 0.0, now)
-  {
-  }
+    : geometry(g),
+      terrain(terr),
+      options(o),
+      rng(o.seed),
+      t0_s(now),
+      clock0_s(now),
+      t_s(now),
+      last_valid_frame_s(now),
+      pose(p),
+      servo({o.servo_rate_rad_s, o.servo_accel_rad_s2, o.servo_settle_s}, 0.0, now)
+  {}
 
   double servoAngle(double t) const { return servo.angleAt(t); }
 
@@ -227,16 +234,16 @@ struct C167Emulator::Impl
     m.ticks_right = ticks(right_m);
     m.steering_rad = steering_rad;
     m.servo_rad = servoAngle(t_s);
-    m.gyro_z_rad_s = yaw_rate_rad_s + (options.gyro_noise_rad_s > 0.0 ? options.gyro_noise_rad_s * gyro_noise(rng) : 0.0);
+    m.gyro_z_rad_s =
+        yaw_rate_rad_s + (options.gyro_noise_rad_s > 0.0 ? options.gyro_noise_rad_s * gyro_noise(rng) : 0.0);
     const GroundContact c = contact();
     m.pitch_rad = c.pitch_rad;
     m.roll_rad = c.roll_rad;
     m.battery_v = batteryV();
     m.faults = latched_faults | (m.battery_v < options.low_battery_v ? bp::fault::LOW_BATTERY : 0);
-    m.status = static_cast<std::uint8_t>((speed_mps != 0.0 ? bp::status::MOVING : 0) |
-                                         (active ? bp::status::SEGMENT_ACTIVE : 0) |
-                                         (servo.moving(t_s) ? bp::status::SERVO_MOVING : 0) |
-                                         (mode == Mode::DRIVE ? bp::status::DRIVE_MODE : 0));
+    m.status = static_cast<std::uint8_t>(
+        (speed_mps != 0.0 ? bp::status::MOVING : 0) | (active ? bp::status::SEGMENT_ACTIVE : 0) |
+        (servo.moving(t_s) ? bp::status::SERVO_MOVING : 0) | (mode == Mode::DRIVE ? bp::status::DRIVE_MODE : 0));
     m.queue_length = static_cast<std::uint8_t>(queue.size());
     m.active_segment_id = active ? active->segment_id : 0;
     m.active_progress_m = active ? active_progress_m : 0.0;
@@ -328,8 +335,7 @@ struct C167Emulator::Impl
     switch (id)
     {
       case MessageId::CLEAR_FAULTS: latched_faults = 0; return ack(f);
-      case MessageId::SERVO:
-      {
+      case MessageId::SERVO: {
         const bp::Servo s = bp::decodeServo(f.payload);
         if (s.angle_rad < geometry.tilt_min_rad - ANGLE_TOLERANCE_RAD ||
             s.angle_rad > geometry.tilt_max_rad + ANGLE_TOLERANCE_RAD)
@@ -337,8 +343,7 @@ struct C167Emulator::Impl
         servo.command(s.angle_rad, now);
         return ack(f);
       }
-      case MessageId::DRIVE:
-      {
+      case MessageId::DRIVE: {
         const bp::Drive d = bp::decodeDrive(f.payload);
         if (std::abs(d.speed_mps) > options.max_speed_mps || std::abs(d.steering_rad) > max_steer)
           return nack(f.id, f.seq, NackReason::OUT_OF_RANGE);
@@ -358,8 +363,7 @@ struct C167Emulator::Impl
         stopped_by_collision = stopped_by_watchdog = false;
         return ack(f);
       }
-      case MessageId::SEGMENT:
-      {
+      case MessageId::SEGMENT: {
         const bp::Segment s = bp::decodeSegment(f.payload);
         if (s.segment_id == 0 || s.distance_m == 0.0 || !(s.speed_mps > 0.0) || s.speed_mps > options.max_speed_mps ||
             std::abs(s.steering_rad) > max_steer)
@@ -390,10 +394,11 @@ C167Emulator::C167Emulator(const common::VehicleGeometry& geometry, const Terrai
   if (!(options.watchdog_s > 0.0) || !(options.telemetry_rate_hz > 0.0) || options.telemetry_rate_hz > 255.0 ||
       !(options.max_speed_mps > 0.0) || !(options.max_accel_mps2 > 0.0) || !(options.steering_rate_rad_s > 0.0) ||
       !(options.servo_rate_rad_s > 0.0) || !(options.servo_accel_rad_s2 > 0.0) || !(options.servo_settle_s >= 0.0) ||
-      !(options.encoder_ticks_per_m > 0.0) ||
-      !(options.gyro_noise_rad_s >= 0.0) || options.queue_capacity == 0 || !(options.low_battery_v >= 0.0))
-    throw ConfigError("C167 emulator: options must be positive (watchdog, rates, limits, encoder resolution, "
-                      "queue capacity)");
+      !(options.encoder_ticks_per_m > 0.0) || !(options.gyro_noise_rad_s >= 0.0) || options.queue_capacity == 0 ||
+      !(options.low_battery_v >= 0.0))
+    throw ConfigError(
+        "C167 emulator: options must be positive (watchdog, rates, limits, encoder resolution, "
+        "queue capacity)");
   impl_ = std::make_unique<Impl>(geometry, terrain, options, initial_pose, now_s);
 }
 

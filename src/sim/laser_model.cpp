@@ -32,7 +32,10 @@ void LaserModelConfig::validate() const
 double UrgGeometry::angle(int step) { return (step - FRONT_STEP) * 2.0 * M_PI / RESOLUTION; }
 
 LaserModel::LaserModel(const Terrain* terrain, const common::VehicleGeometry& geometry, const LaserModelConfig& config)
-  : terrain_(terrain), geometry_(geometry), config_(config), rng_(config.seed)
+  : terrain_(terrain),
+    geometry_(geometry),
+    config_(config),
+    rng_(config.seed)
 {
   config.validate();
   // The sensor sits crooked on its bracket (laser_mount_joint), so the misalignment turns with the
@@ -141,9 +144,8 @@ void LaserModel::scan(const Pose2& pose, const std::function<double(double)>& ti
       out[s] = UrgCodes::NEIGHBOURS;
 }
 
-std::vector<SweepScan> generateSweep(const Terrain& terrain, const common::VehicleGeometry& geometry,
-                                     const Pose2& pose, const std::vector<double>& tilts_rad,
-                                     const LaserModelConfig& config)
+std::vector<SweepScan> generateSweep(const Terrain& terrain, const common::VehicleGeometry& geometry, const Pose2& pose,
+                                     const std::vector<double>& tilts_rad, const LaserModelConfig& config)
 {
   LaserModel model(&terrain, geometry, config);
   std::vector<SweepScan> sweep;
@@ -154,7 +156,8 @@ std::vector<SweepScan> generateSweep(const Terrain& terrain, const common::Vehic
     scan.tilt_rad = tilt;
     scan.T_world_base = T_world_base;
     scan.T_world_laser = model.laserInWorld(pose, tilt);
-    model.scan(pose, [tilt](double) { return tilt; }, 0.0, scan.raw);
+    model.scan(
+        pose, [tilt](double) { return tilt; }, 0.0, scan.raw);
     sweep.push_back(std::move(scan));
   }
   return sweep;

@@ -35,7 +35,6 @@ constexpr double POSE_HISTORY_S = 1.0;
 // unsent bytes the oldest are dropped (a real serial line loses them too).
 constexpr std::size_t MAX_PENDING_BYTES = 1 << 16;
 
-
 // One emulated serial device: its pty (absent while "unplugged") and the bytes not yet written.
 struct Link
 {
@@ -142,7 +141,8 @@ struct RoverSim::Impl
   {
     // One pose per scan (the middle of the sweep); the tilt is taken per step.
     const Pose2 pose = poseAt(step0_s + UrgGeometry::FRONT_STEP * UrgGeometry::STEP_TIME_S);
-    laser->scan(pose, [this](double t) { return c167->tiltAt(t); }, step0_s, out);
+    laser->scan(
+        pose, [this](double t) { return c167->tiltAt(t); }, step0_s, out);
   }
 
   void writeTruth(double t)
@@ -232,7 +232,9 @@ struct RoverSim::Impl
     }
     // A typo on the control FIFO must not kill a running test's simulator: report and go on.
     std::cerr << "rover_sim: control fifo: unknown command '" << line
-              << "' (expected 'unplug urg|c167 SECONDS', 'powercycle c167 SECONDS', 'place_rock X Y RADIUS_M HEIGHT_M' or 'quit')" << std::endl;
+              << "' (expected 'unplug urg|c167 SECONDS', 'powercycle c167 SECONDS', 'place_rock X Y RADIUS_M HEIGHT_M' "
+                 "or 'quit')"
+              << std::endl;
   }
 
   void readFifo(double t)
@@ -254,7 +256,8 @@ struct RoverSim::Impl
 
   void openFifo(const std::string& path)
   {
-    struct stat st{};
+    struct stat st
+    {};
     if (::stat(path.c_str(), &st) == 0)
     {
       if (!S_ISFIFO(st.st_mode))

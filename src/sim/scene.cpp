@@ -179,8 +179,14 @@ Block parseBlock(const Reader& r, const YAML::Node& n, const std::string& key)
   for (int i = 0; i < 3; ++i)
     if (!(s[i] > 0.0))
       r.fail(key + ".size", "sizes must be positive");
-  return {r.text(n, key, "name", false, key), c[0], c[1], s[0], s[1], s[2],
-          r.number(n, key, "yaw_deg", false, 0.0) * DEG, r.number(n, key, "z_base_m", false, 0.0)};
+  return {r.text(n, key, "name", false, key),
+          c[0],
+          c[1],
+          s[0],
+          s[1],
+          s[2],
+          r.number(n, key, "yaw_deg", false, 0.0) * DEG,
+          r.number(n, key, "z_base_m", false, 0.0)};
 }
 
 BoxSpec parseBox(const Reader& r, const YAML::Node& n, const std::string& key)
@@ -320,8 +326,8 @@ Scene parseScene(const std::string& yaml_text, const std::string& source, const 
   catch (const YAML::Exception& e)
   {
     // parseRoot checks every node before using it; a yaml-cpp surprise still becomes one line.
-    throw ConfigError("scene '" + source + "': unexpected structure at line " + std::to_string(e.mark.line + 1) +
-                      ": " + e.msg);
+    throw ConfigError("scene '" + source + "': unexpected structure at line " + std::to_string(e.mark.line + 1) + ": " +
+                      e.msg);
   }
 }
 

@@ -69,8 +69,9 @@ TiltServo::Move TiltServo::plan(double p, double v, double target, double now_s)
     // |oscillation''| <= amplitude * (w^2 + 8 w / S + 8 / S^2) for envelope 4x(1-x), x = s / S.
     const double S = limits_.settle_s, w = 2.0 * M_PI * OSCILLATIONS_PER_SETTLE / S;
     const double within_accel = a / (w * w + 8.0 * w / S + 8.0 / (S * S));
-    m.overshoot_rad = std::copysign(
-        std::min({OVERSHOOT_FRACTION * std::fabs(target - m.p0_rad), MAX_OVERSHOOT_RAD, within_accel}), target - m.p0_rad);
+    m.overshoot_rad =
+        std::copysign(std::min({OVERSHOOT_FRACTION * std::fabs(target - m.p0_rad), MAX_OVERSHOOT_RAD, within_accel}),
+                      target - m.p0_rad);
   }
   return m;
 }

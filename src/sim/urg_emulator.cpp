@@ -17,7 +17,7 @@ using scip::appendEncoded;
 using scip::appendLineWithChecksum;
 using scip::checksum;
 
-constexpr int LAST_STEP = 768;      // step 768 = +135 deg, the last commandable step [SPEC p5]
+constexpr int LAST_STEP = 768;  // step 768 = +135 deg, the last commandable step [SPEC p5]
 constexpr int RAW_STEPS = LAST_STEP + 1;
 constexpr int DEFAULT_RPM = 600;
 constexpr int DMIN_MM = 20;
@@ -135,7 +135,11 @@ struct UrgEmulator::Impl
   bool last_cr = false;
 
   Impl(UrgProfile p, const UrgFaults& f, UrgScanSource src, double now_s)
-    : profile(p), faults(f), source(std::move(src)), rng(f.seed), strings(p == UrgProfile::Classic ? CLASSIC : UG01)
+    : profile(p),
+      faults(f),
+      source(std::move(src)),
+      rng(f.seed),
+      strings(p == UrgProfile::Classic ? CLASSIC : UG01)
   {
     boot(now_s);
   }
@@ -210,8 +214,8 @@ struct UrgEmulator::Impl
     out.push_back('\n');
   }
 
-  std::string scanMessage(const std::string& echo, const char* st, std::uint32_t ts, const UrgRawScan& raw,
-                          int start, int end, int cluster, bool two_char)
+  std::string scanMessage(const std::string& echo, const char* st, std::uint32_t ts, const UrgRawScan& raw, int start,
+                          int end, int cluster, bool two_char)
   {
     std::string out = echo + "\n";
     appendLineWithChecksum(out, st);
@@ -593,8 +597,7 @@ struct UrgEmulator::Impl
         stopMeasuring();
         mode = Mode::TmAdjust;
         return statusReply(echo, "00");
-      case '1':
-      {
+      case '1': {
         if (mode != Mode::TmAdjust)
           return statusReply(echo, "04");
         std::string out = echo + "\n00P\n";
@@ -616,8 +619,7 @@ struct UrgEmulator::Impl
 
 UrgEmulator::UrgEmulator(UrgProfile profile, const UrgFaults& faults, UrgScanSource source, double now_s)
   : impl_(std::make_unique<Impl>(profile, faults, std::move(source), now_s))
-{
-}
+{}
 
 UrgEmulator::~UrgEmulator() = default;
 

@@ -99,8 +99,7 @@ double hitPolytope(const Polytope& p, const Eigen::Vector3d& o, const Eigen::Vec
   return std::max(t_in, 0.0);
 }
 
-double hitCylinder(const CylinderSpec& c, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
-                   Eigen::Vector3d& normal)
+double hitCylinder(const CylinderSpec& c, const Eigen::Vector3d& o, const Eigen::Vector3d& dir, Eigen::Vector3d& normal)
 {
   double t_in = -INF, t_out = INF;
   Eigen::Vector3d n_in = Eigen::Vector3d::UnitZ();
@@ -238,7 +237,8 @@ struct World::Impl
     return h;
   }
 
-  double castGround(const Eigen::Vector3d& o, const Eigen::Vector3d& dir, double max_range, Eigen::Vector3d& normal) const
+  double castGround(const Eigen::Vector3d& o, const Eigen::Vector3d& dir, double max_range,
+                    Eigen::Vector3d& normal) const
   {
     const GroundSpec& g = scene.ground;
     if (g.type == GroundSpec::Type::Flat)

@@ -7,9 +7,9 @@
 namespace rover_turn_assist::teleop
 {
 ConsoleLogic::ConsoleLogic(bool auto_execute, std::vector<std::string> methods)
-  : auto_execute_(auto_execute), methods_(std::move(methods))
-{
-}
+  : auto_execute_(auto_execute),
+    methods_(std::move(methods))
+{}
 
 bool ConsoleLogic::onPreview(std::uint32_t id)
 {
@@ -46,8 +46,7 @@ Decision ConsoleLogic::requestCancel()
 {
   switch (state_)
   {
-    case ConsoleState::Previewing:
-    {
+    case ConsoleState::Previewing: {
       const std::uint32_t id = preview_id_;
       state_ = ConsoleState::Idle;
       preview_id_ = 0;
@@ -56,8 +55,7 @@ Decision ConsoleLogic::requestCancel()
     case ConsoleState::Executing:
       cancel_requested_ = true;
       return {true, "cancelling maneuver " + std::to_string(executing_id_)};
-    case ConsoleState::Idle:
-      break;
+    case ConsoleState::Idle: break;
   }
   return {false, "nothing to cancel"};
 }
@@ -96,12 +94,9 @@ std::string toString(ConsoleState state)
 {
   switch (state)
   {
-    case ConsoleState::Idle:
-      return "idle";
-    case ConsoleState::Previewing:
-      return "previewing";
-    case ConsoleState::Executing:
-      return "executing";
+    case ConsoleState::Idle: return "idle";
+    case ConsoleState::Previewing: return "previewing";
+    case ConsoleState::Executing: return "executing";
   }
   return "unknown";
 }
@@ -110,24 +105,17 @@ std::string toString(Outcome outcome)
 {
   switch (outcome)
   {
-    case Outcome::None:
-      return "none";
-    case Outcome::Succeeded:
-      return "succeeded";
-    case Outcome::Failed:
-      return "failed";
-    case Outcome::Cancelled:
-      return "cancelled";
+    case Outcome::None: return "none";
+    case Outcome::Succeeded: return "succeeded";
+    case Outcome::Failed: return "failed";
+    case Outcome::Cancelled: return "cancelled";
   }
   return "unknown";
 }
 
 namespace
 {
-double clampProgress(double progress)
-{
-  return std::isfinite(progress) ? std::clamp(progress, 0.0, 1.0) : 0.0;
-}
+double clampProgress(double progress) { return std::isfinite(progress) ? std::clamp(progress, 0.0, 1.0) : 0.0; }
 }  // namespace
 
 std::string progressText(std::uint32_t segment_index, std::size_t segment_count, double progress, double remaining_s)
@@ -139,10 +127,7 @@ std::string progressText(std::uint32_t segment_index, std::size_t segment_count,
   return text;
 }
 
-double remainingS(double progress, double duration_s)
-{
-  return (1.0 - clampProgress(progress)) * duration_s;
-}
+double remainingS(double progress, double duration_s) { return (1.0 - clampProgress(progress)) * duration_s; }
 
 std::string sweepProgressText(std::uint32_t scans_done, std::uint32_t scans_expected)
 {

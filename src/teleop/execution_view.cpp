@@ -28,8 +28,8 @@ ExecutionView executionView(const maneuvers::Path& path, std::uint32_t segment_i
       const maneuvers::Pose2 b = maneuvers::integrate(seg.start, seg.curvature_1pm, seg.direction * along);
       // A piece counts as driven once its middle is behind the rover.
       const double middle = s0 + seg.length_m * (k - 0.5) / n;
-      auto& list = middle <= driven_m ? view.driven
-                   : i <= running     ? view.current
+      auto& list = middle <= driven_m  ? view.driven
+                   : i <= running      ? view.current
                    : seg.direction > 0 ? view.ahead_forward
                                        : view.ahead_reverse;
       list.push_back({a.x_m, a.y_m});

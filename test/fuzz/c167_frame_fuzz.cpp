@@ -47,8 +47,7 @@ void decode(const bp::Frame& f, bp::WheelOdometry& odometry, double t)
       case bp::MessageId::ACK: bp::decodeAck(f.payload); break;
       case bp::MessageId::HELLO_ACK: bp::decodeHelloAck(f.payload); break;
       case bp::MessageId::NACK: bp::decodeNack(f.payload); break;
-      case bp::MessageId::TELEMETRY:
-      {
+      case bp::MessageId::TELEMETRY: {
         const bp::Telemetry telemetry = bp::decodeTelemetry(f.payload);
         check(bp::encodePayload(telemetry) == f.payload);
         odometry.update(telemetry, t);
@@ -85,8 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       odometry.resume(bp::decodeCheckpoint(numbers));
     }
     catch (const rover_turn_assist::DataError&)
-    {
-    }
+    {}
   }
   rover_turn_assist::sim::C167Emulator emu(geometry(), nullptr, rover_turn_assist::sim::C167Options(),
                                            rover_turn_assist::sim::Pose2{}, 0.0);

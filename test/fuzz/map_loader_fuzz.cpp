@@ -26,7 +26,8 @@ void planOn(const rover_turn_assist::common::OccupancyGrid& grid)
   CellDecompositionPlanner planner(config);
   planner.setMap(grid);
   const double w = grid.width * grid.resolution_m, h = grid.height * grid.resolution_m;
-  const Point2 a{grid.origin_x_m + 0.3 * w, grid.origin_y_m + 0.4 * h}, b{grid.origin_x_m + 0.8 * w, grid.origin_y_m + 0.6 * h};
+  const Point2 a{grid.origin_x_m + 0.3 * w, grid.origin_y_m + 0.4 * h},
+      b{grid.origin_x_m + 0.8 * w, grid.origin_y_m + 0.6 * h};
   const PlanResult r = planner.plan(a, b, 2);
   if ((r.error == PlanError::Ok) == r.paths.empty())
     std::abort();
@@ -49,22 +50,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     switch (data[0] % 3)
     {
-      case 0:
-      {
+      case 0: {
         const auto nul = body.find('\0');
         const MapServerInfo info = parseMapServerYaml(body.substr(0, nul), "fuzz.yaml");
         const std::string image = nul == std::string::npos ? std::string() : body.substr(nul + 1);
         planOn(decodeMapServerImage(info, std::vector<std::uint8_t>(image.begin(), image.end()), "fuzz.png"));
         break;
       }
-      case 1:
-      {
+      case 1: {
         std::istringstream in(body);
         planOn(parseMovingAiMap(in, 0.1, "fuzz.map"));
         break;
       }
-      default:
-      {
+      default: {
         std::istringstream in(body);
         parseMovingAiScenarios(in, "fuzz.scen");
         break;
@@ -72,7 +70,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   catch (const rover_turn_assist::DataError&)
-  {
-  }
+  {}
   return 0;
 }

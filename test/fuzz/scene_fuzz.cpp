@@ -41,7 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       LaserModelConfig config;
       LaserModel laser(&world, rta_fuzz::roverGeometry(), config);
       UrgRawScan raw;
-      laser.scan(p, [](double) { return -0.4; }, 0.0, raw);
+      laser.scan(
+          p, [](double) { return -0.4; }, 0.0, raw);
       if (raw.size() != static_cast<std::size_t>(UrgGeometry::STEPS))
         __builtin_trap();
     }

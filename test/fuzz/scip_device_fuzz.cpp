@@ -21,9 +21,9 @@ class FuzzStream : public common::ByteStream
 {
 public:
   FuzzStream(const std::uint8_t* data, std::size_t size, std::size_t chunk)
-    : data_(reinterpret_cast<const char*>(data), size), chunk_(chunk)
-  {
-  }
+    : data_(reinterpret_cast<const char*>(data), size),
+      chunk_(chunk)
+  {}
   void write(std::string_view) override {}
   std::size_t read(char* dst, std::size_t max, double timeout_s) override
   {
@@ -63,8 +63,7 @@ void fuzzDevice(const std::uint8_t* data, std::size_t size, std::size_t chunk)
       dev.synchronizeClock(clock);
     }
     catch (const DeviceError&)
-    {
-    }
+    {}
     scip::ScanRequest request;
     request.start_step = dev.parameters().amin;
     request.end_step = std::min(dev.parameters().amax, dev.parameters().amin + 100);
@@ -81,11 +80,9 @@ void fuzzDevice(const std::uint8_t* data, std::size_t size, std::size_t chunk)
         }
       }
       catch (const ChecksumError&)
-      {
-      }
+      {}
       catch (const ProtocolError&)
-      {
-      }
+      {}
     }
   }
   catch (const DeviceError&)
@@ -116,8 +113,7 @@ void fuzzParsers(const std::uint8_t* data, std::size_t size)
     scip::parseParameters(lines, true);
   }
   catch (const DeviceError&)
-  {
-  }
+  {}
   std::vector<std::uint32_t> values;
   for (const auto& l : lines)
   {
@@ -126,8 +122,7 @@ void fuzzParsers(const std::uint8_t* data, std::size_t size)
       scip::decodeValues(l, 3, values);
     }
     catch (const DataError&)
-    {
-    }
+    {}
   }
 }
 
@@ -137,8 +132,9 @@ void fuzzEmulator(const std::uint8_t* data, std::size_t size)
   faults.checksum_corruption_rate = 0.05;
   faults.truncation_rate = 0.05;
   faults.garbage_rate = 0.05;
-  sim::UrgEmulator emu(sim::UrgProfile::Classic, faults,
-                       [](double, sim::UrgRawScan& raw) { std::fill(raw.begin(), raw.end(), 1000); }, 0.0);
+  sim::UrgEmulator emu(
+      sim::UrgProfile::Classic, faults, [](double, sim::UrgRawScan& raw) { std::fill(raw.begin(), raw.end(), 1000); },
+      0.0);
   double t = 0.0;
   for (std::size_t pos = 0; pos < size; pos += 16)
   {

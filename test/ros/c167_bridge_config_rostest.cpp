@@ -17,10 +17,7 @@ namespace
 int counter = 0;
 
 // A fresh private namespace per case, so the cases do not see each other's parameters.
-ros::NodeHandle freshNamespace()
-{
-  return ros::NodeHandle("/c167_config_case_" + std::to_string(++counter));
-}
+ros::NodeHandle freshNamespace() { return ros::NodeHandle("/c167_config_case_" + std::to_string(++counter)); }
 
 int runBridge(const std::vector<std::string>& args)
 {
@@ -87,8 +84,8 @@ TEST(C167BridgeConfig, InvalidValuesAreConfigErrorsNamingTheParameter)
   expectRefused("max_speed_mps", std::string("fast"));
   expectRefused("max_reverse_speed_mps", 0.0);
   expectRefused("max_steering_rad", g.max_steering_rad + 0.1);  // beyond the URDF
-  expectRefused("maneuver_speed_mps", 0.45);                     // above max_speed_mps
-  expectRefused("heartbeat_period_s", 0.3);                      // as long as the C167 watchdog
+  expectRefused("maneuver_speed_mps", 0.45);                    // above max_speed_mps
+  expectRefused("heartbeat_period_s", 0.3);                     // as long as the C167 watchdog
   expectRefused("telemetry_timeout_s", 0.0);
   expectRefused("cmd_timeout_s", std::nan(""));
 }

@@ -187,14 +187,15 @@ TEST_F(C167Bridge, SetTiltWaitsForTheServoAndTheJointFollows)
   const std::string truth = truthFile();
   std::mutex m;
   double tilt_joint = 1e9;
-  ros::Subscriber js = nh_.subscribe<sensor_msgs::JointState>("joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr& msg) {
-    for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
-      if (msg->name[i] == "tilt_joint")
-      {
-        std::lock_guard<std::mutex> lock(m);
-        tilt_joint = msg->position[i];
-      }
-  });
+  ros::Subscriber js =
+      nh_.subscribe<sensor_msgs::JointState>("joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr& msg) {
+        for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
+          if (msg->name[i] == "tilt_joint")
+          {
+            std::lock_guard<std::mutex> lock(m);
+            tilt_joint = msg->position[i];
+          }
+      });
   ASSERT_TRUE(ros::service::waitForService("set_tilt_angle", 5000));
   rover_turn_assist::SetTilt srv;
   srv.request.angle_rad = -0.35;
@@ -232,22 +233,25 @@ TEST_F(C167Bridge, PublishesImuBatteryJointStatesAndDiagnostics)
     imu = *msg;
     got_imu = true;
   });
-  ros::Subscriber b = nh_.subscribe<sensor_msgs::BatteryState>("battery", 5, [&](const sensor_msgs::BatteryState::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(m);
-    battery = *msg;
-    got_battery = true;
-  });
-  ros::Subscriber c = nh_.subscribe<sensor_msgs::JointState>("joint_states", 5, [&](const sensor_msgs::JointState::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(m);
-    joints = *msg;
-    got_joints = true;
-  });
-  ros::Subscriber d = nh_.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(m);
-    for (const auto& s : msg->status)
-      if (s.name.find("C167 link") != std::string::npos)
-        diag_level = s.level;
-  });
+  ros::Subscriber b =
+      nh_.subscribe<sensor_msgs::BatteryState>("battery", 5, [&](const sensor_msgs::BatteryState::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(m);
+        battery = *msg;
+        got_battery = true;
+      });
+  ros::Subscriber c =
+      nh_.subscribe<sensor_msgs::JointState>("joint_states", 5, [&](const sensor_msgs::JointState::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(m);
+        joints = *msg;
+        got_joints = true;
+      });
+  ros::Subscriber d = nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 5, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(m);
+        for (const auto& s : msg->status)
+          if (s.name.find("C167 link") != std::string::npos)
+            diag_level = s.level;
+      });
   ASSERT_TRUE(waitFor(
       [&] {
         std::lock_guard<std::mutex> lock(m);
@@ -260,9 +264,9 @@ TEST_F(C167Bridge, PublishesImuBatteryJointStatesAndDiagnostics)
   EXPECT_NEAR(imu.orientation.y, 0.0, 1e-6);  // no pitch
   EXPECT_GT(battery.voltage, 11.0);
   EXPECT_LT(battery.voltage, 13.0);
-  for (const char* name : {"tilt_joint", "front_left_steering_joint", "front_right_steering_joint",
-                           "rear_left_wheel_joint", "rear_right_wheel_joint", "front_left_wheel_joint",
-                           "front_right_wheel_joint"})
+  for (const char* name :
+       {"tilt_joint", "front_left_steering_joint", "front_right_steering_joint", "rear_left_wheel_joint",
+        "rear_right_wheel_joint", "front_left_wheel_joint", "front_right_wheel_joint"})
     EXPECT_NE(std::find(joints.name.begin(), joints.name.end(), name), joints.name.end()) << name;
   EXPECT_EQ(joints.name.size(), joints.position.size());
   EXPECT_EQ(diag_level, diagnostic_msgs::DiagnosticStatus::OK);

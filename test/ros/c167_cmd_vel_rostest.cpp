@@ -86,8 +86,8 @@ TEST_F(CmdVel, ForwardDrivesStraightAndAZeroTwistStops)
   const Truth after = lastTruth(truthFile());
   const double dx = after.pose.x_m - before.pose.x_m, dy = after.pose.y_m - before.pose.y_m;
   const double c = std::cos(before.pose.yaw_rad), s = std::sin(before.pose.yaw_rad);
-  EXPECT_GT(c * dx + s * dy, 0.2);                        // forward, most of 2 s at 0.2 m/s
-  EXPECT_LT(std::abs(-s * dx + c * dy), 0.02);            // no drift sideways
+  EXPECT_GT(c * dx + s * dy, 0.2);              // forward, most of 2 s at 0.2 m/s
+  EXPECT_LT(std::abs(-s * dx + c * dy), 0.02);  // no drift sideways
   EXPECT_LT(std::abs(wrap(after.pose.yaw_rad - before.pose.yaw_rad)), 1.0 * M_PI / 180.0);
 }
 

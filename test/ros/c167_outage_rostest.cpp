@@ -72,9 +72,8 @@ rover_turn_assist::Maneuver arcThenStraight(const bp::PlanarPose& from, const bp
   const double straight = (g.y_m * std::sin(d) - g.x_m * (1.0 - std::cos(d))) / det;
   const double arc = d * radius;
   const double steering = std::atan(geometry().wheelbase_m / radius);
-  return maneuver({{{arc < 0 ? -1.0 : 1.0, steering, std::abs(arc)}},
-                   {{straight < 0 ? -1.0 : 1.0, 0.0, std::abs(straight)}}},
-                  id);
+  return maneuver(
+      {{{arc < 0 ? -1.0 : 1.0, steering, std::abs(arc)}}, {{straight < 0 ? -1.0 : 1.0, 0.0, std::abs(straight)}}}, id);
 }
 
 class C167Outage : public ::testing::Test

@@ -24,7 +24,8 @@ TEST(C167Watchdog, KillingTheBridgeStopsTheRover)
   ASSERT_GT(bridge, 0);
 
   std::atomic<int> odom_count{0};
-  ros::Subscriber odom = nh.subscribe<nav_msgs::Odometry>("odom", 10, [&](const nav_msgs::Odometry::ConstPtr&) { ++odom_count; });
+  ros::Subscriber odom =
+      nh.subscribe<nav_msgs::Odometry>("odom", 10, [&](const nav_msgs::Odometry::ConstPtr&) { ++odom_count; });
   ASSERT_TRUE(waitFor([&] { return odom_count > 10; }, 30.0)) << "the bridge did not come up";
 
   // Keep commanding 0.15 m/s, as a teleoperator would, also after the bridge is gone.

@@ -42,8 +42,8 @@ TEST(MountCalibration, RecoversRollAndYawAndFlattensTheFloor)
   // Keep the latest cloud: the service answers from the sweep after the request.
   sensor_msgs::PointCloud2ConstPtr cloud;
   ros::NodeHandle nh;
-  ros::Subscriber sub =
-      nh.subscribe<sensor_msgs::PointCloud2>("sweep_cloud", 1, [&](const sensor_msgs::PointCloud2ConstPtr& c) { cloud = c; });
+  ros::Subscriber sub = nh.subscribe<sensor_msgs::PointCloud2>(
+      "sweep_cloud", 1, [&](const sensor_msgs::PointCloud2ConstPtr& c) { cloud = c; });
   ros::AsyncSpinner spinner(1);
   spinner.start();
 

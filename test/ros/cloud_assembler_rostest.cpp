@@ -17,8 +17,8 @@ sensor_msgs::PointCloud2ConstPtr waitForCloud(double timeout_s)
 {
   sensor_msgs::PointCloud2ConstPtr cloud;
   ros::NodeHandle nh;
-  ros::Subscriber sub =
-      nh.subscribe<sensor_msgs::PointCloud2>("sweep_cloud", 1, [&](const sensor_msgs::PointCloud2ConstPtr& c) { cloud = c; });
+  ros::Subscriber sub = nh.subscribe<sensor_msgs::PointCloud2>(
+      "sweep_cloud", 1, [&](const sensor_msgs::PointCloud2ConstPtr& c) { cloud = c; });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
   while (!cloud && ros::ok() && ros::WallTime::now() < deadline)
   {
@@ -43,7 +43,8 @@ TEST(CloudAssembler, CorridorWallReturnsLieWithin2cmOfTheWalls)
 
   std::string error;
   ASSERT_TRUE(tf.canTransform("base_link", "odom", cloud->header.stamp, ros::Duration(5.0), &error)) << error;
-  const Eigen::Isometry3d T_base_odom = tf2::transformToEigen(tf.lookupTransform("base_link", "odom", cloud->header.stamp));
+  const Eigen::Isometry3d T_base_odom =
+      tf2::transformToEigen(tf.lookupTransform("base_link", "odom", cloud->header.stamp));
   // corridor_turn in base_link (rover at world x = 1 m): side walls' inner faces at y = +-0.65 m,
   // end wall's inner face at x = 2.0 m, walls 0.5 m high.
   std::size_t wall = 0, beyond = 0, tilts_out = 0;

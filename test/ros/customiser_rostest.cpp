@@ -61,10 +61,7 @@ geometry_msgs::PoseStamped pose(double x, double y, double yaw, const std::strin
   return p;
 }
 
-double wrap(double a)
-{
-  return std::remainder(a, 2 * M_PI);
-}
+double wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 // What the C167 bridge does: drive each segment from the maneuver's start, in closed form.
 void expectExecutesToGoal(const Maneuver& m)
@@ -284,8 +281,7 @@ TEST_F(CustomiserNode, UTurnInTheCorridorBySevenAtomicAndSmooth)
     // Latched and published before the service returns: the path and markers of this maneuver.
     ASSERT_TRUE(waitFor([&] {
       const auto p = path();
-      return !p.poses.empty() && std::abs(p.poses.back().pose.orientation.z) > 0.99 &&
-             p.header.stamp == m.header.stamp;
+      return !p.poses.empty() && std::abs(p.poses.back().pose.orientation.z) > 0.99 && p.header.stamp == m.header.stamp;
     }));
     EXPECT_NEAR(path().poses.back().pose.position.x, 1.0, 0.01);
     ASSERT_TRUE(waitFor([&] {
@@ -302,8 +298,8 @@ TEST_F(CustomiserNode, UTurnInTheCorridorBySevenAtomicAndSmooth)
       if (mk.ns == "footprint_cusps")
         cusp_outlines = mk.points.size() / 8;  // four lines of two points per outline
       goal |= mk.ns == "footprint_goal" && mk.points.size() == 8;
-      text |= mk.ns == "summary" && mk.text.find(method) != std::string::npos &&
-              mk.text.find("cusps") != std::string::npos;
+      text |=
+          mk.ns == "summary" && mk.text.find(method) != std::string::npos && mk.text.find("cusps") != std::string::npos;
     }
     EXPECT_TRUE(forward && reverse && cusps && text && goal) << method;
     EXPECT_EQ(cusp_outlines, m.metrics.cusps) << "an outline at every cusp, and only there";

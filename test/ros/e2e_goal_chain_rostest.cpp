@@ -75,16 +75,17 @@ void expectRocksInPlace(Latest& latest, const std::vector<double>& rocks)
         const double d = std::hypot(g.info.origin.position.x + (cx + 0.5) * g.info.resolution - rx,
                                     g.info.origin.position.y + (cy + 0.5) * g.info.resolution - ry);
         const auto k = static_cast<rover_turn_assist::elevation::Knowledge>((*knowledge)[i]);
-        const bool kept =
-            k == rover_turn_assist::elevation::Knowledge::REMEMBERED || k == rover_turn_assist::elevation::Knowledge::MEASURED;
+        const bool kept = k == rover_turn_assist::elevation::Knowledge::REMEMBERED ||
+                          k == rover_turn_assist::elevation::Knowledge::MEASURED;
         if (g.data[i] != 100 || d > radius + 0.3 || !kept)
           continue;
         (k == rover_turn_assist::elevation::Knowledge::REMEMBERED ? remembered : measured) += 1;
         worst_m = std::max(worst_m, d - radius);
       }
-    std::printf("rock at (%.2f, %.2f): %d remembered and %d measured lethal cells, farthest %.3f m outside "
-                "(allowed %.3f m, odometry sigma %.3f m)\n",
-                rx, ry, remembered, measured, worst_m, allowed_m, latest.sigma_m);
+    std::printf(
+        "rock at (%.2f, %.2f): %d remembered and %d measured lethal cells, farthest %.3f m outside "
+        "(allowed %.3f m, odometry sigma %.3f m)\n",
+        rx, ry, remembered, measured, worst_m, allowed_m, latest.sigma_m);
     EXPECT_LE(worst_m, allowed_m) << "rock at " << rx << ", " << ry;
   }
 }
@@ -142,9 +143,9 @@ TEST(EndToEndGoalChain, PlansAndDrivesTheGoals)
     for (std::size_t i = before.size(); i < after.size(); ++i)
       driven_m += std::hypot(after[i].pose.x_m - after[i - 1].pose.x_m, after[i].pose.y_m - after[i - 1].pose.y_m);
     std::printf("goal %d of %d (%.2f, %.2f, %.0f deg; relative %.2f, %.2f, %.0f deg): %s, end %.3f m / %.1f deg off\n",
-                g + 1, goals, goal.x_m, goal.y_m, flat[3 * g + 2], options.goal_relative.x_m,
-                options.goal_relative.y_m, options.goal_relative.yaw_rad * 180.0 / M_PI,
-                reached ? "planned and driven" : "FAILED", position_error_m, heading_error_rad * 180.0 / M_PI);
+                g + 1, goals, goal.x_m, goal.y_m, flat[3 * g + 2], options.goal_relative.x_m, options.goal_relative.y_m,
+                options.goal_relative.yaw_rad * 180.0 / M_PI, reached ? "planned and driven" : "FAILED",
+                position_error_m, heading_error_rad * 180.0 / M_PI);
     for (const auto& stage : report.stages)
       if (!stage.ok)
         std::printf("  %s FAILED: %s\n", stage.name.c_str(), stage.message.c_str());

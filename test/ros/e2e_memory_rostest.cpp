@@ -99,7 +99,8 @@ rover_turn_assist::nodes::MissionReport mission(const Pose2D& relative_goal, con
   auto report = rover_turn_assist::nodes::OperatorScript(ros::NodeHandle(), options).run();
   // As in e2e_corridor_turn: where a sweep's map leaves no maneuver, the operator takes a new
   // sweep and sends the goal again (once); nothing has moved the rover yet.
-  if (std::any_of(report.stages.begin(), report.stages.end(), [](const auto& s) { return s.name == "preview" && !s.ok; }))
+  if (std::any_of(report.stages.begin(), report.stages.end(),
+                  [](const auto& s) { return s.name == "preview" && !s.ok; }))
   {
     for (const auto& stage : report.stages)
       std::printf("%s, first try: %s %s: %s\n", what.c_str(), stage.name.c_str(), stage.ok ? "ok" : "FAILED",
@@ -180,9 +181,8 @@ void expectRockSeen(const MapWatch& watch, const Pose2D& rock)
   ASSERT_EQ(map->height, grid->info.height);
   auto on_rock = [&](double x, double y) { return std::hypot(x - rock.x_m, y - rock.y_m) < 0.08; };
   const auto k = knowledgeCounts(*map, on_rock);
-  std::printf("on the rock: %d measured, %d remembered, %d driven over, %d never seen\n",
-              count(k, Knowledge::MEASURED), count(k, Knowledge::REMEMBERED), count(k, Knowledge::DRIVEN_OVER),
-              count(k, Knowledge::NEVER_SEEN));
+  std::printf("on the rock: %d measured, %d remembered, %d driven over, %d never seen\n", count(k, Knowledge::MEASURED),
+              count(k, Knowledge::REMEMBERED), count(k, Knowledge::DRIVEN_OVER), count(k, Knowledge::NEVER_SEEN));
   EXPECT_GT(count(k, Knowledge::MEASURED), 0);
   EXPECT_EQ(count(k, Knowledge::DRIVEN_OVER), 0);
   int lethal = 0, known = 0;
@@ -221,9 +221,8 @@ TEST(EndToEndMemory, TurnsAroundOnRememberedGround)
   ASSERT_TRUE(map);
   // Behind the rover (the last sweep cannot see there): remembered ground beside the driven
   // path and the driven-over strip itself.
-  const auto behind = knowledgeCounts(*map, [&](double x, double y) {
-    return x > in.x_m - 0.9 && x < in.x_m - 0.15 && std::abs(y) < 0.6;
-  });
+  const auto behind = knowledgeCounts(
+      *map, [&](double x, double y) { return x > in.x_m - 0.9 && x < in.x_m - 0.15 && std::abs(y) < 0.6; });
   std::printf("behind the rover: %d driven over, %d remembered, %d measured, %d never seen\n",
               count(behind, Knowledge::DRIVEN_OVER), count(behind, Knowledge::REMEMBERED),
               count(behind, Knowledge::MEASURED), count(behind, Knowledge::NEVER_SEEN));

@@ -46,16 +46,17 @@ protected:
   void SetUp() override
   {
     cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("sweep_cloud", 1);
-    trav_sub_ = nh_.subscribe<nav_msgs::OccupancyGrid>("traversability", 1, [this](const nav_msgs::OccupancyGridConstPtr& m) {
-      trav_ = m;
-      ++trav_count_;
-    });
+    trav_sub_ =
+        nh_.subscribe<nav_msgs::OccupancyGrid>("traversability", 1, [this](const nav_msgs::OccupancyGridConstPtr& m) {
+          trav_ = m;
+          ++trav_count_;
+        });
     knowledge_sub_ = nh_.subscribe<nav_msgs::OccupancyGrid>(
         "ground_knowledge", 1, [this](const nav_msgs::OccupancyGridConstPtr& m) { knowledge_ = m; });
-    map_sub_ = nh_.subscribe<rover_turn_assist::ElevationMap>("elevation_map", 1,
-                                                              [this](const rover_turn_assist::ElevationMapConstPtr& m) { map_ = m; });
-    mesh_sub_ = nh_.subscribe<visualization_msgs::Marker>("elevation_mesh", 1,
-                                                         [this](const visualization_msgs::MarkerConstPtr& m) { mesh_ = m; });
+    map_sub_ = nh_.subscribe<rover_turn_assist::ElevationMap>(
+        "elevation_map", 1, [this](const rover_turn_assist::ElevationMapConstPtr& m) { map_ = m; });
+    mesh_sub_ = nh_.subscribe<visualization_msgs::Marker>(
+        "elevation_mesh", 1, [this](const visualization_msgs::MarkerConstPtr& m) { mesh_ = m; });
     ASSERT_TRUE(ros::service::waitForService("save_map", 20000));
     ASSERT_TRUE(waitFor([&] { return cloud_pub_.getNumSubscribers() > 0 && mesh_sub_.getNumPublishers() > 0; }));
   }

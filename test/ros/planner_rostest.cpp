@@ -48,13 +48,20 @@ protected:
   {
     client_ = nh_.serviceClient<PlanHolonomic>("plan_holonomic");
     ASSERT_TRUE(client_.waitForExistence(ros::Duration(20.0)));
-    path_sub_ = nh_.subscribe<nav_msgs::Path>("holonomic_path", 1, [this](const nav_msgs::Path::ConstPtr& p) { path_ = *p; ++paths_; });
+    path_sub_ = nh_.subscribe<nav_msgs::Path>("holonomic_path", 1, [this](const nav_msgs::Path::ConstPtr& p) {
+      path_ = *p;
+      ++paths_;
+    });
     marker_sub_ = nh_.subscribe<visualization_msgs::MarkerArray>(
-        "decomposition", 1, [this](const visualization_msgs::MarkerArray::ConstPtr& m) { markers_ = *m; ++marker_msgs_; });
+        "decomposition", 1, [this](const visualization_msgs::MarkerArray::ConstPtr& m) {
+          markers_ = *m;
+          ++marker_msgs_;
+        });
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("traversability", 1, true);
   }
 
-  PlanHolonomic::Response call(const geometry_msgs::PoseStamped& s, const geometry_msgs::PoseStamped& g, unsigned alt = 0)
+  PlanHolonomic::Response call(const geometry_msgs::PoseStamped& s, const geometry_msgs::PoseStamped& g,
+                               unsigned alt = 0)
   {
     PlanHolonomic srv;
     srv.request.start = s;
@@ -157,13 +164,15 @@ TEST_F(PlannerNode, ServesEveryErrorCodeAndPaths)
   for (int y = 0; y < 80; ++y)
     walled.data[y * 120 + 100] = 100;
   map_pub_.publish(walled);
-  ASSERT_TRUE(spinUntil([&] { return call(pose(0.5, 2.0), pose(5.5, 2.0)).error_code == PlanHolonomic::Response::NO_PATH; }));
+  ASSERT_TRUE(
+      spinUntil([&] { return call(pose(0.5, 2.0), pose(5.5, 2.0)).error_code == PlanHolonomic::Response::NO_PATH; }));
 
   // An inconsistent map replaces the good one: NO_MAP naming the problem, and the node keeps serving.
   auto broken = blockMap();
   broken.data.resize(17);
   map_pub_.publish(broken);
-  ASSERT_TRUE(spinUntil([&] { return call(pose(0.5, 2.0), pose(5.5, 2.0)).error_code == PlanHolonomic::Response::NO_MAP; }));
+  ASSERT_TRUE(
+      spinUntil([&] { return call(pose(0.5, 2.0), pose(5.5, 2.0)).error_code == PlanHolonomic::Response::NO_MAP; }));
   EXPECT_NE(call(pose(0.5, 2.0), pose(5.5, 2.0)).message.find("rejected"), std::string::npos);
   auto empty = blockMap();
   empty.info.width = 0;

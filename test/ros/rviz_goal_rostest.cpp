@@ -214,8 +214,8 @@ TEST(RvizGoal, NavGoalToolPublishesAPoseInTheMapFrame)
     return;
   if (with_refusal)
   {
-    ASSERT_TRUE(spinUntil(
-        [&] { return !refusals.empty() && refusals.back().goal.header.stamp == goal.header.stamp; }, 60.0))
+    ASSERT_TRUE(
+        spinUntil([&] { return !refusals.empty() && refusals.back().goal.header.stamp == goal.header.stamp; }, 60.0))
         << "no maneuver_refusal for the rviz goal on unknown ground";
     EXPECT_EQ(refusals.back().error_code, rover_turn_assist::PlanManeuver::Response::GOAL_UNKNOWN)
         << refusals.back().reason;
@@ -227,7 +227,8 @@ TEST(RvizGoal, NavGoalToolPublishesAPoseInTheMapFrame)
     const auto red = [](int r, int g, int b) { return r > 200 && g < 80 && b < 80; };
     const int red_before = countPixels(before_png, x - 300, y - 250, x + 300, y + 100, red);
     const int red_after = countPixels(after_png, x - 300, y - 250, x + 300, y + 100, red);
-    EXPECT_GT(red_after, red_before + 200) << "no red refusal at the goal (" << red_before << " -> " << red_after << ")";
+    EXPECT_GT(red_after, red_before + 200)
+        << "no red refusal at the goal (" << red_before << " -> " << red_after << ")";
     // The previous preview's thick yellow goal outline is withdrawn (its path lies under the
     // rover's body). The render view only: the Displays dock on the left has coloured icons.
     const auto yellow = [](int r, int g, int b) { return r > 200 && g > 170 && b < 90; };

@@ -22,7 +22,7 @@ using namespace rover_turn_assist;
 namespace
 {
 using Client = actionlib::SimpleActionClient<rover_turn_assist::SweepAction>;
-constexpr double INSET_M = 0.02;       // box-top cells this far inside the faces
+constexpr double INSET_M = 0.02;         // box-top cells this far inside the faces
 constexpr double OBJECT_MARGIN_M = 0.3;  // terrain cells this far from every object
 constexpr double TERRAIN_RANGE_M = 3.0;  // terrain cells within this distance of the rover
 constexpr std::size_t MIN_TOP_CELLS = 30;
@@ -40,7 +40,7 @@ double median(std::vector<double> v)
 
 struct Accuracy
 {
-  std::map<std::string, double> top_error_m;    // box: median |filtered - top| over its top cells
+  std::map<std::string, double> top_error_m;  // box: median |filtered - top| over its top cells
   std::map<std::string, std::size_t> top_cells;
   std::map<std::string, double> height_error_m;  // box or cylinder: true top - highest point seen
   std::map<std::string, double> distance_m;      // box or cylinder: from the rover's start
@@ -136,7 +136,8 @@ protected:
           if (std::fabs(lx) <= b.size_x_m / 2 - INSET_M && std::fabs(ly) <= b.size_y_m / 2 - INSET_M &&
               std::isfinite((*filtered)[i]))
             top_err[b.name].push_back(std::fabs((*filtered)[i] - top));
-          near_object |= std::fabs(lx) <= b.size_x_m / 2 + OBJECT_MARGIN_M && std::fabs(ly) <= b.size_y_m / 2 + OBJECT_MARGIN_M;
+          near_object |=
+              std::fabs(lx) <= b.size_x_m / 2 + OBJECT_MARGIN_M && std::fabs(ly) <= b.size_y_m / 2 + OBJECT_MARGIN_M;
         }
         for (const auto& c : scene.cylinders)
         {

@@ -69,7 +69,9 @@ class FakeRover
 {
 public:
   explicit FakeRover(const std::string& ns)
-    : nh_(ns), server_(nh_, "execute_maneuver", [this](const auto& goal) { execute(goal); }, false)
+    : nh_(ns),
+      server_(
+          nh_, "execute_maneuver", [this](const auto& goal) { execute(goal); }, false)
   {
     server_.start();
     preview_pub_ = nh_.advertise<rover_turn_assist::Maneuver>("maneuver_preview", 10);
@@ -91,14 +93,15 @@ public:
           typed_ = *m;
           statuses_.push_back(status_);
         });
-    plan_srv_ = nh_.advertiseService<rover_turn_assist::PlanManeuver::Request, rover_turn_assist::PlanManeuver::Response>(
-        "plan_maneuver", [this](auto& req, auto& res) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          plan_requests_.push_back(req);
-          res.error_code = rover_turn_assist::PlanManeuver::Response::OK;
-          res.maneuver = maneuver(100 + static_cast<std::uint32_t>(plan_requests_.size()), req.method);
-          return true;
-        });
+    plan_srv_ =
+        nh_.advertiseService<rover_turn_assist::PlanManeuver::Request, rover_turn_assist::PlanManeuver::Response>(
+            "plan_maneuver", [this](auto& req, auto& res) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              plan_requests_.push_back(req);
+              res.error_code = rover_turn_assist::PlanManeuver::Response::OK;
+              res.maneuver = maneuver(100 + static_cast<std::uint32_t>(plan_requests_.size()), req.method);
+              return true;
+            });
     sweep_server_.start();
   }
 
@@ -315,9 +318,8 @@ TEST(OperatorConsole, MenuConfirmationExecutesThePreviewAndReportsProgress)
   rover.preview(3);
   ASSERT_TRUE(spinUntil([&] { return rover.status()["preview_id"] == 3; }));
   rover.command("execute 2");
-  ASSERT_TRUE(spinUntil([&] {
-    return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos;
-  }));
+  ASSERT_TRUE(spinUntil(
+      [&] { return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos; }));
   rover.menu("maneuver_2", EXECUTE);
   // Replan from the menu: the preview's goal goes to plan_maneuver with the chosen method. Menu
   // feedback is handled in order, so once the replan shows, the stale Execute has been handled.
@@ -338,9 +340,8 @@ TEST(OperatorConsole, MenuConfirmationExecutesThePreviewAndReportsProgress)
   rover.command("cancel");
   ASSERT_TRUE(spinUntil([&] { return rover.status()["state"] == "idle"; }));
   rover.command("execute");
-  ASSERT_TRUE(spinUntil([&] {
-    return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos;
-  }));
+  ASSERT_TRUE(spinUntil(
+      [&] { return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos; }));
   EXPECT_EQ(rover.executed().size(), 1u);
 }
 
@@ -395,9 +396,8 @@ TEST(OperatorConsole, NewGoalWithdrawsThePreviewAndARefusalIsReported)
   EXPECT_NE(rover.status()["message"].get<std::string>().find("preview 30 withdrawn"), std::string::npos)
       << rover.status()["message"];
   rover.command("execute 30");
-  ASSERT_TRUE(spinUntil([&] {
-    return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos;
-  }));
+  ASSERT_TRUE(spinUntil(
+      [&] { return rover.status()["message"].get<std::string>().find("execute refused") != std::string::npos; }));
 
   rover.refuse("goal is on ground the rover has not seen yet: request a sweep");
   ASSERT_TRUE(spinUntil([&] { return rover.typed().refusal_code != 0; }));

@@ -58,7 +58,8 @@ void expectedPoses(const urdf::Model& model, const urdf::LinkConstSharedPtr& lin
 void expectPty(const std::string& link_path)
 {
   ASSERT_FALSE(link_path.empty());
-  struct stat st{};
+  struct stat st
+  {};
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
   while (::lstat(link_path.c_str(), &st) != 0 && ros::WallTime::now() < deadline)
     ros::WallDuration(0.05).sleep();
@@ -89,9 +90,9 @@ TEST(TfTree, EveryLinkMatchesTheUrdf)
   ASSERT_TRUE(model.initParam("robot_description"));
   std::map<std::string, Eigen::Isometry3d> expected;
   expectedPoses(model, model.getLink("base_link"), Eigen::Isometry3d::Identity(), expected);
-  for (const char* name : {"chassis", "tilt_base", "laser", "rear_left_wheel", "rear_right_wheel",
-                           "front_left_steering_link", "front_right_steering_link", "front_left_wheel",
-                           "front_right_wheel"})
+  for (const char* name :
+       {"chassis", "tilt_base", "laser", "rear_left_wheel", "rear_right_wheel", "front_left_steering_link",
+        "front_right_steering_link", "front_left_wheel", "front_right_wheel"})
     ASSERT_TRUE(expected.count(name)) << name << " is not below base_link in the URDF";
 
   ros::Publisher joints = nh.advertise<sensor_msgs::JointState>("joint_states", 1);
@@ -124,8 +125,7 @@ TEST(TfTree, EveryLinkMatchesTheUrdf)
           actual[name] = got;
       }
       catch (const tf2::TransformException&)
-      {
-      }
+      {}
     }
   }
   for (const auto& [name, T] : expected)

@@ -25,10 +25,7 @@ namespace
 volatile std::sig_atomic_t stop = 0;
 void onSignal(int) { stop = 1; }
 
-double now()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // Ranges vary with the scan index k and the step; some steps carry error codes 0 and 7.
 void pattern(double step0_s, rover_turn_assist::sim::UrgRawScan& raw)
@@ -70,8 +67,9 @@ int main(int argc, char** argv)
       continue;  // roslaunch's __name:= / __log:= remappings
     if (a == "--stuck-streaming" || a == "--vv-quirk" || a == "--stuck-tm")
     {
-      (a == "--stuck-streaming" ? faults.stuck_streaming : a == "--vv-quirk" ? faults.vv_quirk : faults.stuck_tm_mode) =
-          true;
+      (a == "--stuck-streaming" ? faults.stuck_streaming
+       : a == "--vv-quirk"      ? faults.vv_quirk
+                                : faults.stuck_tm_mode) = true;
       continue;
     }
     if (i + 1 >= argc)

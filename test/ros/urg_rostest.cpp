@@ -192,7 +192,8 @@ TEST_F(UrgRos, StreamingScansEqualTheEmulatorsTruthAt10Hz)
     // (whatever the load did to the emulator's schedule), mapped with the estimated drift.
     const double dt = (scans[i].header.stamp - scans[i - 1].header.stamp).toSec();
     const double sensor_dt = (static_cast<double>(truth[static_cast<std::size_t>(idx[i])].ts) -
-                              truth[static_cast<std::size_t>(idx[i - 1])].ts) / 1000.0;
+                              truth[static_cast<std::size_t>(idx[i - 1])].ts) /
+                             1000.0;
     EXPECT_NEAR(dt, sensor_dt, 0.002) << i;
   }
   ASSERT_TRUE(waitFor(10.0, [&] { return diag_count_ > 0 && diagValue("scans published") > 0; }));
@@ -320,7 +321,8 @@ TEST_F(UrgRos, StopAndScanSweepPublishesOneScanPerAngle)
     // From the last joint state before the first ray to the first one after the last ray (tf
     // interpolates between them; under sanitizers the simulator's telemetry can pause for a whole
     // scan while it computes one), every joint state reports the scan's angle.
-    const auto after_from = std::find_if(joints.begin(), joints.end(), [&](const auto& js) { return js.header.stamp > from; });
+    const auto after_from =
+        std::find_if(joints.begin(), joints.end(), [&](const auto& js) { return js.header.stamp > from; });
     const auto after_to = std::find_if(after_from, joints.end(), [&](const auto& js) { return js.header.stamp >= to; });
     ASSERT_NE(after_to, joints.end()) << "scan " << k;
     for (auto js = std::prev(after_from); js != std::next(after_to); ++js)
@@ -328,7 +330,8 @@ TEST_F(UrgRos, StopAndScanSweepPublishesOneScanPerAngle)
     // robot_state_publisher passes on at most one joint state per 20 ms (its default): the servo
     // must still stand there in the first one that late, so tf has it after the last ray.
     const ros::Time held = to + ros::Duration(0.02);
-    const auto after = std::find_if(joints.begin(), joints.end(), [&](const auto& js) { return js.header.stamp >= held; });
+    const auto after =
+        std::find_if(joints.begin(), joints.end(), [&](const auto& js) { return js.header.stamp >= held; });
     ASSERT_NE(after, joints.end());
     EXPECT_NEAR(after->position.at(0), angles[k], 0.01) << "scan " << k << ": the next move leaks into its rays";
   }

@@ -17,11 +17,11 @@ struct LinkStats
 {
   std::uint64_t frames_ok = 0;
   std::uint64_t crc_errors = 0;
-  std::uint64_t length_errors = 0;     ///< LEN too large or wrong for the id, undecodable payload
-  std::uint64_t unknown_ids = 0;       ///< valid CRC, id the host does not expect from the C167
-  std::uint64_t sequence_gaps = 0;     ///< C167 SEQ not the previous + 1
-  std::uint64_t garbage_bytes = 0;     ///< bytes outside any frame
-  std::uint64_t nacks = 0;             ///< NACKs received
+  std::uint64_t length_errors = 0;  ///< LEN too large or wrong for the id, undecodable payload
+  std::uint64_t unknown_ids = 0;    ///< valid CRC, id the host does not expect from the C167
+  std::uint64_t sequence_gaps = 0;  ///< C167 SEQ not the previous + 1
+  std::uint64_t garbage_bytes = 0;  ///< bytes outside any frame
+  std::uint64_t nacks = 0;          ///< NACKs received
   std::uint64_t telemetry_frames = 0;
 };
 

@@ -12,17 +12,17 @@ namespace rover_turn_assist::base_protocol
 /// One segment as received (fields of rover_turn_assist/ManeuverSegment, without ROS types).
 struct ManeuverSegmentSpec
 {
-  std::uint8_t type = 0;        ///< 0 = ARC, 1 = STRAIGHT
-  std::int8_t direction = 1;    ///< +1 forward, -1 reverse
-  double steering_rad = 0.0;    ///< virtual centre-wheel angle
-  double curvature_1pm = 0.0;   ///< tan(steering) / wheelbase, signed
-  double length_m = 0.0;        ///< >= 0
+  std::uint8_t type = 0;       ///< 0 = ARC, 1 = STRAIGHT
+  std::int8_t direction = 1;   ///< +1 forward, -1 reverse
+  double steering_rad = 0.0;   ///< virtual centre-wheel angle
+  double curvature_1pm = 0.0;  ///< tan(steering) / wheelbase, signed
+  double length_m = 0.0;       ///< >= 0
 };
 
 /// A segment ready for the C167.
 struct PlannedSegment
 {
-  double distance_m = 0.0;    ///< signed (reverse < 0), |distance| >= 1 mm
+  double distance_m = 0.0;  ///< signed (reverse < 0), |distance| >= 1 mm
   double steering_rad = 0.0;
   double curvature_1pm = 0.0;  ///< tan(steering_rad) / wheelbase
 };
@@ -31,7 +31,7 @@ struct PlannedSegment
 struct ManeuverLimits
 {
   double wheelbase_m = 0.4;
-  double max_steering_rad = 0.45;      ///< virtual centre wheel
+  double max_steering_rad = 0.45;  ///< virtual centre wheel
   /// |tan(steering)/wheelbase - curvature| allowed between the two fields of a segment [1/m]
   double curvature_consistency_1pm = 1e-3;
 };
@@ -40,7 +40,8 @@ struct ManeuverLimits
 /// dropped. @throw DataError naming the first bad segment (index, field, value, limit): non-finite
 /// values, negative length, bad type/direction, |steering| or |curvature| above the limits,
 /// curvature inconsistent with steering, a STRAIGHT with non-zero steering, or nothing to drive.
-std::vector<PlannedSegment> planManeuver(const std::vector<ManeuverSegmentSpec>& segments, const ManeuverLimits& limits);
+std::vector<PlannedSegment> planManeuver(const std::vector<ManeuverSegmentSpec>& segments,
+                                         const ManeuverLimits& limits);
 
 /// Total path length of the plan [m].
 double planLength(const std::vector<PlannedSegment>& plan);

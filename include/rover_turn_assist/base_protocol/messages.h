@@ -158,20 +158,20 @@ struct Nack
 struct Telemetry
 {
   static constexpr MessageId ID = MessageId::TELEMETRY;
-  std::uint32_t time_ms = 0;         ///< C167 clock
-  std::int32_t ticks_left = 0;       ///< rear-left encoder, cumulative, forward positive
-  std::int32_t ticks_right = 0;      ///< rear-right encoder
-  double steering_rad = 0.0;         ///< steering feedback, virtual centre wheel
-  double servo_rad = 0.0;            ///< tilt servo angle, positive = laser up
-  double gyro_z_rad_s = 0.0;         ///< body yaw rate, counter-clockwise positive
-  double pitch_rad = 0.0;            ///< inclinometer, positive = nose down
-  double roll_rad = 0.0;             ///< inclinometer, positive = left side up
-  double battery_v = 0.0;            ///< wire: mV
-  std::uint16_t faults = 0;          ///< fault:: bits
-  std::uint8_t status = 0;           ///< status:: bits
-  std::uint8_t queue_length = 0;     ///< segments waiting (not counting the active one)
-  std::uint16_t active_segment_id = 0;  ///< 0 = none
-  double active_progress_m = 0.0;    ///< distance driven in the active segment (magnitude; wire: mm)
+  std::uint32_t time_ms = 0;                    ///< C167 clock
+  std::int32_t ticks_left = 0;                  ///< rear-left encoder, cumulative, forward positive
+  std::int32_t ticks_right = 0;                 ///< rear-right encoder
+  double steering_rad = 0.0;                    ///< steering feedback, virtual centre wheel
+  double servo_rad = 0.0;                       ///< tilt servo angle, positive = laser up
+  double gyro_z_rad_s = 0.0;                    ///< body yaw rate, counter-clockwise positive
+  double pitch_rad = 0.0;                       ///< inclinometer, positive = nose down
+  double roll_rad = 0.0;                        ///< inclinometer, positive = left side up
+  double battery_v = 0.0;                       ///< wire: mV
+  std::uint16_t faults = 0;                     ///< fault:: bits
+  std::uint8_t status = 0;                      ///< status:: bits
+  std::uint8_t queue_length = 0;                ///< segments waiting (not counting the active one)
+  std::uint16_t active_segment_id = 0;          ///< 0 = none
+  double active_progress_m = 0.0;               ///< distance driven in the active segment (magnitude; wire: mm)
   std::uint16_t last_completed_segment_id = 0;  ///< 0 = none since HELLO
 };
 

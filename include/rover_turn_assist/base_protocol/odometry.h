@@ -30,14 +30,14 @@ void frontWheelAngles(double steering_rad, double wheelbase_m, double track_m, d
 /// What the odometry knows after the last accepted telemetry sample.
 struct OdometryState
 {
-  PlanarPose pose;               ///< in the odometry frame (starts at 0, 0, 0)
-  double speed_mps = 0.0;        ///< rear-axle midpoint, from the encoders
-  double yaw_rate_rad_s = 0.0;   ///< from the gyro
-  double rear_left_m = 0.0;      ///< wheel path lengths since start (for the wheel joints)
+  PlanarPose pose;              ///< in the odometry frame (starts at 0, 0, 0)
+  double speed_mps = 0.0;       ///< rear-axle midpoint, from the encoders
+  double yaw_rate_rad_s = 0.0;  ///< from the gyro
+  double rear_left_m = 0.0;     ///< wheel path lengths since start (for the wheel joints)
   double rear_right_m = 0.0;
   double front_left_m = 0.0;
   double front_right_m = 0.0;
-  double distance_m = 0.0;       ///< total path length driven (magnitude)
+  double distance_m = 0.0;  ///< total path length driven (magnitude)
   /// Variance added by link outages on top of the distance-driven model (poseStdDev): the one-arc
   /// model's error of each bridged outage, the unknown motion before each fresh reference.
   double outage_variance_xy_m2 = 0.0;
@@ -57,8 +57,8 @@ PoseStdDev poseStdDev(const OdometryState& state);
 /// What bridging a link outage may assume (docs/base_protocol.md, "Odometry across link outages").
 struct OutageLimits
 {
-  double max_speed_mps = 0.5;        ///< fastest the rover is ever driven (either direction)
-  double max_curvature_1pm = 1.2;    ///< tan(max steering) / wheelbase
+  double max_speed_mps = 0.5;      ///< fastest the rover is ever driven (either direction)
+  double max_curvature_1pm = 1.2;  ///< tan(max steering) / wheelbase
   /// Most the rover can move between the last sample and its watchdog stop: the position
   /// uncertainty a fresh reference adds (the motion it forgets).
   double unknown_motion_m = 0.3;
@@ -78,8 +78,8 @@ struct OutageJoin
     IMPLAUSIBLE   ///< a wheel moved more than the rover can drive in the outage: a fresh reference
   };
   Kind kind = Kind::BRIDGED;
-  double duration_s = 0.0;     ///< C167 clock between the two samples (host clock for POWER_CYCLE)
-  double left_m = 0.0;         ///< encoder differences (rear wheels, signed)
+  double duration_s = 0.0;  ///< C167 clock between the two samples (host clock for POWER_CYCLE)
+  double left_m = 0.0;      ///< encoder differences (rear wheels, signed)
   double right_m = 0.0;
   double model_error_m = 0.0;  ///< BRIDGED: bound of the one-arc model's position error
 };

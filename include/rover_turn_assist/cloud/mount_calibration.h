@@ -40,7 +40,7 @@ struct MountCalibrationConfig
 struct TiltedPoint
 {
   Eigen::Vector3d point_base = Eigen::Vector3d::Zero();  ///< in base_link [m]
-  double tilt_rad = 0.0;                                  ///< tilt_joint position [rad]
+  double tilt_rad = 0.0;                                 ///< tilt_joint position [rad]
 };
 
 /// Outcome of one calibration (fields as in srv/CalibrateMount.srv).
@@ -53,7 +53,7 @@ struct MountCalibrationResult
   double yaw_rad = 0.0;         ///< misalignment about the laser's z axis (thesis beta) [rad]
   double height_error_m = 0.0;  ///< floor height seen through the model minus 0 (the servo axis is this much lower) [m]
   double residual_rms_m = 0.0;  ///< RMS distance of the floor inliers from the floor after the correction [m]
-  std::size_t inlier_count = 0; ///< floor inliers
+  std::size_t inlier_count = 0;  ///< floor inliers
 
   /// The correction to compose with the model's (composeCorrection).
   MountCorrection correction() const;

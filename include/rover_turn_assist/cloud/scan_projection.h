@@ -21,8 +21,8 @@ struct ScanRays
 struct SweepPoint
 {
   float x = 0.0f, y = 0.0f, z = 0.0f;  ///< position in the cloud's fixed frame [m]
-  float tilt_rad = 0.0f;                ///< tilt_joint position when the ray was measured [rad]
-  float time_offset_s = 0.0f;           ///< ray time minus the reference stamp (scan or sweep) [s]
+  float tilt_rad = 0.0f;               ///< tilt_joint position when the ray was measured [rad]
+  float time_offset_s = 0.0f;          ///< ray time minus the reference stamp (scan or sweep) [s]
 };
 
 /// Laser pose and tilt at the first and the last ray of a scan; rays in between are interpolated

@@ -33,8 +33,8 @@ class SweepAssembler
 public:
   struct Config
   {
-    double sweep_wait_s = 1.0;            ///< longest wait for a sweep's scans after its SweepSpec [s]
-    std::size_t max_buffered_scans = 1000; ///< oldest scans are discarded beyond this
+    double sweep_wait_s = 1.0;              ///< longest wait for a sweep's scans after its SweepSpec [s]
+    std::size_t max_buffered_scans = 1000;  ///< oldest scans are discarded beyond this
 
     /// @throw ConfigError naming the bad value (sweep_wait_s finite and >= 0, max_buffered_scans > 0).
     void validate() const;

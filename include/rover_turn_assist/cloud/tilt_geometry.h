@@ -12,8 +12,8 @@ namespace rover_turn_assist::cloud
 /// Thesis frame O1 (sensor, rotating) = the laser frame, on laser_mount_joint.
 struct TiltUnitModel
 {
-  Eigen::Matrix3d R_base_servo = Eigen::Matrix3d::Identity();  ///< orientation of O2 in base_link
-  Eigen::Vector3d servo_origin_base_m = Eigen::Vector3d::Zero(); ///< O2 in base_link; z is the thesis' h [m]
+  Eigen::Matrix3d R_base_servo = Eigen::Matrix3d::Identity();     ///< orientation of O2 in base_link
+  Eigen::Vector3d servo_origin_base_m = Eigen::Vector3d::Zero();  ///< O2 in base_link; z is the thesis' h [m]
   /// Thesis [a, b, c]: laser origin O1 in the rotating servo frame (laser_mount_joint's xyz) [m].
   Eigen::Vector3d offset_abc_m = Eigen::Vector3d::Zero();
   /// Misalignment of the sensor relative to the servo axis (laser_mount_joint's rotation; thesis

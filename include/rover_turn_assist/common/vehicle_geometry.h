@@ -9,19 +9,19 @@ namespace rover_turn_assist::common
 /// radians, expressed in base_link (rear-axle midpoint on the ground, x forward, z up).
 struct VehicleGeometry
 {
-  double wheelbase_m = 0.0;         ///< rear axle to front steering axis
-  double track_m = 0.0;             ///< distance between the left and right wheel centres
+  double wheelbase_m = 0.0;  ///< rear axle to front steering axis
+  double track_m = 0.0;      ///< distance between the left and right wheel centres
   double wheel_radius_m = 0.0;
-  double max_steering_rad = 0.0;    ///< smallest magnitude of the steering joint limits
-  double footprint_min_x_m = 0.0;   ///< chassis box extent along x (negative: behind the rear axle)
+  double max_steering_rad = 0.0;   ///< smallest magnitude of the steering joint limits
+  double footprint_min_x_m = 0.0;  ///< chassis box extent along x (negative: behind the rear axle)
   double footprint_max_x_m = 0.0;
   double footprint_half_width_m = 0.0;
   double ground_clearance_m = 0.0;  ///< lowest point of the chassis box above the ground
   double height_m = 0.0;            ///< highest point of any collision geometry above the ground
-  Eigen::Isometry3d T_base_tilt_base = Eigen::Isometry3d::Identity();  ///< servo housing in base_link
+  Eigen::Isometry3d T_base_tilt_base = Eigen::Isometry3d::Identity();   ///< servo housing in base_link
   Eigen::Isometry3d T_tilt_base_tilt0 = Eigen::Isometry3d::Identity();  ///< tilt_joint's origin: tilt_link at tilt 0
-  Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitY();  ///< tilt_joint axis in tilt_link
-  Eigen::Isometry3d T_tilt_laser = Eigen::Isometry3d::Identity();  ///< laser in tilt_link (laser_mount_joint)
+  Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitY();                 ///< tilt_joint axis in tilt_link
+  Eigen::Isometry3d T_tilt_laser = Eigen::Isometry3d::Identity();       ///< laser in tilt_link (laser_mount_joint)
   double tilt_min_rad = 0.0;
   double tilt_max_rad = 0.0;
 

@@ -21,20 +21,21 @@ struct Point3f
 /// Binning, fusion and classification settings (YAML section elevation_mapper, see docs/elevation.md).
 struct GridConfig
 {
-  double resolution_m = 0.01;     ///< cell edge (thesis: 1 cm)
-  double length_x_m = 8.0;        ///< map extent along x (node; the CLI sizes the grid from the cloud)
+  double resolution_m = 0.01;  ///< cell edge (thesis: 1 cm)
+  double length_x_m = 8.0;     ///< map extent along x (node; the CLI sizes the grid from the cloud)
   double length_y_m = 8.0;
-  bool fuse_sweeps = false;       ///< false: each sweep replaces the map (thesis); true: inverse-variance fusion
-  double mahalanobis_threshold = 2.5;   ///< gate |z - h| / sigma for fusion (elevation_mapping)
-  double point_noise_m = 0.028;         ///< height noise of one point (URG-04LX range noise, libpointmatcher model)
-  double min_variance_m2 = 9.0e-6;      ///< clamp of the estimate variance
+  bool fuse_sweeps = false;            ///< false: each sweep replaces the map (thesis); true: inverse-variance fusion
+  double mahalanobis_threshold = 2.5;  ///< gate |z - h| / sigma for fusion (elevation_mapping)
+  double point_noise_m = 0.028;        ///< height noise of one point (URG-04LX range noise, libpointmatcher model)
+  double min_variance_m2 = 9.0e-6;     ///< clamp of the estimate variance
   double max_variance_m2 = 9.0e-4;
   double multi_height_noise_m2 = 9.0e-6;  ///< added to a cell whose new sweep fails the gate
-  double vertical_spread_m = 0.10;      ///< tau: max - min above this (and the variance test) -> not from above
-  double vertical_std_m = 0.03;         ///< point-height standard deviation above which a spread cell is vertical
-  double interval_join_m = 0.10;        ///< sorted heights closer than this form one interval
-  double gap_clearance_m = 0.5;         ///< a gap taller than this is an overhang (rover height + margin)
-  double overhang_search_m = 0.10;      ///< a cell floating more than gap_clearance above the floor this close to a GAP cell is one too
+  double vertical_spread_m = 0.10;        ///< tau: max - min above this (and the variance test) -> not from above
+  double vertical_std_m = 0.03;           ///< point-height standard deviation above which a spread cell is vertical
+  double interval_join_m = 0.10;          ///< sorted heights closer than this form one interval
+  double gap_clearance_m = 0.5;           ///< a gap taller than this is an overhang (rover height + margin)
+  double overhang_search_m =
+      0.10;  ///< a cell floating more than gap_clearance above the floor this close to a GAP cell is one too
   /// Fusion: a remembered or driven-over cell whose horizontal uncertainty relative to the rover
   /// (grown by the odometry since it was measured or driven over) exceeds this is forgotten.
   double max_remembered_sigma_m = 0.10;
@@ -59,10 +60,10 @@ struct OdometrySample
 struct BinningStats
 {
   std::size_t accepted = 0;
-  std::size_t non_finite = 0;   ///< NaN or infinite coordinates (skipped)
-  std::size_t outside = 0;      ///< outside the grid (skipped)
+  std::size_t non_finite = 0;  ///< NaN or infinite coordinates (skipped)
+  std::size_t outside = 0;     ///< outside the grid (skipped)
   std::size_t cells_updated = 0;
-  std::size_t cells_rejected = 0;  ///< fusion: sweep mean failed the Mahalanobis gate (lower than the estimate)
+  std::size_t cells_rejected = 0;    ///< fusion: sweep mean failed the Mahalanobis gate (lower than the estimate)
   std::size_t cells_overridden = 0;  ///< fusion: sweep mean above the gate, replaced the estimate
 };
 
@@ -126,7 +127,8 @@ private:
   void allocate();
   void resetCell(std::size_t s);
   std::size_t storageIndex(int cx, int cy) const;
-  void classifySweepCell(const float* z_sorted, std::size_t n, float& gap_floor, float& ceiling, std::int8_t& cls) const;
+  void classifySweepCell(const float* z_sorted, std::size_t n, float& gap_floor, float& ceiling,
+                         std::int8_t& cls) const;
   /// Called by toMap() when a cell has class GAP.
   void inferOverhangs(ElevationMap& map) const;
 
@@ -144,9 +146,9 @@ private:
     std::uint32_t count = 0;
     float seen_pos_sigma = 0.0f, seen_yaw_sigma = 0.0f;  ///< odometry sigmas when last measured
     float drove_pos_sigma = NAN, drove_yaw_sigma = NAN;  ///< odometry sigmas when last driven over, NaN = never
-    std::uint16_t drove_inset_mm = 0;  ///< how far inside the footprint it lay then
-    std::int8_t cls = -1;  ///< CellClass, -1 = empty
-    bool measured_now = false;  ///< in the last sweep
+    std::uint16_t drove_inset_mm = 0;                    ///< how far inside the footprint it lay then
+    std::int8_t cls = -1;                                ///< CellClass, -1 = empty
+    bool measured_now = false;                           ///< in the last sweep
   };
   static_assert(sizeof(Cell) == 64, "one cache line per cell");
   /// A point of the sweep by its cell (storage index).
@@ -161,8 +163,8 @@ private:
 
   OdometrySample odometry_;
   float pos_sigma_ = 0.0f, yaw_sigma_ = 0.0f;  ///< the odometry's standard deviations now (as cells store them)
-  std::vector<Cell> cells_;  ///< replace mode: only the cells in last_touched_ are current
-  std::vector<std::uint32_t> last_touched_;  ///< the last sweep's cells, ascending
+  std::vector<Cell> cells_;                    ///< replace mode: only the cells in last_touched_ are current
+  std::vector<std::uint32_t> last_touched_;    ///< the last sweep's cells, ascending
   /// Sweep scratch, sized by the largest sweep so far.
   std::vector<CellPoint> points_, points_tmp_;
   std::vector<float> cell_z_;

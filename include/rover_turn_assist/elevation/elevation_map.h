@@ -12,19 +12,23 @@ namespace rover_turn_assist::elevation
 /// Layer names written by ElevationGrid::toMap(), FilterChain::apply() and computeTraversability().
 namespace layer
 {
-inline const std::string MEAN = "mean";                   ///< [m] thesis average of the point heights (fused estimate when fusing)
-inline const std::string VARIANCE = "variance";           ///< [m^2] spread of the point heights (Welford, n-1; 0 for one point)
-inline const std::string COUNT = "count";                 ///< points accumulated in the cell
-inline const std::string MIN = "min";                     ///< [m] lowest point height
-inline const std::string MAX = "max";                     ///< [m] highest point height
-inline const std::string ESTIMATE_VARIANCE = "estimate_variance";  ///< [m^2] variance of the height estimate (noise model)
-inline const std::string GAP_FLOOR = "gap_floor";         ///< [m] lowest traversable elevation under an overhang (GAP cells only)
-inline const std::string CEILING = "ceiling";             ///< [m] bottom of the surface above the cell's lowest gap (VERTICAL/GAP cells)
-inline const std::string ELEVATION = "elevation";         ///< [m] class-aware height: mean, max (vertical) or gap_floor (gap)
-inline const std::string FILTERED = "filtered";           ///< [m] elevation after the filter chain
-inline const std::string CLASS = "class";                 ///< CellClass as a float, NaN = no data
-inline const std::string MOTION_VARIANCE = "motion_variance";  ///< [m^2] horizontal uncertainty grown by the motion since measured (fusion)
-inline const std::string KNOWLEDGE = "knowledge";         ///< Knowledge as a float: where a cell's height comes from
+inline const std::string MEAN = "mean";  ///< [m] thesis average of the point heights (fused estimate when fusing)
+inline const std::string VARIANCE = "variance";  ///< [m^2] spread of the point heights (Welford, n-1; 0 for one point)
+inline const std::string COUNT = "count";        ///< points accumulated in the cell
+inline const std::string MIN = "min";            ///< [m] lowest point height
+inline const std::string MAX = "max";            ///< [m] highest point height
+inline const std::string ESTIMATE_VARIANCE =
+    "estimate_variance";  ///< [m^2] variance of the height estimate (noise model)
+inline const std::string GAP_FLOOR =
+    "gap_floor";  ///< [m] lowest traversable elevation under an overhang (GAP cells only)
+inline const std::string CEILING =
+    "ceiling";  ///< [m] bottom of the surface above the cell's lowest gap (VERTICAL/GAP cells)
+inline const std::string ELEVATION = "elevation";  ///< [m] class-aware height: mean, max (vertical) or gap_floor (gap)
+inline const std::string FILTERED = "filtered";    ///< [m] elevation after the filter chain
+inline const std::string CLASS = "class";          ///< CellClass as a float, NaN = no data
+inline const std::string MOTION_VARIANCE =
+    "motion_variance";  ///< [m^2] horizontal uncertainty grown by the motion since measured (fusion)
+inline const std::string KNOWLEDGE = "knowledge";  ///< Knowledge as a float: where a cell's height comes from
 }  // namespace layer
 
 /// Why a cell is known or unknown, stored as floats in layer::KNOWLEDGE (never NaN). The mapper
@@ -55,8 +59,8 @@ enum class CellClass : int
 struct GridGeometry
 {
   double resolution_m = 0.01;
-  int width = 0;   ///< cells along x
-  int height = 0;  ///< cells along y
+  int width = 0;            ///< cells along x
+  int height = 0;           ///< cells along y
   double origin_x_m = 0.0;  ///< lower-left corner of cell (0,0) in the map frame
   double origin_y_m = 0.0;
 

@@ -65,7 +65,8 @@ public:
   /// Run every filter in order. @throw DataError if the map lacks a needed layer.
   void apply(ElevationMap& map) const;
   /// Run one filter of the chain (by index) from in to out, e.g. for benchmarks.
-  void applyOne(std::size_t index, const ElevationMap& map, const std::vector<float>& in, std::vector<float>& out) const;
+  void applyOne(std::size_t index, const ElevationMap& map, const std::vector<float>& in,
+                std::vector<float>& out) const;
   std::size_t size() const { return filters_.size(); }
   const std::vector<std::string>& names() const { return names_; }
 

@@ -15,8 +15,8 @@ namespace rover_turn_assist::elevation
 /// gap: that gap stays unknown. Only input cells bracket (a filled cell never bridges another
 /// gap); cells outside every bracket stay unknown, so the edge of the seen area does not grow.
 /// @param out resized to in.size(). @throw DataError if in does not match the geometry.
-void fillScanGaps(const GridGeometry& geometry, const std::vector<float>& in, double max_gap_m,
-                  double max_difference_m, std::vector<float>& out);
+void fillScanGaps(const GridGeometry& geometry, const std::vector<float>& in, double max_gap_m, double max_difference_m,
+                  std::vector<float>& out);
 
 /// Why each cell is known or unknown after the filter chain (layer::KNOWLEDGE values): MEASURED
 /// where the sweep put points (count > 0), INTERPOLATED where the chain filled a height without

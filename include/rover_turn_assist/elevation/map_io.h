@@ -13,7 +13,8 @@ namespace rover_turn_assist::elevation
 /// traversability.pgm: 0 = lethal, 254 = below lethal, 205 = unknown (trinary, negate 0).
 /// @throw IoError naming the path if a directory or file cannot be written.
 /// @throw DataError if the grid's geometry differs from the map's.
-void writeMapDirectory(const std::string& directory, const ElevationMap& map, const common::OccupancyGrid& traversability);
+void writeMapDirectory(const std::string& directory, const ElevationMap& map,
+                       const common::OccupancyGrid& traversability);
 
 /// A colour-mapped hillshade of a height layer (BGR, 8 bit, row 0 = highest y); unknown cells
 /// are dark grey. Display only: heights are never read back from it.

@@ -46,7 +46,7 @@ public:
     ElevationMap map;
     common::OccupancyGrid traversability;
     common::OccupancyGrid knowledge;  ///< layer::KNOWLEDGE as knowledgeGrid() values (ground_knowledge)
-    ShadowStats shadows;  ///< zero without the laser origin
+    ShadowStats shadows;              ///< zero without the laser origin
   };
   /// Snapshot (with layer::KNOWLEDGE: MEASURED where the grid holds points, else NEVER_SEEN),
   /// filter and classify; with the robot's pose (in frame_id) the configured assumed-free areas

@@ -25,8 +25,8 @@ namespace rover_turn_assist::elevation
 /// it: a wall face split between two cells leaves false gaps in each, the neighbour fills them.
 struct TraversabilityConfig
 {
-  double max_step_m = 0.05;        ///< climbable step
-  double step_window_m = 0.15;     ///< radius of the window the step is measured in
+  double max_step_m = 0.05;     ///< climbable step
+  double step_window_m = 0.15;  ///< radius of the window the step is measured in
   double max_slope_rad = 0.35;
   double max_roughness_m = 0.03;   ///< RMS deviation from the local plane
   double slope_window_m = 0.05;    ///< half size of the slope/roughness window (plane fit)
@@ -76,6 +76,5 @@ common::OccupancyGrid gridLike(const ElevationMap& map, std::int8_t fill);
 /// @return a grid with the map's geometry and frame, identity orientation.
 /// @throw DataError if the map lacks the elevation or class layer.
 common::OccupancyGrid computeTraversability(ElevationMap& map, const TraversabilityConfig& config,
-                                            const std::vector<RobotBox>& assumed_free = {},
-                                            const RobotPose& pose = {});
+                                            const std::vector<RobotBox>& assumed_free = {}, const RobotPose& pose = {});
 }  // namespace rover_turn_assist::elevation

@@ -43,12 +43,12 @@ struct JiangConfiguration
 
 struct JiangTransfer
 {
-  std::size_t from = 0;       ///< index into JiangReport::configurations
+  std::size_t from = 0;  ///< index into JiangReport::configurations
   std::size_t to = 0;
   TransferKind kind = TransferKind::Direct;
   double steering_rad = 0.0;  ///< largest steering its arcs use: the limit, or a gentler retry (reversals: full lock)
   double length_m = 0.0;
-  int cusps = 0;              ///< direction changes inside the transfer
+  int cusps = 0;  ///< direction changes inside the transfer
 };
 
 struct JiangReport
@@ -60,10 +60,10 @@ struct JiangReport
 struct JiangResult
 {
   bool ok = false;
-  Path path;                      ///< start -> goal when ok
-  JiangReport report;             ///< of the holonomic path used (of the last one tried on failure)
-  std::size_t holonomic_index = 0;///< which of the paths given was used (0-based)
-  std::string message;            ///< "jiang: holonomic path 2/3, 4 direct, ..." or every path's failure reason
+  Path path;                        ///< start -> goal when ok
+  JiangReport report;               ///< of the holonomic path used (of the last one tried on failure)
+  std::size_t holonomic_index = 0;  ///< which of the paths given was used (0-based)
+  std::string message;              ///< "jiang: holonomic path 2/3, 4 direct, ..." or every path's failure reason
 };
 
 /// Swept width of the rover turning at steering angle alpha (thesis eq. 4.4, corrected; see

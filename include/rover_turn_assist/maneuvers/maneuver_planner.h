@@ -61,10 +61,10 @@ struct ManeuverMetrics
 struct ManeuverResult
 {
   ManeuverError error = ManeuverError::NoPath;
-  std::string message;          ///< why it failed, or which holonomic path / method was used
-  Method method = Method::Auto; ///< the method that produced the path (never Auto on success)
+  std::string message;           ///< why it failed, or which holonomic path / method was used
+  Method method = Method::Auto;  ///< the method that produced the path (never Auto on success)
   Path path;
-  Waypoints holonomic;          ///< the holonomic path the maneuver follows (empty for direct methods)
+  Waypoints holonomic;  ///< the holonomic path the maneuver follows (empty for direct methods)
   ManeuverMetrics metrics;
 };
 

@@ -36,11 +36,11 @@ enum class SegmentType
 struct Segment
 {
   SegmentType type = SegmentType::Straight;
-  int direction = 1;            ///< +1 forward, -1 reverse
-  double steering_rad = 0.0;    ///< virtual centre-wheel angle, positive = left, atan(wheelbase * curvature)
-  double curvature_1pm = 0.0;   ///< signed path curvature [1/m], positive = turning left when driving forward
-  double length_m = 0.0;        ///< >= 0 [m]
-  Pose2 start;                  ///< pose at the segment start
+  int direction = 1;           ///< +1 forward, -1 reverse
+  double steering_rad = 0.0;   ///< virtual centre-wheel angle, positive = left, atan(wheelbase * curvature)
+  double curvature_1pm = 0.0;  ///< signed path curvature [1/m], positive = turning left when driving forward
+  double length_m = 0.0;       ///< >= 0 [m]
+  Pose2 start;                 ///< pose at the segment start
 };
 
 /// Pose reached after driving a signed distance along a circle of curvature from `from` (exact, closed form).

@@ -7,8 +7,8 @@
 namespace rover_turn_assist::maneuvers
 {
 /// Exit codes of plan_tool.
-constexpr int EXIT_FOUND = 0;    ///< a path was found
-constexpr int EXIT_NO_PATH = 1;  ///< valid input, no path (the JSON is still written)
+constexpr int EXIT_FOUND = 0;      ///< a path was found
+constexpr int EXIT_NO_PATH = 1;    ///< valid input, no path (the JSON is still written)
 constexpr int EXIT_BAD_INPUT = 2;  ///< bad arguments, unreadable files, unknown method, invalid start/goal
 
 /// Run plan_tool with its command-line arguments (without the program name). Writes the JSON

@@ -42,8 +42,8 @@ private:
   VehicleModel vehicle_;
   ReferencePoint ref_;
   BlockedMask headings_;
-  int sub_;         ///< probes per cell side
-  double probe_m_;  ///< probe width
+  int sub_;                                        ///< probes per cell side
+  double probe_m_;                                 ///< probe width
   std::optional<FootprintChecker> probe_, block_;  ///< shrunk for a probe, and for 2 x 2 of them x 2 bins
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> cache_;  ///< by window centre node
   int windows_analysed_ = 0;

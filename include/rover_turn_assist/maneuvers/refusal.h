@@ -22,7 +22,8 @@ const char* toString(RefusedBy part);
 struct Refusal
 {
   RefusedBy refused_by = RefusedBy::Input;
-  std::string reason;  ///< one line in plain words, e.g. "goal is on ground the rover has not seen yet: request a sweep"
+  std::string
+      reason;  ///< one line in plain words, e.g. "goal is on ground the rover has not seen yet: request a sweep"
 };
 
 /// Explains a failed plan. Precondition: error != Ok.

@@ -27,8 +27,8 @@ struct VehicleModel
 {
   double wheelbase_m = 0.0;
   double max_steering_rad = 0.0;
-  double min_radius_m = 0.0;            ///< rho = wheelbase / tan(max_steering)
-  double footprint_min_x_m = 0.0;       ///< rectangle used for collision checks (margin included)
+  double min_radius_m = 0.0;       ///< rho = wheelbase / tan(max_steering)
+  double footprint_min_x_m = 0.0;  ///< rectangle used for collision checks (margin included)
   double footprint_max_x_m = 0.0;
   double footprint_half_width_m = 0.0;
   VehicleLimits limits;

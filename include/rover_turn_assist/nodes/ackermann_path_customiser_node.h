@@ -87,8 +87,8 @@ private:
   /// Header for markers at the goal: its frame (the grid's for a goal without one), stamp 0.
   std_msgs::Header goalHeader(const geometry_msgs::PoseStamped& goal) const;
   /// A text above the goal (namespace goal_note).
-  visualization_msgs::Marker goalText(const geometry_msgs::PoseStamped& goal, const std::string& text, float r,
-                                      float g, float b) const;
+  visualization_msgs::Marker goalText(const geometry_msgs::PoseStamped& goal, const std::string& text, float r, float g,
+                                      float b) const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   /// The footprint at the rover's pose (grid frame) is free: mark it, and give the planner the
   /// marked grid if that changed it (a new grid is marked at the last pose when it arrives).
@@ -110,7 +110,7 @@ private:
   int footprint_cells_freed_ = 0;  ///< by the latest marking at the rover's pose
   std::string grid_frame_;
   uint32_t next_id_ = 1;
-  unsigned failures_ = 0;      ///< requests without a maneuver (bad input, no path, internal errors)
+  unsigned failures_ = 0;  ///< requests without a maneuver (bad input, no path, internal errors)
   unsigned bad_grids_ = 0;
   std::optional<geometry_msgs::PoseStamped> pending_goal_;  ///< a topic goal that came before any map
   std::optional<geometry_msgs::PoseStamped> last_goal_;     ///< the latest topic goal (re-planned on reconfigure)

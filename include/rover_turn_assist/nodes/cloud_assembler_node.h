@@ -28,7 +28,7 @@ struct TiltReference
 {
   std::string tilt_base_frame = "tilt_base";
   Eigen::Matrix3d R_origin = Eigen::Matrix3d::Identity();  ///< tilt_joint origin rotation
-  Eigen::Vector3d axis = -Eigen::Vector3d::UnitY();         ///< tilt_joint axis (unit)
+  Eigen::Vector3d axis = -Eigen::Vector3d::UnitY();        ///< tilt_joint axis (unit)
   Eigen::Matrix3d R_mount = Eigen::Matrix3d::Identity();   ///< laser_mount_joint rotation (mount correction included)
 
   /// From the robot description (VehicleGeometry::T_tilt_base_tilt0, tilt_axis, T_tilt_laser).
@@ -84,7 +84,8 @@ public:
 
 private:
   void scanCallback(const sensor_msgs::LaserScanConstPtr& scan);
-  void scanDropped(const sensor_msgs::LaserScanConstPtr& scan, tf2_ros::filter_failure_reasons::FilterFailureReason reason);
+  void scanDropped(const sensor_msgs::LaserScanConstPtr& scan,
+                   tf2_ros::filter_failure_reasons::FilterFailureReason reason);
   void sweepCallback(const rover_turn_assist::SweepInfoConstPtr& sweep);
   void poll(const ros::TimerEvent&);
   void publishReady();

@@ -29,10 +29,10 @@ using RawMessageConstPtr = boost::shared_ptr<const RawMessage>;
 /// The node's private parameters (docs/teleop.md), read by readConfig() in the node.
 struct DelayRelayConfig
 {
-  double delay_s = 0.0;            ///< [s] of every rule that names none
-  int max_queue = 1000;            ///< messages held per topic
-  double poll_rate_hz = 100.0;     ///< (0, 10000]
-  double connect_timeout_s = 2.0;  ///< [s]
+  double delay_s = 0.0;                  ///< [s] of every rule that names none
+  int max_queue = 1000;                  ///< messages held per topic
+  double poll_rate_hz = 100.0;           ///< (0, 10000]
+  double connect_timeout_s = 2.0;        ///< [s]
   std::vector<teleop::RelayRule> rules;  ///< ~topics, then ~operator_ns with ~uplink/~downlink
 
   /// @throw ConfigError naming the first bad parameter.
@@ -88,8 +88,7 @@ namespace ros::message_traits
 {
 template <>
 struct IsMessage<rover_turn_assist::nodes::RawMessage> : TrueType
-{
-};
+{};
 // "*" as the static value lets the subscription accept any publisher's type.
 template <>
 struct MD5Sum<rover_turn_assist::nodes::RawMessage>

@@ -28,11 +28,11 @@ std::vector<cloud::TiltedPoint> cloudPoints(const sensor_msgs::PointCloud2& clou
 /// The node's private parameters (docs/cloud.md), read by readConfig() in the node.
 struct MountCalibrationNodeConfig
 {
-  std::string calibration_file;      ///< empty: ROS_HOME/rover_turn_assist/calibration.yaml
+  std::string calibration_file;  ///< empty: ROS_HOME/rover_turn_assist/calibration.yaml
   std::string base_frame = "base_link";
   bool calibrate_on_start = false;
-  bool write_file = true;            ///< of the calibration on start
-  double sweep_timeout_s = 30.0;     ///< [s], > 0
+  bool write_file = true;         ///< of the calibration on start
+  double sweep_timeout_s = 30.0;  ///< [s], > 0
   cloud::MountCalibrationConfig calibration;
 
   /// @throw ConfigError naming the first bad parameter.
@@ -55,7 +55,8 @@ public:
 
 private:
   void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud);
-  bool calibrate(rover_turn_assist::CalibrateMount::Request& request, rover_turn_assist::CalibrateMount::Response& response);
+  bool calibrate(rover_turn_assist::CalibrateMount::Request& request,
+                 rover_turn_assist::CalibrateMount::Response& response);
   void run(bool write_file, rover_turn_assist::CalibrateMount::Response& response);
 
   ros::NodeHandle nh_;

@@ -36,9 +36,9 @@ struct MissionReport
 {
   bool success = false;
   std::vector<StageResult> stages;
-  teleop::Pose2D start;  ///< rover pose in options.frame when the mission started (odometry)
-  teleop::Pose2D goal;   ///< goal sent, in options.frame
-  teleop::Pose2D end;    ///< rover pose after the mission (odometry)
+  teleop::Pose2D start;     ///< rover pose in options.frame when the mission started (odometry)
+  teleop::Pose2D goal;      ///< goal sent, in options.frame
+  teleop::Pose2D end;       ///< rover pose after the mission (odometry)
   nlohmann::json maneuver;  ///< the executed (or last previewed) maneuver, empty if none
   nlohmann::json status;    ///< operator_console_node's last status (statusToJson), null if none came
   nlohmann::json toJson() const;

@@ -66,32 +66,32 @@ TiltMode tiltModeFromName(const std::string& name);
 struct UrgTiltScanConfig
 {
   std::string port = "/dev/ttyACM0";
-  int baud = 19200;                   ///< [bit/s], RS-232 only (no effect over USB)
+  int baud = 19200;  ///< [bit/s], RS-232 only (no effect over USB)
   std::string frame_id = "laser";
-  double angle_min = -M_PI;           ///< [rad], clipped to PP's AMIN
-  double angle_max = M_PI;            ///< [rad], clipped to PP's AMAX
+  double angle_min = -M_PI;  ///< [rad], clipped to PP's AMIN
+  double angle_max = M_PI;   ///< [rad], clipped to PP's AMAX
   int cluster = 1;
-  scip::RangeMapping range;           ///< range_gain, range_offset [m], error6_as_inf
-  double time_offset_s = 0.0;         ///< added to every stamp
-  bool timestamp_at_rear = false;     ///< sensor clock latched at the rear (urg_node) instead of step 0
-  int interval = 0;                   ///< streaming: scans skipped between published ones
+  scip::RangeMapping range;        ///< range_gain, range_offset [m], error6_as_inf
+  double time_offset_s = 0.0;      ///< added to every stamp
+  bool timestamp_at_rear = false;  ///< sensor clock latched at the rear (urg_node) instead of step 0
+  int interval = 0;                ///< streaming: scans skipped between published ones
   double reply_timeout_s = 1.0;
   int clock_sync_rounds = 10;
-  int error_limit = 4;                ///< consecutive failures before the port is reopened
+  int error_limit = 4;  ///< consecutive failures before the port is reopened
   double reconnect_interval_s = 0.5;
   bool tilt_enabled = false;
   std::string tilt_joint = "tilt_joint";
-  double tilt_min_angle = 0.0;        ///< [rad], positive = laser pitched up
-  double tilt_max_angle = 0.0;        ///< [rad]
-  double tilt_step = M_PI / 180.0;    ///< [rad]
+  double tilt_min_angle = 0.0;      ///< [rad], positive = laser pitched up
+  double tilt_max_angle = 0.0;      ///< [rad]
+  double tilt_step = M_PI / 180.0;  ///< [rad]
   TiltMode tilt_mode = TiltMode::STOP_AND_SCAN;
-  double tilt_rate_rad_s = 0.0;       ///< continuous: servo rate; 0 = tilt_step per scan period
-  bool tilt_rate_set = false;         ///< ~tilt/rate_rad_s given (else derived per sweep from its spacing)
-  double tilt_limit_min = -M_PI;      ///< [rad] URDF tilt_joint limits (the configured range without a URDF)
+  double tilt_rate_rad_s = 0.0;   ///< continuous: servo rate; 0 = tilt_step per scan period
+  bool tilt_rate_set = false;     ///< ~tilt/rate_rad_s given (else derived per sweep from its spacing)
+  double tilt_limit_min = -M_PI;  ///< [rad] URDF tilt_joint limits (the configured range without a URDF)
   double tilt_limit_max = M_PI;
-  double tilt_settle_time = 0.3;      ///< [s] after joint_states reports the angle
+  double tilt_settle_time = 0.3;  ///< [s] after joint_states reports the angle
   double tilt_tolerance_rad = 0.01;
-  double tilt_timeout_s = 5.0;        ///< for the servo to reach an angle, and for the scan after it
+  double tilt_timeout_s = 5.0;  ///< for the servo to reach an angle, and for the scan after it
   bool sweep_on_start = false;
   bool continuous_sweeps = false;
 
@@ -135,7 +135,7 @@ private:
   struct ScanWindow  // continuous mode: every scan whose first ray lies in [start, end) is published
   {
     bool open = false;
-    ros::Time start, end;  // end zero while the servo still moves
+    ros::Time start, end;     // end zero while the servo still moves
     bool passed_end = false;  // a scan starting at or after end arrived: the window is complete
     std::uint32_t count = 0;
     ros::Time first_stamp, last_stamp;
@@ -193,9 +193,9 @@ private:
 
   std::atomic<bool> running_{true};
   std::atomic<bool> connected_{false};
-  std::atomic<std::uint64_t> scans_published_{0}, checksum_errors_{0}, timeouts_{0}, protocol_errors_{0},
-      io_errors_{0}, reconnects_{0}, error_rays_{0}, clock_resets_{0}, sweeps_done_{0}, sweeps_aborted_{0},
-      tilt_failures_{0}, goals_rejected_{0};
+  std::atomic<std::uint64_t> scans_published_{0}, checksum_errors_{0}, timeouts_{0}, protocol_errors_{0}, io_errors_{0},
+      reconnects_{0}, error_rays_{0}, clock_resets_{0}, sweeps_done_{0}, sweeps_aborted_{0}, tilt_failures_{0},
+      goals_rejected_{0};
 
   std::mutex info_mutex_;  // strings shown in diagnostics
   std::string vendor_, product_, firmware_, serial_, sensor_state_, last_error_, fatal_error_;

@@ -21,9 +21,9 @@ namespace rover_turn_assist::planning
 /// Configuration of the planner (defaults are for a bare core; the node derives the radius from the URDF).
 struct PlannerConfig
 {
-  double robot_radius_m = 0.30;   ///< obstacles are grown by this radius (configuration space), >= 0
+  double robot_radius_m = 0.30;     ///< obstacles are grown by this radius (configuration space), >= 0
   bool unknown_is_obstacle = true;  ///< unknown cells (< 0) and the area outside the map are obstacles
-  int lethal_threshold = 50;      ///< cells with a value >= this are obstacles, 1..100
+  int lethal_threshold = 50;        ///< cells with a value >= this are obstacles, 1..100
 };
 /// @throw ConfigError naming the bad field.
 void validate(const PlannerConfig& config);
@@ -55,15 +55,15 @@ struct HolonomicPath
   /// obstacle corner), bend points half a grid cell inside a cell where a leg would follow a cell
   /// border, goal. Straight legs between consecutive waypoints are collision-free in the grown grid.
   std::vector<Point2> waypoints;
-  std::vector<int> cells;         ///< the cell sequence the path runs through (indices into cells())
-  double length_m = 0.0;          ///< sum of the straight legs between the waypoints
+  std::vector<int> cells;  ///< the cell sequence the path runs through (indices into cells())
+  double length_m = 0.0;   ///< sum of the straight legs between the waypoints
 };
 
 /// Answer of plan(): the error and, on Ok, one or more paths.
 struct PlanResult
 {
   PlanError error = PlanError::NoMap;
-  std::string message;             ///< for a person: why it failed
+  std::string message;               ///< for a person: why it failed
   std::vector<HolonomicPath> paths;  ///< shortest first, then alternatives through other cell sequences
 };
 

@@ -13,11 +13,11 @@ namespace rover_turn_assist::planning
 /// The keys of a map_server YAML file (wiki.ros.org/map_server), with map_server's defaults.
 struct MapServerInfo
 {
-  std::string image;              ///< image path as written in the YAML (relative: to the YAML's folder)
-  double resolution_m = 0.0;      ///< [m/cell], > 0
-  double origin_x_m = 0.0;        ///< lower-left corner of the lower-left pixel, map frame
+  std::string image;          ///< image path as written in the YAML (relative: to the YAML's folder)
+  double resolution_m = 0.0;  ///< [m/cell], > 0
+  double origin_x_m = 0.0;    ///< lower-left corner of the lower-left pixel, map frame
   double origin_y_m = 0.0;
-  double origin_yaw_rad = 0.0;    ///< must be 0: common::OccupancyGrid is axis-aligned
+  double origin_yaw_rad = 0.0;  ///< must be 0: common::OccupancyGrid is axis-aligned
   bool negate = false;
   double occupied_thresh = 0.65;  ///< [0, 1]
   double free_thresh = 0.196;     ///< [0, 1], < occupied_thresh

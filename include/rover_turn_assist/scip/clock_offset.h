@@ -9,9 +9,9 @@ namespace rover_turn_assist::scip
 /// Tuning of the estimator.
 struct ClockOffsetConfig
 {
-  int block_scans = 10;          ///< scans per latency block (1 s at 10 Hz)
-  int max_blocks = 30;           ///< blocks in the drift fit window (30 s at 10 Hz)
-  double reset_tolerance_s = 2.0;///< a stamp further than this from the prediction means a clock reset
+  int block_scans = 10;            ///< scans per latency block (1 s at 10 Hz)
+  int max_blocks = 30;             ///< blocks in the drift fit window (30 s at 10 Hz)
+  double reset_tolerance_s = 2.0;  ///< a stamp further than this from the prediction means a clock reset
 };
 
 /// host_s = sensor_s + offset + drift(host_s), sensor_s the unwrapped sensor clock.

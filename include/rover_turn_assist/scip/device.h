@@ -18,12 +18,12 @@ using HostClock = std::function<double()>;
 
 struct DeviceConfig
 {
-  double reply_timeout_s = 1.0;      ///< wait for one command reply
-  double drain_quiet_s = 0.15;       ///< silence that ends a drain (§11.2 step 2)
-  double drain_max_s = 1.5;          ///< a drain gives up after this (sensor still streaming)
-  int handshake_attempts = 4;        ///< QT classification rounds before the open fails
-  int clock_sync_rounds = 10;        ///< TM1 exchanges per clock sync
-  std::size_t max_line_bytes = 512;  ///< longer lines are garbage
+  double reply_timeout_s = 1.0;           ///< wait for one command reply
+  double drain_quiet_s = 0.15;            ///< silence that ends a drain (§11.2 step 2)
+  double drain_max_s = 1.5;               ///< a drain gives up after this (sensor still streaming)
+  int handshake_attempts = 4;             ///< QT classification rounds before the open fails
+  int clock_sync_rounds = 10;             ///< TM1 exchanges per clock sync
+  std::size_t max_line_bytes = 512;       ///< longer lines are garbage
   std::size_t max_skipped_lines = 20000;  ///< unrelated lines tolerated while waiting for a reply
   bool lenient_parameter_sums = true;     ///< accept PP/II sums that include the ';' (§3.1)
 };

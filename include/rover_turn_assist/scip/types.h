@@ -11,13 +11,13 @@ namespace rover_turn_assist::scip
 struct SensorParameters
 {
   std::string model;
-  int dmin_mm = 0;    ///< smallest distance; smaller values are error codes
-  int dmax_mm = 0;    ///< largest distance
-  int ares = 0;       ///< steps per full turn
-  int amin = 0;       ///< first measurable step
-  int amax = 0;       ///< last measurable step
-  int afrt = 0;       ///< front step
-  int scan_rpm = 0;   ///< motor speed [rev/min]
+  int dmin_mm = 0;   ///< smallest distance; smaller values are error codes
+  int dmax_mm = 0;   ///< largest distance
+  int ares = 0;      ///< steps per full turn
+  int amin = 0;      ///< first measurable step
+  int amax = 0;      ///< last measurable step
+  int afrt = 0;      ///< front step
+  int scan_rpm = 0;  ///< motor speed [rev/min]
 
   /// Angle between adjacent steps [rad].
   double angleIncrementRad() const;
@@ -55,10 +55,10 @@ struct ScanRequest
 {
   int start_step = 44;
   int end_step = 725;
-  int cluster = 1;       ///< 1..99; the sensor reports the minimum valid value of each group
-  int interval = 0;      ///< MD/MS: scans skipped between transmitted ones (0..9)
-  int scans = 0;         ///< MD/MS: scans to send, 0 = until stopped (0..99)
-  bool two_char = false; ///< MS/GS (12-bit, capped at 4095 mm) instead of MD/GD (18-bit)
+  int cluster = 1;        ///< 1..99; the sensor reports the minimum valid value of each group
+  int interval = 0;       ///< MD/MS: scans skipped between transmitted ones (0..9)
+  int scans = 0;          ///< MD/MS: scans to send, 0 = until stopped (0..99)
+  bool two_char = false;  ///< MS/GS (12-bit, capped at 4095 mm) instead of MD/GD (18-bit)
 
   /// Number of values per scan: ceil((end - start + 1) / cluster).
   int valueCount() const;
@@ -69,11 +69,11 @@ struct ScanRequest
 /// One decoded scan message.
 struct RawScan
 {
-  std::uint32_t timestamp_ms = 0;      ///< sensor clock at step 0, 24 bits
-  std::vector<std::uint32_t> values;   ///< one per cluster group, from start_step on; < DMIN = code
+  std::uint32_t timestamp_ms = 0;     ///< sensor clock at step 0, 24 bits
+  std::vector<std::uint32_t> values;  ///< one per cluster group, from start_step on; < DMIN = code
   int start_step = 0;
   int cluster = 1;
-  int remaining = 0;                   ///< the echoed countdown (MD/MS), 0 when unlimited
-  double host_receipt_s = 0.0;         ///< host clock when the reply's last line was read
+  int remaining = 0;            ///< the echoed countdown (MD/MS), 0 when unlimited
+  double host_receipt_s = 0.0;  ///< host clock when the reply's last line was read
 };
 }  // namespace rover_turn_assist::scip

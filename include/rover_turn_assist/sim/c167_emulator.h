@@ -14,22 +14,22 @@ namespace rover_turn_assist::sim
 {
 struct C167Options
 {
-  double watchdog_s = 0.3;            ///< stop when no valid frame arrives for this long
+  double watchdog_s = 0.3;  ///< stop when no valid frame arrives for this long
   double telemetry_rate_hz = 50.0;
   double max_speed_mps = 0.5;
   double max_accel_mps2 = 1.0;
-  double steering_rate_rad_s = 1.5;   ///< steering actuator slew rate
-  double servo_rate_rad_s = 1.0;      ///< tilt servo slew rate (sim/tilt_servo.h)
-  double servo_accel_rad_s2 = 10.0;   ///< tilt servo acceleration limit
-  double servo_settle_s = 0.05;       ///< residual oscillation time after reaching the target
+  double steering_rate_rad_s = 1.5;  ///< steering actuator slew rate
+  double servo_rate_rad_s = 1.0;     ///< tilt servo slew rate (sim/tilt_servo.h)
+  double servo_accel_rad_s2 = 10.0;  ///< tilt servo acceleration limit
+  double servo_settle_s = 0.05;      ///< residual oscillation time after reaching the target
   double encoder_ticks_per_m = 2000.0;
   double gyro_noise_rad_s = 0.0;
   std::uint32_t seed = 1;
-  std::uint8_t queue_capacity = 8;    ///< segments that may wait behind the active one
-  double battery_full_v = 12.6;       ///< battery voltage at t = 0, rover standing [V]
+  std::uint8_t queue_capacity = 8;      ///< segments that may wait behind the active one
+  double battery_full_v = 12.6;         ///< battery voltage at t = 0, rover standing [V]
   double battery_drain_v_per_s = 1e-4;  ///< linear discharge [V/s]
-  double battery_sag_v = 0.4;         ///< extra drop at max speed (internal resistance) [V]
-  double low_battery_v = 11.0;        ///< LOW_BATTERY fault below this [V]
+  double battery_sag_v = 0.4;           ///< extra drop at max speed (internal resistance) [V]
+  double low_battery_v = 11.0;          ///< LOW_BATTERY fault below this [V]
 };
 
 /// Ground truth, for tests only (the nodes never see it).
@@ -40,8 +40,8 @@ struct RoverTruth
   GroundContact contact;
   double speed_mps = 0.0;
   double steering_rad = 0.0;
-  double tilt_rad = 0.0;            ///< actual servo angle
-  std::uint32_t collisions = 0;     ///< number of collision events so far
+  double tilt_rad = 0.0;         ///< actual servo angle
+  std::uint32_t collisions = 0;  ///< number of collision events so far
   bool stopped_by_collision = false;
   bool stopped_by_watchdog = false;
 };

@@ -18,11 +18,11 @@ namespace rover_turn_assist::sim
 /// URG-04LX scan geometry (PP reply of the sensor).
 struct UrgGeometry
 {
-  static constexpr int STEPS = 769;        ///< steps 0..768 in a raw scan
-  static constexpr int FIRST_STEP = 44;    ///< AMIN: first real measurement
-  static constexpr int LAST_STEP = 725;    ///< AMAX
-  static constexpr int FRONT_STEP = 384;   ///< AFRT: along the laser's x axis
-  static constexpr int RESOLUTION = 1024;  ///< ARES: steps per revolution
+  static constexpr int STEPS = 769;                               ///< steps 0..768 in a raw scan
+  static constexpr int FIRST_STEP = 44;                           ///< AMIN: first real measurement
+  static constexpr int LAST_STEP = 725;                           ///< AMAX
+  static constexpr int FRONT_STEP = 384;                          ///< AFRT: along the laser's x axis
+  static constexpr int RESOLUTION = 1024;                         ///< ARES: steps per revolution
   static constexpr double STEP_TIME_S = 60.0 / (600.0 * 1024.0);  ///< beam travel time per step [s] (600 rpm)
   /// Beam angle of a step about the laser's z axis, CCW positive [rad].
   static double angle(int step);
@@ -31,9 +31,9 @@ struct UrgGeometry
 /// Raw value codes used by the model (shared/reference/scip2-urg04lx.md section 10).
 struct UrgCodes
 {
-  static constexpr std::uint32_t NO_RETURN = 0;   ///< nothing within range
-  static constexpr std::uint32_t OTHERS = 6;      ///< grazing incidence or too close
-  static constexpr std::uint32_t NEIGHBOURS = 7;  ///< both neighbouring steps are errors
+  static constexpr std::uint32_t NO_RETURN = 0;        ///< nothing within range
+  static constexpr std::uint32_t OTHERS = 6;           ///< grazing incidence or too close
+  static constexpr std::uint32_t NEIGHBOURS = 7;       ///< both neighbouring steps are errors
   static constexpr std::uint32_t NOT_MEASURABLE = 19;  ///< steps outside 44..725 (inside the housing)
   static constexpr std::uint32_t MIN_RANGE_MM = 20;
   static constexpr std::uint32_t MAX_RANGE_MM = 5600;
@@ -42,18 +42,18 @@ struct UrgCodes
 /// Error model of the simulated sensor (rover_sim's --range-* and --mount-* flags).
 struct LaserModelConfig
 {
-  double range_noise_m = 0.005;   ///< standard deviation of Gaussian range noise [m], >= 0; 0 = exact
-  bool mixed_pixels = true;       ///< values between foreground and background at depth edges
-  double range_gain = 1.0;        ///< reported = range_gain * true + range_offset_m (before noise), > 0
-  double range_offset_m = 0.0;    ///< [m]
-  double mount_roll_rad = 0.0;    ///< misalignment about the laser's x axis, after the tilt [rad] (see laserInBase)
-  double mount_yaw_rad = 0.0;     ///< misalignment about the laser's z axis, after the tilt [rad]
+  double range_noise_m = 0.005;  ///< standard deviation of Gaussian range noise [m], >= 0; 0 = exact
+  bool mixed_pixels = true;      ///< values between foreground and background at depth edges
+  double range_gain = 1.0;       ///< reported = range_gain * true + range_offset_m (before noise), > 0
+  double range_offset_m = 0.0;   ///< [m]
+  double mount_roll_rad = 0.0;   ///< misalignment about the laser's x axis, after the tilt [rad] (see laserInBase)
+  double mount_yaw_rad = 0.0;    ///< misalignment about the laser's z axis, after the tilt [rad]
   /// More grazing than this: code 6, in (0, pi/2]. 85 deg: matte ground returns out to 4 m from a
   /// laser 0.35 m up (Kneip et al., ICRA 2009: faulty returns at high incidence are mainly a matter
   /// of shiny surfaces); 80 deg (rover_sim before issue 16) hides all ground beyond 2 m.
   double max_incidence_rad = 85.0 * M_PI / 180.0;
   double mixed_pixel_jump_m = 0.10;  ///< depth difference inside one beam that makes a mixed pixel [m], > 0
-  std::uint32_t seed = 1;         ///< of the noise generator
+  std::uint32_t seed = 1;            ///< of the noise generator
 
   /// @throw ConfigError naming the first value out of the range documented above.
   void validate() const;
@@ -103,14 +103,13 @@ struct SweepScan
   double tilt_rad = 0.0;
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();   ///< rover resting at the pose
   Eigen::Isometry3d T_world_laser = Eigen::Isometry3d::Identity();  ///< true laser pose (misalignment included)
-  UrgRawScan raw;  ///< 769 values as LaserModel::scan
+  UrgRawScan raw;                                                   ///< 769 values as LaserModel::scan
 };
 
 /// Scans at each tilt angle with the servo at rest and the rover standing at pose (a full
 /// stop-and-scan sweep without the emulators). A range r at step s is the point
 /// T_world_laser * (r cos a, r sin a, 0) with a = UrgGeometry::angle(s).
 /// @throw ConfigError as LaserModel
-std::vector<SweepScan> generateSweep(const Terrain& terrain, const common::VehicleGeometry& geometry,
-                                     const Pose2& pose, const std::vector<double>& tilts_rad,
-                                     const LaserModelConfig& config);
+std::vector<SweepScan> generateSweep(const Terrain& terrain, const common::VehicleGeometry& geometry, const Pose2& pose,
+                                     const std::vector<double>& tilts_rad, const LaserModelConfig& config);
 }  // namespace rover_turn_assist::sim

@@ -20,10 +20,10 @@ struct GroundSpec
   double z_m = 0.0;  ///< Flat: height of the plane. Heightmap: height of grey level 0 [m, world z]
   /// Heightmap only: absolute path of the image (8- or 16-bit greyscale), row 0 = highest y.
   std::string image_path;
-  double resolution_m = 0.05;    ///< Heightmap only: pixel size [m], 0.001 .. 100
-  double height_scale_m = 1.0;   ///< Heightmap only: height of the brightest grey level above z_m [m]
-  double origin_x_m = 0.0;       ///< Heightmap only: world x of the image's lower-left corner [m]
-  double origin_y_m = 0.0;       ///< Heightmap only: world y of the image's lower-left corner [m]
+  double resolution_m = 0.05;   ///< Heightmap only: pixel size [m], 0.001 .. 100
+  double height_scale_m = 1.0;  ///< Heightmap only: height of the brightest grey level above z_m [m]
+  double origin_x_m = 0.0;      ///< Heightmap only: world x of the image's lower-left corner [m]
+  double origin_y_m = 0.0;      ///< Heightmap only: world y of the image's lower-left corner [m]
 };
 
 /// A box standing upright, rotated by yaw about world z. Covers
@@ -77,7 +77,7 @@ struct Scene
   std::vector<BoxSpec> boxes;
   std::vector<CylinderSpec> cylinders;
   std::vector<RampSpec> ramps;
-  Pose2 start_pose;         ///< initial rover pose (base_link) in the world frame
+  Pose2 start_pose;  ///< initial rover pose (base_link) in the world frame
 };
 
 /// Directory of the shipped scenes: <source dir>/config/scenes.

@@ -15,7 +15,7 @@ struct Pose2
 /// Attitude of the rover resting on the terrain at a planar pose.
 struct GroundContact
 {
-  double z_m = 0.0;      ///< height of base_link above the world origin
+  double z_m = 0.0;        ///< height of base_link above the world origin
   double pitch_rad = 0.0;  ///< REP-103: positive = nose down
   double roll_rad = 0.0;   ///< REP-103: positive = left side up
 };

@@ -9,9 +9,9 @@ namespace rover_turn_assist::sim
 {
 struct TiltServoLimits
 {
-  double rate_rad_s = 1.0;      ///< slew rate (maximum angular speed)
-  double accel_rad_s2 = 10.0;   ///< maximum angular acceleration, in both directions
-  double settle_s = 0.05;       ///< residual oscillation time after reaching a set-point
+  double rate_rad_s = 1.0;     ///< slew rate (maximum angular speed)
+  double accel_rad_s2 = 10.0;  ///< maximum angular acceleration, in both directions
+  double settle_s = 0.05;      ///< residual oscillation time after reaching a set-point
 };
 
 class TiltServo

@@ -19,7 +19,7 @@ enum class ConsoleState
 
 enum class Outcome
 {
-  None,       ///< nothing has finished yet
+  None,  ///< nothing has finished yet
   Succeeded,
   Failed,
   Cancelled

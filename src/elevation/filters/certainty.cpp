@@ -144,8 +144,5 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<MapFilter> filter_ops::makeCertaintyFilter()
-{
-  return std::make_unique<CertaintyFilter>();
-}
+std::unique_ptr<MapFilter> filter_ops::makeCertaintyFilter() { return std::make_unique<CertaintyFilter>(); }
 }  // namespace rover_turn_assist::elevation

@@ -25,8 +25,5 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<MapFilter> filter_ops::makeConvolutionFilter()
-{
-  return std::make_unique<ConvolutionFilter>();
-}
+std::unique_ptr<MapFilter> filter_ops::makeConvolutionFilter() { return std::make_unique<ConvolutionFilter>(); }
 }  // namespace rover_turn_assist::elevation

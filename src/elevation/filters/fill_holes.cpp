@@ -104,8 +104,5 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<MapFilter> filter_ops::makeFillHolesFilter()
-{
-  return std::make_unique<FillHolesFilter>();
-}
+std::unique_ptr<MapFilter> filter_ops::makeFillHolesFilter() { return std::make_unique<FillHolesFilter>(); }
 }  // namespace rover_turn_assist::elevation

@@ -16,11 +16,12 @@ RTA_ROW_LOOP int finiteCountRow(const float* row, int w)
   return n;
 }
 
-RTA_ROW_LOOP void weightedRowsRow(const float* const* rows, const float* k, int n, bool box, int w, float* __restrict out)
+RTA_ROW_LOOP void weightedRowsRow(const float* const* rows, const float* k, int n, bool box, int w,
+                                  float* __restrict out)
 {
   if (n == 3)
   {
-    const float *__restrict a = rows[0], *__restrict b = rows[1], *__restrict c = rows[2];
+    const float* __restrict a = rows[0], * __restrict b = rows[1], * __restrict c = rows[2];
     if (box)
       for (int x = 0; x < w; ++x)
         out[x] = a[x] + b[x] + c[x];
@@ -31,8 +32,7 @@ RTA_ROW_LOOP void weightedRowsRow(const float* const* rows, const float* k, int 
   }
   if (n == 5)
   {
-    const float *__restrict a = rows[0], *__restrict b = rows[1], *__restrict c = rows[2], *__restrict d = rows[3],
-                            *__restrict e = rows[4];
+    const float* __restrict a = rows[0], * __restrict b = rows[1], * __restrict c = rows[2], * __restrict d = rows[3], * __restrict e = rows[4];
     if (box)
       for (int x = 0; x < w; ++x)
         out[x] = a[x] + b[x] + c[x] + d[x] + e[x];
@@ -56,11 +56,7 @@ RTA_ROW_LOOP void weightedRowsRow(const float* const* rows, const float* k, int 
 }
 }  // namespace
 
-
-int finiteCount(const float* row, int w)
-{
-  return finiteCountRow(row, w);
-}
+int finiteCount(const float* row, int w) { return finiteCountRow(row, w); }
 
 void weightedRows(const float* const* rows, const float* k, int n, bool box, int w, float* __restrict out)
 {

@@ -19,10 +19,7 @@ namespace rover_turn_assist::elevation::filter_ops
 constexpr float NaNf = std::numeric_limits<float>::quiet_NaN();
 
 /// std::isfinite in a form the compiler vectorises (false for NaN and infinity).
-inline bool finite(float v)
-{
-  return std::fabs(v) <= std::numeric_limits<float>::max();
-}
+inline bool finite(float v) { return std::fabs(v) <= std::numeric_limits<float>::max(); }
 
 /// @throw DataError naming what if v does not have one value per cell of g.
 void checkSize(const GridGeometry& g, const std::vector<float>& v, const char* what);
@@ -95,8 +92,7 @@ public:
       sums_(static_cast<std::size_t>(C) * w),
       rows_(static_cast<std::size_t>(k_)),
       weights_(static_cast<std::size_t>(k_))
-  {
-  }
+  {}
 
   /// Sums of output row y; rows must come in increasing order (gaps allowed).
   /// @return false if no input row of the window holds data (the sums are then stale).
@@ -164,9 +160,8 @@ private:
 
 /// The weighted filter behind separableWeightedFilter; weights(j, row) writes the per-cell
 /// weights a of input row j (no weights: all ones).
-void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
-                    const std::function<void(int, float*)>& weights, const std::vector<float>& kernel,
-                    EdgeHandling edge, std::vector<float>& out);
+void weightedFilter(const GridGeometry& g, const std::vector<float>& v, const std::function<void(int, float*)>& weights,
+                    const std::vector<float>& kernel, EdgeHandling edge, std::vector<float>& out);
 
 /// Median of the finite values in buf[0..n) (reorders buf); NaN if n == 0.
 float medianOf(float* buf, int n);

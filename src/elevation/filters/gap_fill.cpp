@@ -146,8 +146,5 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<MapFilter> makeFillGapsFilter()
-{
-  return std::make_unique<FillGapsFilter>();
-}
+std::unique_ptr<MapFilter> makeFillGapsFilter() { return std::make_unique<FillGapsFilter>(); }
 }  // namespace rover_turn_assist::elevation

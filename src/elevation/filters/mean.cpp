@@ -27,8 +27,5 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<MapFilter> filter_ops::makeMeanFilter()
-{
-  return std::make_unique<MeanFilter>();
-}
+std::unique_ptr<MapFilter> filter_ops::makeMeanFilter() { return std::make_unique<MeanFilter>(); }
 }  // namespace rover_turn_assist::elevation

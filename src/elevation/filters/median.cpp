@@ -21,10 +21,7 @@ inline void sort3(float& a, float& b, float& c)
   c = hi;
 }
 
-inline float med3(float a, float b, float c)
-{
-  return std::max(std::min(a, b), std::min(std::max(a, b), c));
-}
+inline float med3(float a, float b, float c) { return std::max(std::min(a, b), std::min(std::max(a, b), c)); }
 
 /// Median of the six values of sorted columns i and j: the mean of the 3rd and the 4th smallest,
 /// the k-th smallest being the least max(a_p, b_q) over p + q = k (a_0 = b_0 = -inf).
@@ -38,9 +35,8 @@ float median6(const float* lo, const float* mid, const float* hi, int i, int j)
 
 /// Columns (a[x], b[x], c[x]) sorted into lo <= mid <= hi; with flags, bad[x] if one is not
 /// finite. (A plain bool, not a template parameter: clang cannot clone templates.)
-RTA_ROW_LOOP void sortColumns(const float* a, const float* b, const float* c, int w, bool flags,
-                              float* __restrict lo, float* __restrict mid, float* __restrict hi,
-                              std::uint8_t* __restrict bad)
+RTA_ROW_LOOP void sortColumns(const float* a, const float* b, const float* c, int w, bool flags, float* __restrict lo,
+                              float* __restrict mid, float* __restrict hi, std::uint8_t* __restrict bad)
 {
   for (int x = 0; x < w; ++x)
   {
@@ -195,8 +191,5 @@ void medianFilter(const GridGeometry& g, const std::vector<float>& v, int size, 
     }
 }
 
-std::unique_ptr<MapFilter> filter_ops::makeMedianFilter()
-{
-  return std::make_unique<MedianFilterImpl>();
-}
+std::unique_ptr<MapFilter> filter_ops::makeMedianFilter() { return std::make_unique<MedianFilterImpl>(); }
 }  // namespace rover_turn_assist::elevation

@@ -61,9 +61,8 @@ RTA_ROW_LOOP void scaleRow(const float* sv, float s, int w, float* __restrict ds
 }
 }  // namespace
 
-void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
-                    const std::function<void(int, float*)>& weights, const std::vector<float>& kernel,
-                    EdgeHandling edge, std::vector<float>& out)
+void weightedFilter(const GridGeometry& g, const std::vector<float>& v, const std::function<void(int, float*)>& weights,
+                    const std::vector<float>& kernel, EdgeHandling edge, std::vector<float>& out)
 {
   checkSize(g, v, "heights");
   if (kernel.empty() || kernel.size() % 2 == 0)
@@ -152,8 +151,8 @@ void weightedFilter(const GridGeometry& g, const std::vector<float>& v,
       num->row(y);
       sv = num->sum(0);
       const bool inside = y >= r && y + r < h;
-      if (inside && full_before[static_cast<std::size_t>(y + r + 1)] - full_before[static_cast<std::size_t>(y - r)] ==
-                        2 * r + 1)
+      if (inside &&
+          full_before[static_cast<std::size_t>(y + r + 1)] - full_before[static_cast<std::size_t>(y - r)] == 2 * r + 1)
       {
         sw = full_den.data();
         scaled = full_scale > 0.0f;

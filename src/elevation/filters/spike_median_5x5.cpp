@@ -100,8 +100,5 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<MapFilter> filter_ops::makeSpikeMedian5x5Filter()
-{
-  return std::make_unique<SpikeMedian5x5Filter>();
-}
+std::unique_ptr<MapFilter> filter_ops::makeSpikeMedian5x5Filter() { return std::make_unique<SpikeMedian5x5Filter>(); }
 }  // namespace rover_turn_assist::elevation

@@ -37,8 +37,8 @@ public:
     weightedFilter(
         map.geometry(), in,
         // Single-point cells have zero spread: the floor keeps their weight finite.
-        [&](int j, float* a) { inverseVariance(var.data() + j * w, floor, static_cast<int>(w), a); },
-        THESIS_KERNEL_1D, edge_, out);
+        [&](int j, float* a) { inverseVariance(var.data() + j * w, floor, static_cast<int>(w), a); }, THESIS_KERNEL_1D,
+        edge_, out);
   }
 
 private:

@@ -54,7 +54,8 @@ void checkGuarantees(const PlanningContext& ctx, const MethodRequest& request, A
                  ? ""
                  : "empty path";
     const Pose2 s = p.startPose(), e = p.endPose();
-    if (std::hypot(s.x_m - start.x_m, s.y_m - start.y_m) > 1e-6 || std::abs(wrapAngle(s.yaw_rad - start.yaw_rad)) > 1e-6)
+    if (std::hypot(s.x_m - start.x_m, s.y_m - start.y_m) > 1e-6 ||
+        std::abs(wrapAngle(s.yaw_rad - start.yaw_rad)) > 1e-6)
       return "path does not start at the start pose";
     if (std::hypot(e.x_m - goal.x_m, e.y_m - goal.y_m) > 1e-3 || std::abs(wrapAngle(e.yaw_rad - goal.yaw_rad)) > 1e-3)
       return "path does not end at the goal pose";

@@ -28,8 +28,8 @@ Attempt sevenAtomic(const PlanningContext& ctx, const Pose2& start, const Pose2&
       const auto maneuver = sevenAtomicManeuver(ctx, from, {next.x_m, next.y_m, goal.yaw_rad});
       if (!maneuver)
         continue;
-      Path tail = straightTo(ctx.vehicle, maneuver->empty() ? from : maneuver->endPose(), goal.yaw_rad,
-                             {goal.x_m, goal.y_m});
+      Path tail =
+          straightTo(ctx.vehicle, maneuver->empty() ? from : maneuver->endPose(), goal.yaw_rad, {goal.x_m, goal.y_m});
       if (ctx.checker.pathFree(tail))
         return PathBuilder(from, ctx.vehicle.wheelbase_m).append(*maneuver).append(tail).path();
     }
@@ -63,8 +63,7 @@ Attempt sevenAtomic(const PlanningContext& ctx, const Pose2& start, const Pose2&
 
 Attempt planSevenAtomic(const PlanningContext& ctx, const MethodRequest& request)
 {
-  return overPaths("seven_atomic", request.paths, [&](const Waypoints& w) {
-    return sevenAtomic(ctx, request.start, request.goal, w, request.bound);
-  });
+  return overPaths("seven_atomic", request.paths,
+                   [&](const Waypoints& w) { return sevenAtomic(ctx, request.start, request.goal, w, request.bound); });
 }
 }  // namespace rover_turn_assist::maneuvers

@@ -74,8 +74,7 @@ Attempt sixAtomic(const PlanningContext& ctx, const Pose2& start, const Pose2& g
 
 Attempt planSixAtomic(const PlanningContext& ctx, const MethodRequest& request)
 {
-  return overPaths("six_atomic", request.paths, [&](const Waypoints& w) {
-    return sixAtomic(ctx, request.start, request.goal, w, request.bound);
-  });
+  return overPaths("six_atomic", request.paths,
+                   [&](const Waypoints& w) { return sixAtomic(ctx, request.start, request.goal, w, request.bound); });
 }
 }  // namespace rover_turn_assist::maneuvers

@@ -27,7 +27,11 @@ VehicleGeometry geometry()
 class FlatTerrain : public Terrain
 {
 public:
-  FlatTerrain(const VehicleGeometry& g, double wall_x_m, double pitch_rad) : g_(g), wall_x_m_(wall_x_m), pitch_rad_(pitch_rad) {}
+  FlatTerrain(const VehicleGeometry& g, double wall_x_m, double pitch_rad)
+    : g_(g),
+      wall_x_m_(wall_x_m),
+      pitch_rad_(pitch_rad)
+  {}
   bool footprintCollides(const Pose2& p) const override
   {
     for (double x : {g_.footprint_min_x_m, g_.footprint_max_x_m})
@@ -80,9 +84,10 @@ class Bench
 {
 public:
   explicit Bench(double wall_x_m = 1e9, C167Options options = C167Options(), double pitch_rad = 0.0)
-    : geometry_(geometry()), terrain_(geometry_, wall_x_m, pitch_rad), emu_(geometry_, &terrain_, options, Pose2{}, 0.0)
-  {
-  }
+    : geometry_(geometry()),
+      terrain_(geometry_, wall_x_m, pitch_rad),
+      emu_(geometry_, &terrain_, options, Pose2{}, 0.0)
+  {}
 
   template <class M>
   Replies send(const M& m)
@@ -445,9 +450,9 @@ TEST(C167Emulator, PowerCycleStopsTheRoverAndRestartsClockAndCounters)
   const Pose2 at_power_off = b.emu().truth().pose;
   b.emu().powerCycle(b.now());
   EXPECT_EQ(b.emu().truth().speed_mps, 0.0);
-  EXPECT_TRUE(b.run(0.5, false).empty());  // no session: silent
+  EXPECT_TRUE(b.run(0.5, false).empty());                 // no session: silent
   EXPECT_EQ(b.emu().truth().pose.x_m, at_power_off.x_m);  // stopped at once, nothing queued
-  b.emu().powerCycle(b.now());  // power on (rover_sim calls it again at the replug)
+  b.emu().powerCycle(b.now());                            // power on (rover_sim calls it again at the replug)
   b.hello();
   const auto after = b.run(0.2);
   ASSERT_FALSE(after.empty());

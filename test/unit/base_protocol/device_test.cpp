@@ -19,10 +19,7 @@ using rover_turn_assist::sim::C167Emulator;
 
 namespace
 {
-double nowS()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double nowS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // The C167 emulator served on the master side of a pty, pumped in real time like rover_sim does.
 class PtyC167

@@ -152,7 +152,8 @@ TEST(ManeuverExecutor, CollisionNackAndDroppedQueueFailTheRunAndAskForAnAbort)
     const auto o = e.outcome({}, true);
     ASSERT_TRUE(o);
     EXPECT_EQ(o->kind, ManeuverOutcome::Kind::FAILED);
-    EXPECT_EQ(o->message, "the C167 refused segment 1: " + nackReasonName(static_cast<std::uint8_t>(NackReason::BAD_LENGTH)));
+    EXPECT_EQ(o->message,
+              "the C167 refused segment 1: " + nackReasonName(static_cast<std::uint8_t>(NackReason::BAD_LENGTH)));
   }
   {
     ManeuverExecutor e(config());

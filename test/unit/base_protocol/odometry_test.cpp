@@ -59,10 +59,7 @@ TEST(FrontWheelAngles, InnerWheelTurnsMore)
 namespace
 {
 // Telemetry received on the host 4 ms after the C167 clock's time (a steady delivery latency).
-bool feed(WheelOdometry& odo, const Telemetry& t)
-{
-  return odo.update(t, t.time_ms / 1000.0 + 0.004);
-}
+bool feed(WheelOdometry& odo, const Telemetry& t) { return odo.update(t, t.time_ms / 1000.0 + 0.004); }
 
 // Rear-wheel path lengths of base_link driving ds_m at curvature k_1pm.
 void wheels(double ds_m, double k_1pm, double track_m, double& left_m, double& right_m)
@@ -295,7 +292,7 @@ TEST(WheelOdometry, CounterAndClockWrapAcrossAnOutageAreBridged)
   EXPECT_FALSE(odo.update(a, 50.0));
   odo.restartSession();
   Telemetry b = a;
-  b.time_ms = 1000;  // 2 s later
+  b.time_ms = 1000;                                                       // 2 s later
   b.ticks_left = b.ticks_right = static_cast<std::int32_t>(-2147483646);  // +50 ticks, wrapped
   EXPECT_TRUE(odo.update(b, 52.0));
   ASSERT_TRUE(odo.lastJoin());

@@ -66,9 +66,9 @@ TEST(CalibrationFile, BadFilesAreConfigErrors)
   for (const std::string& text : std::vector<std::string>{
            // "tilt_joint\n", a scalar document, used to leak YAML::BadSubscript (calibration_file_fuzz)
            "other: 1\n", "tilt_joint\n", mount, mount + "tilt_joint: 3\n", "tilt_joint: {z_offset_m: 0}\n",
-        mount + "tilt_joint: {z_offset_m: abc}\n", "laser_mount_joint: {yaw_rad: .nan}\ntilt_joint: {}\n",
-        // the misalignment no longer sits in tilt_joint's origin: an old file must not read as zero
-        "laser_mount_joint: {}\ntilt_joint: {roll_rad: 0.03, z_offset_m: 0}\n", mount + "tilt_joint: [\n"})
+           mount + "tilt_joint: {z_offset_m: abc}\n", "laser_mount_joint: {yaw_rad: .nan}\ntilt_joint: {}\n",
+           // the misalignment no longer sits in tilt_joint's origin: an old file must not read as zero
+           "laser_mount_joint: {}\ntilt_joint: {roll_rad: 0.03, z_offset_m: 0}\n", mount + "tilt_joint: [\n"})
   {
     std::ofstream(path) << text;
     EXPECT_THROW(rc::readMountCorrection(path), rover_turn_assist::ConfigError) << text;

@@ -112,8 +112,8 @@ TEST(CloudSim, CorridorTurnWallPointsLieWithin2cmOfTheWalls)
   sim::LaserModelConfig exact;
   exact.range_noise_m = 0.0;
   exact.mixed_pixels = false;
-  const auto noise_free = corridorWallErrors(
-      assemble(sim::generateSweep(*world, g, world->scene().start_pose, tilts(g, 91), exact), g));
+  const auto noise_free =
+      corridorWallErrors(assemble(sim::generateSweep(*world, g, world->scene().start_pose, tilts(g, 91), exact), g));
   EXPECT_GT(noise_free.points, 5000u);
   EXPECT_EQ(noise_free.beyond_2cm, 0u);
   EXPECT_LT(noise_free.rms_m, 0.001);  // millimetre quantisation of the raw values
@@ -121,8 +121,8 @@ TEST(CloudSim, CorridorTurnWallPointsLieWithin2cmOfTheWalls)
   // The simulator's default range noise (5 mm); mixed pixels off, as they are not wall points.
   sim::LaserModelConfig noisy;
   noisy.mixed_pixels = false;
-  const auto e = corridorWallErrors(
-      assemble(sim::generateSweep(*world, g, world->scene().start_pose, tilts(g, 91), noisy), g));
+  const auto e =
+      corridorWallErrors(assemble(sim::generateSweep(*world, g, world->scene().start_pose, tilts(g, 91), noisy), g));
   // Gaussian noise has tails: 4 sigma = 2 cm is exceeded by about 6e-5 of the returns.
   EXPECT_GT(e.points, 5000u);
   EXPECT_LE(e.beyond_2cm, e.points / 1000) << "of " << e.points;
@@ -181,7 +181,8 @@ TEST(CloudSim, RangeCalibrationCorrectsAnInjectedLinearErrorTo2mm)
       {
         sim::UrgRawScan raw;
         std::vector<double> truth;
-        laser.scan(sim::Pose2{}, [](double) { return 0.0; }, 0.0, raw, &truth);
+        laser.scan(
+            sim::Pose2{}, [](double) { return 0.0; }, 0.0, raw, &truth);
         for (int s : {sim::UrgGeometry::FRONT_STEP, sim::UrgGeometry::FRONT_STEP + 1})
           if (raw[s] >= sim::UrgCodes::MIN_RANGE_MM)
             out.push_back({truth[s], raw[s] * 0.001});

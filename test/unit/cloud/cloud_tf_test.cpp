@@ -43,7 +43,6 @@ std::string readUrdf(double roll_rad, double yaw_rad)
   return text;
 }
 
-
 tf2::Transform origin(const urdf::Pose& p)
 {
   return tf2::Transform(tf2::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
@@ -58,24 +57,24 @@ struct Rig
     for (const char* name : {"tilt_base_joint", "laser_mount_joint"})
     {
       const auto j = model->getJoint(name);
-      tf.setTransform(stamped(origin(j->parent_to_joint_origin_transform), j->parent_link_name, j->child_link_name,
-                              ros::Time(0)),
-                      "urdf", true);
+      tf.setTransform(
+          stamped(origin(j->parent_to_joint_origin_transform), j->parent_link_name, j->child_link_name, ros::Time(0)),
+          "urdf", true);
     }
   }
   void setBase(double t, double x, double y, double yaw)
   {
-    tf.setTransform(stamped(tf2::Transform(tf2::Quaternion(tf2::Vector3(0, 0, 1), yaw), tf2::Vector3(x, y, 0)),
-                            "odom", "base_link", ros::Time(t)),
+    tf.setTransform(stamped(tf2::Transform(tf2::Quaternion(tf2::Vector3(0, 0, 1), yaw), tf2::Vector3(x, y, 0)), "odom",
+                            "base_link", ros::Time(t)),
                     "bridge");
   }
   void setTilt(double t, double tilt_rad)
   {
     const auto j = model->getJoint("tilt_joint");
     const tf2::Transform motion(tf2::Quaternion(tf2::Vector3(j->axis.x, j->axis.y, j->axis.z), tilt_rad));
-    tf.setTransform(stamped(origin(j->parent_to_joint_origin_transform) * motion, "tilt_base", j->child_link_name,
-                            ros::Time(t)),
-                    "rsp");
+    tf.setTransform(
+        stamped(origin(j->parent_to_joint_origin_transform) * motion, "tilt_base", j->child_link_name, ros::Time(t)),
+        "rsp");
   }
   urdf::ModelInterfaceSharedPtr model;
   tf2::BufferCore tf{ros::Duration(1000.0)};
@@ -108,7 +107,8 @@ TEST(CloudTf, TfPathAndClosedFormAgreeWithin1mmForEveryRayOfASweep)
   const double x = 1.0, y = -0.5, yaw = 0.4;
   rig.setBase(90.0, x, y, yaw);
   rig.setBase(200.0, x, y, yaw);
-  const Eigen::Isometry3d T_odom_base = Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d T_odom_base =
+      Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
 
   const auto sweep = rc::test::synthesiseSweep(g, 91, {{3.0, -3.0, 3.0, 1.0}});
   std::size_t rays = 0;
@@ -128,8 +128,8 @@ TEST(CloudTf, TfPathAndClosedFormAgreeWithin1mmForEveryRayOfASweep)
       if (!std::isfinite(msg.ranges[i]))
         continue;
       const Eigen::Vector3d expected =
-          T_odom_base * rc::closedFormPoint(model, msg.ranges[i], msg.angle_min + i * double(msg.angle_increment),
-                                            sweep[k].tilt_rad);
+          T_odom_base *
+          rc::closedFormPoint(model, msg.ranges[i], msg.angle_min + i * double(msg.angle_increment), sweep[k].tilt_rad);
       ASSERT_LT(p, pts.size());
       const double err = (Eigen::Vector3d(pts[p].x, pts[p].y, pts[p].z) - expected).norm();
       worst = std::max(worst, err);
@@ -187,7 +187,9 @@ TEST(CloudTf, MovingRoverMatchesLaserGeometryHighFidelityProjection)
   EXPECT_LT(worst_lg, 1e-3) << "against laser_geometry's first/last-ray slerp";
   // The motion matters: the same scan without interpolation would be centimetres off at the end.
   EXPECT_GT((Eigen::Vector3d(ours.back().x, ours.back().y, ours.back().z) -
-             Eigen::Vector3d(ours.front().x, ours.front().y, ours.front().z)).norm(), 1.0);
+             Eigen::Vector3d(ours.front().x, ours.front().y, ours.front().z))
+                .norm(),
+            1.0);
 }
 
 TEST(CloudTf, MissingTransformThrowsAndAddsNothing)
@@ -200,8 +202,9 @@ TEST(CloudTf, MissingTransformThrowsAndAddsNothing)
   rig.setTilt(10.02, 0.0);  // ends before the scan's last ray
   const auto sweep = rc::test::synthesiseSweep(g, 1, {});
   std::vector<rc::SweepPoint> pts;
-  EXPECT_THROW(rn::projectLaserScan(toMsg(sweep[0].rays, 10.0), rig.tf, "odom", rn::TiltReference::fromGeometry(g), pts),
-               tf2::TransformException);
+  EXPECT_THROW(
+      rn::projectLaserScan(toMsg(sweep[0].rays, 10.0), rig.tf, "odom", rn::TiltReference::fromGeometry(g), pts),
+      tf2::TransformException);
   EXPECT_TRUE(pts.empty());
 }
 

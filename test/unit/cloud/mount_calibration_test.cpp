@@ -56,8 +56,7 @@ struct Case
   double noise_m;
 };
 class MountCalibrationRecovery : public ::testing::TestWithParam<Case>
-{
-};
+{};
 }  // namespace
 
 // The case on a featureless floor: the misalignment after the tilt makes the yaw visible.
@@ -148,9 +147,9 @@ TEST(MountCalibration, BadInputFailsWithAReason)
   EXPECT_NE(r.message.find("no valid rays"), std::string::npos) << r.message;
 
   const double nan = std::nan("");
-  r = rc::calibrateMount({{Eigen::Vector3d(nan, 0, 0), 0.0}, {Eigen::Vector3d(1, 0, INFINITY), 0.0},
-                          {Eigen::Vector3d(1, 0, 0), nan}},
-                         nominal, config);
+  r = rc::calibrateMount(
+      {{Eigen::Vector3d(nan, 0, 0), 0.0}, {Eigen::Vector3d(1, 0, INFINITY), 0.0}, {Eigen::Vector3d(1, 0, 0), nan}},
+      nominal, config);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("no valid rays"), std::string::npos) << r.message;
 
@@ -183,7 +182,7 @@ TEST(MountCalibration, RejectsInvalidConfigurations)
       bad([](auto& c) { c.max_range_m = 0.0; }),        bad([](auto& c) { c.floor_threshold_m = -1.0; }),
       bad([](auto& c) { c.max_floor_tilt_rad = 2.0; }), bad([](auto& c) { c.min_floor_fraction = 1.5; }),
       bad([](auto& c) { c.floor_band_m = 0.01; }),      bad([](auto& c) { c.min_floor_points = 4; }),
-      bad([](auto& c) { c.max_iterations = 0; }),        bad([](auto& c) { c.max_residual_rms_m = std::nan(""); }),
+      bad([](auto& c) { c.max_iterations = 0; }),       bad([](auto& c) { c.max_residual_rms_m = std::nan(""); }),
       bad([](auto& c) { c.max_angle_std_rad = 0.0; })};
   for (const auto& c : configs)
     EXPECT_THROW(rc::calibrateMount({}, nominal, c), rover_turn_assist::ConfigError);

@@ -59,8 +59,8 @@ struct SyntheticScan
 // Scans of a stationary rover (base_link = world) at tilts from tilt_min to tilt_max.
 inline std::vector<SyntheticScan> synthesiseSweep(const common::VehicleGeometry& true_geometry, int scans,
                                                   const std::vector<Wall>& walls,
-                                                  const std::vector<SideWall>& side_walls = {},
-                                                  double noise_m = 0.0, unsigned seed = 7)
+                                                  const std::vector<SideWall>& side_walls = {}, double noise_m = 0.0,
+                                                  unsigned seed = 7)
 {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);

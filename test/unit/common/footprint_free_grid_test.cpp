@@ -40,10 +40,10 @@ TEST(FootprintFree, FootprintCellsFreeRingOnlyWhereUnknown)
   OccupancyGrid g = grid();
   EXPECT_GT(markFootprintFree(g, FOOTPRINT, 0.05, 0.0, 0.0, 0.0), 0);
   EXPECT_EQ(at(g, 0.0, 0.0), OccupancyGrid::FREE);
-  EXPECT_EQ(at(g, 0.245, 0.215), OccupancyGrid::FREE);   // footprint corner
-  EXPECT_EQ(at(g, 0.0, 0.26), OccupancyGrid::FREE);      // unknown ring cell
-  EXPECT_EQ(at(g, 0.0, 0.30), OccupancyGrid::UNKNOWN);   // beyond the ring
-  EXPECT_EQ(at(g, 0.305, 0.0), OccupancyGrid::LETHAL);   // obstacle in the ring stays
+  EXPECT_EQ(at(g, 0.245, 0.215), OccupancyGrid::FREE);  // footprint corner
+  EXPECT_EQ(at(g, 0.0, 0.26), OccupancyGrid::FREE);     // unknown ring cell
+  EXPECT_EQ(at(g, 0.0, 0.30), OccupancyGrid::UNKNOWN);  // beyond the ring
+  EXPECT_EQ(at(g, 0.305, 0.0), OccupancyGrid::LETHAL);  // obstacle in the ring stays
   // Standing on the column (at x = 0.31, turned by 90 deg): the cells under the footprint are free
   // whatever the map says, the rest of the column stays.
   EXPECT_GT(markFootprintFree(g, FOOTPRINT, 0.0, 0.31, 0.0, M_PI / 2), 0);
@@ -62,5 +62,5 @@ TEST(FootprintFree, RemarksOnlyWhenTheRoverMoved)
   EXPECT_TRUE(f.update(0.5, 0.0, 0.0));
   EXPECT_EQ(at(f.grid(), 0.5, 0.0), OccupancyGrid::FREE);
   EXPECT_EQ(at(f.grid(), 0.0, -0.15), OccupancyGrid::UNKNOWN);  // the old place is as received
-  EXPECT_TRUE(f.update(0.5, 0.0, 0.02));  // turned by more than half a degree
+  EXPECT_TRUE(f.update(0.5, 0.0, 0.02));                        // turned by more than half a degree
 }

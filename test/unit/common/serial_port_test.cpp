@@ -13,7 +13,7 @@ using rover_turn_assist::common::SerialPort;
 namespace
 {
 std::string linkPath() { return "/tmp/rta_serial_test_" + std::to_string(::getpid()); }
-}
+}  // namespace
 
 TEST(SerialPort, RoundTripThroughAPty)
 {

@@ -35,7 +35,8 @@ TEST(Validate, FiniteRefusesNaNAndInfinityOnly)
 {
   EXPECT_NO_THROW(requireFinite(-1e300, "x"));
   EXPECT_NO_THROW(requireFinite(0.0, "x"));
-  EXPECT_EQ(refusal([] { requireFinite(NaN, "laser model: range_gain"); }), "laser model: range_gain = nan must be finite");
+  EXPECT_EQ(refusal([] { requireFinite(NaN, "laser model: range_gain"); }),
+            "laser model: range_gain = nan must be finite");
   EXPECT_EQ(refusal([] { requireFinite(-Inf, "x"); }), "x = -inf must be finite");
 }
 

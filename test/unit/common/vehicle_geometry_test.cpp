@@ -73,24 +73,26 @@ TEST(VehicleGeometry, LaserPoseIncludesTheLaserMount)
 {
   // The thesis' sensor frame sits on the servo's bracket: offset and misalignment follow the tilt.
   const auto g = vehicleGeometryFromUrdf(
-      withJoint("laser_mount_joint", "<joint name=\"laser_mount_joint\" type=\"fixed\"><parent link=\"tilt_link\"/>"
-                                     "<child link=\"laser\"/><origin xyz=\"0.02 0 0.03\" rpy=\"0.1 0 0.2\"/></joint>"));
+      withJoint("laser_mount_joint",
+                "<joint name=\"laser_mount_joint\" type=\"fixed\"><parent link=\"tilt_link\"/>"
+                "<child link=\"laser\"/><origin xyz=\"0.02 0 0.03\" rpy=\"0.1 0 0.2\"/></joint>"));
   const Eigen::Isometry3d mount = Eigen::Translation3d(0.02, 0, 0.03) *
                                   Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()) *
                                   Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX());
   EXPECT_TRUE(g.T_tilt_laser.isApprox(mount, 1e-9));
-  const Eigen::Isometry3d expected = Eigen::Translation3d(0.45, 0, 0.35) *
-                                     Eigen::AngleAxisd(-0.5, -Eigen::Vector3d::UnitY()) * mount;
+  const Eigen::Isometry3d expected =
+      Eigen::Translation3d(0.45, 0, 0.35) * Eigen::AngleAxisd(-0.5, -Eigen::Vector3d::UnitY()) * mount;
   EXPECT_TRUE(g.laserPose(-0.5).isApprox(expected, 1e-9));
 }
 
 TEST(VehicleGeometry, LaserMustHangOnAFixedJointFromTheTiltLink)
 {
   EXPECT_THROW(vehicleGeometryFromUrdf(withJoint("laser_mount_joint", "")), ConfigError);
-  EXPECT_THROW(vehicleGeometryFromUrdf(withJoint(
-                   "laser_mount_joint", "<joint name=\"laser_mount_joint\" type=\"fixed\"><parent link=\"tilt_base\"/>"
+  EXPECT_THROW(
+      vehicleGeometryFromUrdf(withJoint("laser_mount_joint",
+                                        "<joint name=\"laser_mount_joint\" type=\"fixed\"><parent link=\"tilt_base\"/>"
                                         "<child link=\"laser\"/></joint>")),
-               ConfigError);
+      ConfigError);
 }
 
 TEST(VehicleGeometry, CrossableGapFromTheWheelRadius)

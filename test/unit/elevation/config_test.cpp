@@ -41,8 +41,8 @@ TEST(FilterChainFile, NonScalarKeysAreConfigErrors)
 TEST(MapperConfigFile, DocumentsWithoutTheSectionAreConfigErrors)
 {
   const auto vehicle = common::vehicleGeometryFromUrdfFile(std::string(RTA_SOURCE_DIR) + "/urdf/outdoor_merlin.urdf");
-  for (const char* text : {"elevation_mapper\n", "42\n", "- elevation_mapper\n", "", "planner: {lethal_threshold: 50}\n",
-                           "elevation_mapper: {[resolution_m]: 0.05}\n"})
+  for (const char* text : {"elevation_mapper\n", "42\n", "- elevation_mapper\n", "",
+                           "planner: {lethal_threshold: 50}\n", "elevation_mapper: {[resolution_m]: 0.05}\n"})
   {
     const std::string path = writeTemp(text);
     EXPECT_THROW(loadMapperConfigFile(path, vehicle), ConfigError) << text;

@@ -59,8 +59,8 @@ Coverage sweepCoverage(const std::string& scene, const sim::Pose2& pose, double 
       if (raw[s] < sim::UrgCodes::MIN_RANGE_MM || raw[s] > sim::UrgCodes::MAX_RANGE_MM)
         continue;
       const double r = raw[s] * 1e-3, a = sim::UrgGeometry::angle(s);
-      const Eigen::Vector3d p =
-          model.laserInWorld(pose, tilt_at(t0 + s * sim::UrgGeometry::STEP_TIME_S)) * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+      const Eigen::Vector3d p = model.laserInWorld(pose, tilt_at(t0 + s * sim::UrgGeometry::STEP_TIME_S)) *
+                                Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
       pts.push_back(Point3f{static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
     }
   }

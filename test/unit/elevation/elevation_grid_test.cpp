@@ -91,7 +91,7 @@ TEST(ElevationGrid, FusesSweepsByInverseVarianceAndGatesOutliers)
   c.max_variance_m2 = 1.0;
   c.multi_height_noise_m2 = 1e-4;
   ElevationGrid grid(c, smallGeometry());
-  grid.integrate({{0.05f, 1.05f, 0.10f}});                       // var 4e-4
+  grid.integrate({{0.05f, 1.05f, 0.10f}});                         // var 4e-4
   grid.integrate({{0.05f, 1.05f, 0.12f}, {0.05f, 1.05f, 0.12f}});  // var 2e-4
   ElevationMap m = grid.toMap();
   const double expected = (4e-4 * 0.12 + 2e-4 * 0.10) / (4e-4 + 2e-4);

@@ -239,8 +239,7 @@ TEST(Filters, FillHolesFillsSmallEnclosedHolesInFloat)
     for (int x = 6; x < 11; ++x)
       hole(x, y);  // 20-cell hole
   hole(0, 9);      // touches the border: unexplored, not a hole
-  const auto out =
-      run(*make("fill_holes", params({{"max_hole_area_m2", 0.0010}})), m);  // 10 cells at 1 cm
+  const auto out = run(*make("fill_holes", params({{"max_hole_area_m2", 0.0010}})), m);  // 10 cells at 1 cm
   // Filled from the rim: between the neighbours' heights, not quantised to 8 bits.
   const float a = out[3 * 12 + 3], b = out[3 * 12 + 4];
   EXPECT_GT(a, 0.1234567f + 0.001f * 1.5f);
@@ -356,7 +355,8 @@ float referenceWeighted(const ElevationMap& m, const std::vector<float>& a, cons
       const double ai = a.empty() ? 1.0 : a[c];
       if (!std::isfinite(v[c]) || !std::isfinite(ai))
         continue;
-      const double kk = static_cast<double>(k[static_cast<std::size_t>(i - x + r)]) * k[static_cast<std::size_t>(j - y + r)];
+      const double kk =
+          static_cast<double>(k[static_cast<std::size_t>(i - x + r)]) * k[static_cast<std::size_t>(j - y + r)];
       num += kk * ai * v[c];
       den += kk * ai;
     }
@@ -467,7 +467,8 @@ int mismatches(const ElevationMap& m, const std::vector<float>& ours, const std:
     for (int x = 0; x < m.geometry().width; ++x)
     {
       const float a = ours[static_cast<std::size_t>(y) * m.geometry().width + x], b = ref(x, y);
-      const bool same = std::isnan(a) ? std::isnan(b) : !std::isnan(b) && std::fabs(a - b) <= tol * (1.0 + std::fabs(b));
+      const bool same =
+          std::isnan(a) ? std::isnan(b) : !std::isnan(b) && std::fabs(a - b) <= tol * (1.0 + std::fabs(b));
       bad += !same;
     }
   return bad;
@@ -488,38 +489,56 @@ TEST(Filters, FastWindowFiltersMatchTheirDefinitionsOnSparseMaps)
       {
         const auto out = run(*make("mean", params({{"size", size}, {"edge_handling", edge_name}})), m);
         const std::vector<float> box(static_cast<std::size_t>(size), 1.0f);
-        EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceWeighted(m, {}, box, edge, x, y); }, 1e-5), 0)
+        EXPECT_EQ(mismatches(
+                      m, out, [&](int x, int y) { return referenceWeighted(m, {}, box, edge, x, y); }, 1e-5),
+                  0)
             << where << " mean " << size;
       }
       for (long size : {3L, 5L})
       {
         const auto out = run(*make("median", params({{"size", size}, {"edge_handling", edge_name}})), m);
-        EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceMedian(m, static_cast<int>(size), edge, x, y); }, 0.0), 0)
+        EXPECT_EQ(
+            mismatches(
+                m, out, [&](int x, int y) { return referenceMedian(m, static_cast<int>(size), edge, x, y); }, 0.0),
+            0)
             << where << " median " << size;
       }
       const std::vector<float> thesis{0.5f, 1.0f, 0.5f};
       auto out = run(*make("convolution", params({{"edge_handling", edge_name}})), m);
-      EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceWeighted(m, {}, thesis, edge, x, y); }, 1e-5), 0)
+      EXPECT_EQ(mismatches(
+                    m, out, [&](int x, int y) { return referenceWeighted(m, {}, thesis, edge, x, y); }, 1e-5),
+                0)
           << where << " convolution";
       for (const std::string& var_layer : {layer::VARIANCE, layer::ESTIMATE_VARIANCE})
       {
-        out = run(*make("weighted_convolution",
-                        params({{"edge_handling", edge_name}, {"variance_layer", var_layer}, {"min_variance_m2", 1e-4}})),
-                  m);
+        out =
+            run(*make("weighted_convolution",
+                      params({{"edge_handling", edge_name}, {"variance_layer", var_layer}, {"min_variance_m2", 1e-4}})),
+                m);
         std::vector<float> a;
         for (float s : m.layer(var_layer))
           a.push_back(1.0f / std::max(std::isfinite(s) ? s : 1e-4f, 1e-4f));
-        EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceWeighted(m, a, thesis, edge, x, y); }, 1e-5), 0)
+        EXPECT_EQ(mismatches(
+                      m, out, [&](int x, int y) { return referenceWeighted(m, a, thesis, edge, x, y); }, 1e-5),
+                  0)
             << where << " weighted_convolution " << var_layer;
       }
     }
     const std::string where = "trial " + std::to_string(trial);
     auto out = run(*make("spike_median_5x5"), m);
-    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceSpike(m, 0.5, 0.03, 8, x, y); }, 0.0), 0) << where;
+    EXPECT_EQ(mismatches(
+                  m, out, [&](int x, int y) { return referenceSpike(m, 0.5, 0.03, 8, x, y); }, 0.0),
+              0)
+        << where;
     out = run(*make("spike_median_5x5", params({{"ratio", 0.1}, {"min_spike_m", 0.0}, {"min_neighbours", 3L}})), m);
-    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceSpike(m, 0.1, 0.0, 3, x, y); }, 0.0), 0) << where;
+    EXPECT_EQ(mismatches(
+                  m, out, [&](int x, int y) { return referenceSpike(m, 0.1, 0.0, 3, x, y); }, 0.0),
+              0)
+        << where;
     out = run(*make("certainty"), m);
-    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceCertainty(m, CasParams{}, x, y); }, 0.0), 0)
+    EXPECT_EQ(mismatches(
+                  m, out, [&](int x, int y) { return referenceCertainty(m, CasParams{}, x, y); }, 0.0),
+              0)
         << where;
     CasParams wide;
     wide.size = 5;
@@ -527,10 +546,15 @@ TEST(Filters, FastWindowFiltersMatchTheirDefinitionsOnSparseMaps)
     wide.ratio = 0.8f;
     wide.fill = false;
     wide.min_certain = 3;
-    out = run(*make("certainty", params({{"size", 5L}, {"min_count", 2L}, {"ratio", 0.8}, {"fill", false},
-                                         {"min_certain_neighbours", 3L}})),
-              m);
-    EXPECT_EQ(mismatches(m, out, [&](int x, int y) { return referenceCertainty(m, wide, x, y); }, 0.0), 0) << where;
+    out = run(
+        *make(
+            "certainty",
+            params({{"size", 5L}, {"min_count", 2L}, {"ratio", 0.8}, {"fill", false}, {"min_certain_neighbours", 3L}})),
+        m);
+    EXPECT_EQ(mismatches(
+                  m, out, [&](int x, int y) { return referenceCertainty(m, wide, x, y); }, 0.0),
+              0)
+        << where;
   }
 }
 

@@ -19,10 +19,7 @@ GridGeometry grid(int w, int h)
   return g;
 }
 
-std::size_t at(const GridGeometry& g, int x, int y)
-{
-  return static_cast<std::size_t>(y) * g.width + x;
-}
+std::size_t at(const GridGeometry& g, int x, int y) { return static_cast<std::size_t>(y) * g.width + x; }
 }  // namespace
 
 TEST(FillScanGaps, InterpolatesBetweenScanLinesWithinTheGap)
@@ -61,7 +58,7 @@ TEST(FillScanGaps, TakesTheShortestBracketAndOnlyBridgesInputCells)
 {
   const GridGeometry g = grid(21, 21);
   std::vector<float> in(g.cells(), NAN), out;
-  in[at(g, 0, 10)] = 0.0f;   // x bracket of (10, 10): 20 cells
+  in[at(g, 0, 10)] = 0.0f;  // x bracket of (10, 10): 20 cells
   in[at(g, 20, 10)] = 0.0f;
   in[at(g, 10, 8)] = 0.03f;  // y bracket: 4 cells, wins
   in[at(g, 10, 12)] = 0.01f;
@@ -84,7 +81,7 @@ TEST(FillScanGaps, UsesDiagonalsWithTheirLength)
   fillScanGaps(g, in, 0.15, 0.05, out);
   EXPECT_NEAR(out[at(g, 6, 6)], 0.005, 1e-6);
   EXPECT_NEAR(out[at(g, 3, 9)], 0.0, 1e-6);  // the anti-diagonal
-  fillScanGaps(g, in, 0.14, 0.05, out);        // 0.141 m no longer fits
+  fillScanGaps(g, in, 0.14, 0.05, out);      // 0.141 m no longer fits
   EXPECT_TRUE(std::isnan(out[at(g, 6, 6)]));
 }
 

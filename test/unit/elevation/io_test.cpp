@@ -29,7 +29,8 @@ class TempDir
 public:
   TempDir()
   {
-    path_ = fs::temp_directory_path() / ("rta_elevation_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
+    path_ =
+        fs::temp_directory_path() / ("rta_elevation_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -102,7 +103,8 @@ TEST(PcdReader, RejectsMalformedInputNamingTheProblem)
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  const std::string hdr = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n";
+  const std::string hdr =
+      "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n";
   expectError("", "empty file");
   expectError(hdr, "before the DATA line");
   expectError(hdr + "DATA ascii\n1 2 3\n", "ascii data ends after 1 of 2");
@@ -115,7 +117,8 @@ TEST(PcdReader, RejectsMalformedInputNamingTheProblem)
   EXPECT_THROW(loadPcd("/nonexistent/cloud.pcd"), DataError);
   // Mixed types and an extra array field are fine.
   const auto pts = parsePcd(
-      "FIELDS rgb x y z n\nSIZE 4 8 4 2 1\nTYPE U F F I U\nCOUNT 1 1 1 1 3\nWIDTH 1\nHEIGHT 1\nDATA ascii\n7 1.5 -2 3 1 2 3\n",
+      "FIELDS rgb x y z n\nSIZE 4 8 4 2 1\nTYPE U F F I U\nCOUNT 1 1 1 1 3\nWIDTH 1\nHEIGHT 1\nDATA ascii\n7 1.5 -2 3 "
+      "1 2 3\n",
       "t.pcd");
   ASSERT_EQ(pts.size(), 1u);
   EXPECT_FLOAT_EQ(pts[0].x, 1.5f);
@@ -202,8 +205,8 @@ TEST(ElevationMapTool, MapsAPcdAndReportsBadInput)
     }
   ASSERT_EQ(pcl::io::savePCDFileBinary(dir.str("in.pcd"), cloud), 0);
   const std::string tool = ELEVATION_MAP_TOOL;
-  const std::string ok = tool + " --input " + dir.str("in.pcd") + " --output-dir " + dir.str("out") + " > " +
-                         dir.str("log") + " 2>&1";
+  const std::string ok =
+      tool + " --input " + dir.str("in.pcd") + " --output-dir " + dir.str("out") + " > " + dir.str("log") + " 2>&1";
   ASSERT_EQ(std::system(ok.c_str()), 0) << slurp(dir.str("log"));
   const auto j = nlohmann::json::parse(slurp(dir.str("out/grid.json")));
   EXPECT_NEAR(j["origin_x_m"].get<double>(), -0.30, 1e-9);  // min x floored to the resolution
@@ -226,7 +229,8 @@ TEST(ElevationMapTool, MapsAPcdAndReportsBadInput)
   };
   std::ofstream(dir.str("empty.pcd")).close();
   fails("--input " + dir.str("empty.pcd") + " --output-dir " + dir.str("o2"), "empty file");
-  fails("--input " + dir.str("in.pcd") + " --output-dir " + dir.str("o2") + " --filter blur", "unknown filter type 'blur'");
+  fails("--input " + dir.str("in.pcd") + " --output-dir " + dir.str("o2") + " --filter blur",
+        "unknown filter type 'blur'");
   fails("--input " + dir.str("in.pcd"), "--input and --output-dir are required");
   std::ofstream(dir.str("bad.yaml")) << "elevation_filters:\n  - {name: m, type: mean, params: {size: 4}}\n";
   fails("--input " + dir.str("in.pcd") + " --output-dir " + dir.str("o2") + " --filter-chain " + dir.str("bad.yaml"),

@@ -19,7 +19,8 @@ el::ElevationMap map3x2()
   g.origin_y_m = 2.0;
   el::ElevationMap m(g);
   m.frame_id = "odom";
-  const float seen = static_cast<float>(el::Knowledge::MEASURED), unseen = static_cast<float>(el::Knowledge::NEVER_SEEN);
+  const float seen = static_cast<float>(el::Knowledge::MEASURED),
+              unseen = static_cast<float>(el::Knowledge::NEVER_SEEN);
   m.add(el::layer::KNOWLEDGE) = {unseen, seen, unseen, seen, unseen, unseen};
   return m;
 }

@@ -65,7 +65,8 @@ TEST(SceneBoxField, BoxTopsWithinOneCentimetreAndFootprintsWithinTwoCells)
   const ElevationMap& m = s.out.map;
   const GridGeometry& g = m.geometry();
   const auto& f = m.layer(layer::FILTERED);
-  const double laser_z = s.world->baseTransform({0, 0, 0}).translation().z() + s.world->geometry().laserPose(0).translation().z();
+  const double laser_z =
+      s.world->baseTransform({0, 0, 0}).translation().z() + s.world->geometry().laserPose(0).translation().z();
   for (const auto& box : s.world->scene().boxes)
   {
     const double top = box.z_base_m + box.size_z_m;
@@ -101,8 +102,8 @@ TEST(SceneBoxField, BoxTopsWithinOneCentimetreAndFootprintsWithinTwoCells)
       ASSERT_GT(top_err.size(), 10u) << box.name;
       std::sort(top_err.begin(), top_err.end());
       EXPECT_LE(top_err[top_err.size() / 2], 0.01) << box.name;
-      EXPECT_LE(top_err[top_err.size() * 95 / 100], 0.01) << box.name << ": " << top_err.size() << " top cells, worst "
-                                                            << top_err.back();
+      EXPECT_LE(top_err[top_err.size() * 95 / 100], 0.01)
+          << box.name << ": " << top_err.size() << " top cells, worst " << top_err.back();
     }
   }
 }

@@ -57,7 +57,8 @@ Swept mapFrom(const sim::World& world, const Eigen::Isometry3d& T_world_base, bo
   Mapper mapper(s.config, FilterChain(specs), base.x() + 2.0, base.y());
   mapper.integrate(pts);
   const double yaw = std::atan2(T_world_base.linear()(1, 0), T_world_base.linear()(0, 0));
-  s.out = mapper.compute("map", RobotPose{base.x(), base.y(), yaw}, boundingLaserOrigin(world.geometry(), T_world_base));
+  s.out =
+      mapper.compute("map", RobotPose{base.x(), base.y(), yaw}, boundingLaserOrigin(world.geometry(), T_world_base));
   return s;
 }
 
@@ -96,7 +97,8 @@ int unknownInShadow(const Swept& s, const Eigen::Vector3d& laser, double x_m, do
 std::unique_ptr<sim::World> stoneWorld(double x_m)
 {
   std::ostringstream items;
-  items << "cylinders:\n  - {name: stone, center: [" << x_m << ", 0.0], radius_m: 0.05, height_m: 0.04, z_base_m: 0.0}\n";
+  items << "cylinders:\n  - {name: stone, center: [" << x_m
+        << ", 0.0], radius_m: 0.05, height_m: 0.04, z_base_m: 0.0}\n";
   return flatWorld(items.str());
 }
 }  // namespace
@@ -189,8 +191,7 @@ TEST(ShadowScene, TwentyCentimetreBoxShadowStaysUnknown)
 TEST(ShadowScene, HiddenHoleThirtyCentimetresWideIsNeverTraversable)
 {
   const auto v = vehicle();
-  const double stone_x = v.laserPose(0.0).translation().x() + 0.85, hole_x0 = stone_x + 0.05,
-               hole_x1 = hole_x0 + 0.30;
+  const double stone_x = v.laserPose(0.0).translation().x() + 0.85, hole_x0 = stone_x + 0.05, hole_x1 = hole_x0 + 0.30;
   auto deck = [&](bool trench) {
     std::ostringstream items;
     const double near_len = hole_x0 + 3.0, far_len = 6.0 - hole_x1;

@@ -31,9 +31,8 @@ struct BenchMap
   planning::CellDecompositionPlanner holonomic{holonomicConfig(v)};
 
   explicit BenchMap(const std::string& name)
-      : BenchMap(planning::loadMovingAiMap(std::string(RTA_BENCH_MAPS_DIR) + "/" + name + ".map", 0.1))
-  {
-  }
+    : BenchMap(planning::loadMovingAiMap(std::string(RTA_BENCH_MAPS_DIR) + "/" + name + ".map", 0.1))
+  {}
 
   explicit BenchMap(common::OccupancyGrid g) : grid(std::move(g))
   {
@@ -67,8 +66,7 @@ struct BenchMap
 }  // namespace
 
 class BenchMaps : public ::testing::TestWithParam<const char*>
-{
-};
+{};
 
 TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
 {
@@ -104,8 +102,8 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
       }
       ++solved;
       auto_solved += m == Method::Auto;
-      EXPECT_EQ(t::pathViolation(r.path, start, goal, grid, v), "") << GetParam() << " scenario " << i << " "
-                                                                     << toString(m);
+      EXPECT_EQ(t::pathViolation(r.path, start, goal, grid, v), "")
+          << GetParam() << " scenario " << i << " " << toString(m);
       EXPECT_GE(r.path.lengthM(), pathLengthLowerBound(headings, planner.checker(), v, start, goal).length_m - 2e-3)
           << GetParam() << " scenario " << i << " " << toString(m);
     }

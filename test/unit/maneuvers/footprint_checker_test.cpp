@@ -41,7 +41,8 @@ TEST(FootprintChecker, AgreesWithPolygonClippingOnRandomMaps)
     {
       const Pose2 p{x(rng), y(rng), yaw(rng)};
       const bool expected = t::footprintTouchesObstacle(g, v, p);
-      ASSERT_EQ(checker.collides(p), expected) << "res " << res << " pose " << p.x_m << " " << p.y_m << " " << p.yaw_rad;
+      ASSERT_EQ(checker.collides(p), expected)
+          << "res " << res << " pose " << p.x_m << " " << p.y_m << " " << p.yaw_rad;
       (expected ? hits : misses)++;
     }
     // Both outcomes must have occurred, or the comparison proves little.

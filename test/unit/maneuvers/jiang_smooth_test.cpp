@@ -35,8 +35,8 @@ std::string describe(const JiangResult& r)
     d << "  q (" << c.pose.x_m << ", " << c.pose.y_m << ", " << c.pose.yaw_rad << ") s " << c.path_s_m << " D "
       << c.d_min_m << " steering " << c.steering_rad << "\n";
   for (const auto& tr : r.report.transfers)
-    d << "  " << tr.from << " -> " << tr.to << " " << toString(tr.kind) << " steering " << tr.steering_rad
-      << " length " << tr.length_m << " cusps " << tr.cusps << "\n";
+    d << "  " << tr.from << " -> " << tr.to << " " << toString(tr.kind) << " steering " << tr.steering_rad << " length "
+      << tr.length_m << " cusps " << tr.cusps << "\n";
   return d.str();
 }
 

@@ -20,10 +20,7 @@ BlockedMask emptyMask(int w, int h)
   return {w, h, 1.0, 0.0, 0.0, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h, 0)};
 }
 
-void block(BlockedMask& m, int cx, int cy)
-{
-  m.blocked[static_cast<std::size_t>(cy) * m.width + cx] = 1;
-}
+void block(BlockedMask& m, int cx, int cy) { m.blocked[static_cast<std::size_t>(cy) * m.width + cx] = 1; }
 
 // Independent of the implementation: the closed segment meets the open rectangle iff their
 // projections overlap with positive length on x, y and the segment's normal.
@@ -328,8 +325,8 @@ TEST(ReferenceBlockedMask, NoFreePoseHasItsReferencePointInABlockedCell)
       ++free_poses;
       int cx, cy;
       g.worldToCell(p.x_m + ahead * std::cos(p.yaw_rad), p.y_m + ahead * std::sin(p.yaw_rad), cx, cy);
-      ASSERT_FALSE(headings.blockedCell(cx, cy)) << "res " << res << " pose " << p.x_m << ", " << p.y_m << ", "
-                                                 << p.yaw_rad;
+      ASSERT_FALSE(headings.blockedCell(cx, cy))
+          << "res " << res << " pose " << p.x_m << ", " << p.y_m << ", " << p.yaw_rad;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
           near_blocked += headings.blockedCell(cx + dx, cy + dy) && !disc.blockedCell(cx + dx, cy + dy);

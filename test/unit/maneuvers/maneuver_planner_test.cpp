@@ -111,7 +111,8 @@ TEST(ManeuverPlanner, TurnAndShiftOnOpenGround)
   const auto turn = planChecked(planner, g, Method::Turn, start, {3, 3, 0.4 + 2.0}, {});
   ASSERT_EQ(turn.error, ManeuverError::Ok);
   EXPECT_EQ(turn.path.cusps(), 2);  // room for the single 3-segment maneuver
-  const auto shift = planChecked(planner, g, Method::Shift, start, {3.0 - 0.4 * std::sin(0.4), 3.0 + 0.4 * std::cos(0.4), 0.4}, {});
+  const auto shift =
+      planChecked(planner, g, Method::Shift, start, {3.0 - 0.4 * std::sin(0.4), 3.0 + 0.4 * std::cos(0.4), 0.4}, {});
   ASSERT_EQ(shift.error, ManeuverError::Ok);
   EXPECT_EQ(shift.path.cusps(), 2);
   EXPECT_EQ(planner.plan(Method::Shift, start, {3.5, 3, 1.0}, {}).error, ManeuverError::NoPath);
@@ -125,7 +126,8 @@ TEST(ManeuverPlanner, SevenAtomicAndLatticeReverseTheHeadingInTheCorridor)
   const Pose2 goal{start.x_m, start.y_m, start.yaw_rad + M_PI};
   const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
   // The direct Reeds-Shepp curve needs about 2 rho of width: it must not fit.
-  EXPECT_FALSE(planner.checker().pathFree(reedsSheppPath(planner.vehicle(), start, goal, planner.vehicle().min_radius_m)));
+  EXPECT_FALSE(
+      planner.checker().pathFree(reedsSheppPath(planner.vehicle(), start, goal, planner.vehicle().min_radius_m)));
   for (Method m : {Method::SevenAtomic, Method::Lattice, Method::Auto})
   {
     const auto r = planChecked(planner, g, m, start, goal, holonomic);

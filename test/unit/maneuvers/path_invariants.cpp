@@ -53,10 +53,7 @@ common::OccupancyGrid corridorGrid()
   return g;
 }
 
-Pose2 corridorStart()
-{
-  return {1.0, 0.0, 0.0};
-}
+Pose2 corridorStart() { return {1.0, 0.0, 0.0}; }
 
 namespace
 {
@@ -185,7 +182,8 @@ std::string pathViolation(const Path& path, const Pose2& start, const Pose2& goa
   for (const auto& sample : samplePath(path, std::min(0.02, 0.5 * grid.resolution_m)))
     if (footprintTouchesObstacle(grid, v, sample.pose))
     {
-      m << "footprint collides at (" << sample.pose.x_m << ", " << sample.pose.y_m << ", " << sample.pose.yaw_rad << ")";
+      m << "footprint collides at (" << sample.pose.x_m << ", " << sample.pose.y_m << ", " << sample.pose.yaw_rad
+        << ")";
       return m.str();
     }
   return "";

@@ -101,7 +101,8 @@ TEST(VehicleModel, RejectsBadLimits)
 TEST(VehicleModel, NonMapVehicleFilesAreConfigErrors)
 {
   const std::string path = "/tmp/vehicle_limits_test_" + std::to_string(getpid()) + ".yaml";
-  for (const char* text : {"customiser\n", "- customiser\n", "customiser: [1]\n", "customiser: {cusp_penalty_m: [1]}\n"})
+  for (const char* text :
+       {"customiser\n", "- customiser\n", "customiser: [1]\n", "customiser: {cusp_penalty_m: [1]}\n"})
   {
     std::ofstream(path) << text;
     EXPECT_THROW(loadVehicleLimits(path), rover_turn_assist::ConfigError) << text;

@@ -18,10 +18,7 @@ namespace
 {
 const std::string CORRIDOR = std::string(RTA_SOURCE_DIR) + "/test/data/maneuvers/corridor_turn.yaml";
 
-std::string tmp(const std::string& name)
-{
-  return "/tmp/plan_tool_test_" + std::to_string(getpid()) + "_" + name;
-}
+std::string tmp(const std::string& name) { return "/tmp/plan_tool_test_" + std::to_string(getpid()) + "_" + name; }
 
 struct ToolRun
 {
@@ -30,7 +27,7 @@ struct ToolRun
 };
 
 ToolRun run(const std::string& method, const std::string& goal, const std::string& map = CORRIDOR,
-        const std::string& extra_png = "")
+            const std::string& extra_png = "")
 {
   const std::string out = tmp(method + ".json");
   std::remove(out.c_str());

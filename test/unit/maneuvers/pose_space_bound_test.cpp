@@ -80,9 +80,9 @@ TEST(PoseSpaceBound, ACorridorTheRoverDrivesStaysOpen)
   const double b = bound.bound(start, goal).length_m;
   EXPECT_GT(b, 5.5);  // along the corridor, not through a wall
   EXPECT_GT(bound.windowsAnalysed(), 1);
-  EXPECT_EQ(test::autoPathNoShorterThan(planner, g, start, goal, {{1.2, 1.35}, {3.35, 1.35}, {3.35, 4.65}, {5.0, 4.65}},
-                                        b),
-            "");
+  EXPECT_EQ(
+      test::autoPathNoShorterThan(planner, g, start, goal, {{1.2, 1.35}, {3.35, 1.35}, {3.35, 4.65}, {5.0, 4.65}}, b),
+      "");
 }
 
 TEST(PoseSpaceBound, AWalledOffGoalHasNoFiniteBound)

@@ -38,13 +38,7 @@ PlannerConfig pointRobot(bool unknown_is_obstacle = true)
 }
 
 const std::vector<std::string> RING = {
-    "..........",
-    "..........",
-    "...####...",
-    "...####...",
-    "...####...",
-    "..........",
-    "..........",
+    "..........", "..........", "...####...", "...####...", "...####...", "..........", "..........",
 };
 }  // namespace
 
@@ -158,12 +152,7 @@ TEST(Planner, ReportsBadStartAndGoal)
 TEST(Planner, RobotRadiusAndUnknownPolicy)
 {
   const std::vector<std::string> rows = {
-      "?.........",
-      "..........",
-      "..........",
-      "....#.....",
-      "..........",
-      "..........",
+      "?.........", "..........", "..........", "....#.....", "..........", "..........",
   };
   PlannerConfig c;
   c.robot_radius_m = 0.1;  // one cell: the 4-neighbours of the obstacle and of the outside are blocked

@@ -77,7 +77,8 @@ bool tilingOk(const CellDecompositionPlanner& planner)
     for (int y = cell.min_cy; y <= cell.max_cy; ++y)
       for (int x = cell.min_cx; x <= cell.max_cx; ++x)
       {
-        if (!cs.inside(x, y) || cs.at(x, y) != OccupancyGrid::FREE || owner[static_cast<std::size_t>(y) * cs.width + x] >= 0)
+        if (!cs.inside(x, y) || cs.at(x, y) != OccupancyGrid::FREE ||
+            owner[static_cast<std::size_t>(y) * cs.width + x] >= 0)
           return false;
         owner[static_cast<std::size_t>(y) * cs.width + x] = static_cast<int>(c);
         if (planner.cellAt({cs.cellCenterX(x), cs.cellCenterY(y)}) != static_cast<int>(c))
@@ -90,8 +91,8 @@ bool tilingOk(const CellDecompositionPlanner& planner)
   return true;
 }
 
-void checkQuery(const CellDecompositionPlanner& planner, const std::vector<int>& label, const Point2& s, const Point2& g,
-                int alternatives, Tally& t)
+void checkQuery(const CellDecompositionPlanner& planner, const std::vector<int>& label, const Point2& s,
+                const Point2& g, int alternatives, Tally& t)
 {
   const auto& cs = planner.configurationSpace();
   const int ls = rta_test::labelAt(cs, label, s), lg = rta_test::labelAt(cs, label, g);
@@ -203,8 +204,8 @@ void runBenchMap(const OccupancyGrid& grid, double radius_m, const std::vector<M
     checkQuery(planner, label, movingAiCellCentre(grid, scenarios[i].start_col, scenarios[i].start_row),
                movingAiCellCentre(grid, scenarios[i].goal_col, scenarios[i].goal_row), i % 70 == 0 ? 2 : 0, t);
   for (int i = 0; i < 200; ++i)
-    checkQuery(planner, label, movingAiCellCentre(grid, col(rng), row(rng)), movingAiCellCentre(grid, col(rng), row(rng)),
-               0, t);
+    checkQuery(planner, label, movingAiCellCentre(grid, col(rng), row(rng)),
+               movingAiCellCentre(grid, col(rng), row(rng)), 0, t);
 }
 }  // namespace
 

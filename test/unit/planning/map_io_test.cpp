@@ -132,8 +132,7 @@ TEST(MapServer, YamlErrorsNameTheKey)
   expectDataError([] { parseMapServerYaml("image: a.pgm\nresolution: .nan\norigin: [0, 0, 0]\n", "m.yaml"); },
                   "'resolution'");
   expectDataError([] { parseMapServerYaml("image: a.pgm\nresolution: 0.1\norigin: [0, 0]\n", "m.yaml"); }, "'origin'");
-  expectDataError([] { parseMapServerYaml("image: a.pgm\nresolution: 0.1\norigin: [0, 0, 1.5]\n", "m.yaml"); },
-                  "yaw");
+  expectDataError([] { parseMapServerYaml("image: a.pgm\nresolution: 0.1\norigin: [0, 0, 1.5]\n", "m.yaml"); }, "yaw");
   expectDataError([&] { parseMapServerYaml(ok + "mode: fancy\n", "m.yaml"); }, "'mode'");
   expectDataError([&] { parseMapServerYaml(ok + "negate: maybe\n", "m.yaml"); }, "'negate'");
   expectDataError([&] { parseMapServerYaml(ok + "occupied_thresh: 1.5\n", "m.yaml"); }, "'occupied_thresh'");

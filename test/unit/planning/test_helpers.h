@@ -11,8 +11,8 @@
 namespace rta_test
 {
 using rover_turn_assist::common::OccupancyGrid;
-using rover_turn_assist::planning::Point2;
 using rover_turn_assist::planning::PlannerConfig;
+using rover_turn_assist::planning::Point2;
 
 // Blocked iff an obstacle cell centre (or, with unknown_is_obstacle, a centre just outside the map)
 // lies within the robot radius of the cell centre, as documented in docs/planning.md.

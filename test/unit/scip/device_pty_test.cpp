@@ -28,12 +28,13 @@ class PtyUrg
 public:
   PtyUrg(sim::UrgProfile profile, const sim::UrgFaults& faults)
     : pty_(std::make_unique<common::PtyMaster>("/tmp/rta_scip_pty_" + std::to_string(::getpid()))),
-      emu_(profile, faults,
-           [](double, sim::UrgRawScan& raw) {
-             for (std::size_t s = 0; s < raw.size(); ++s)
-               raw[s] = 300 + static_cast<std::uint32_t>(s);
-           },
-           steadyNow())
+      emu_(
+          profile, faults,
+          [](double, sim::UrgRawScan& raw) {
+            for (std::size_t s = 0; s < raw.size(); ++s)
+              raw[s] = 300 + static_cast<std::uint32_t>(s);
+          },
+          steadyNow())
   {
     thread_ = std::thread([this] { serve(); });
   }

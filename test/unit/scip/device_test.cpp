@@ -52,13 +52,16 @@ void scriptRealSensor(ScriptedStream& s)
   s.setReply("QT", "QT\n00P\n\n");
   s.setReply("RS", "RS\n00P\n\n");
   s.setReply("BM", "BM\n02R\n\n");
-  s.setReply("VV", "VV\n00P\nVEND:Hokuyo Automatic Co.,Ltd.;[\nPROD:SOKUIKI Sensor URG-04LX;[\n"
-                   "FIRM:3.1.00(18/Jan./2007);`\nPROT:SCIP 2.0;N\nSERI:H0614967;V\n\n");
-  s.setReply("PP", "PP\n00P\nMODL:URG-04LX(Hokuyo Automatic Co.,Ltd.);N\nDMIN:20;4\nDMAX:5600;_\nARES:1024;\\\n"
-                   "AMIN:44;7\nAMAX:725;o\nAFRT:384;6\nSCAN:600;e\n\n");
-  s.setReply("II", "II\n00P\nMODL:URG-04LX(Hokuyo Automatic Co.,Ltd.);N\nLASR:OFF;7\n"
-                   "SCSP:Initial(600[rpm])<-Default setting by user;A\nMESM:IDLE;:\n"
-                   "SBPS:19200[bps]<-Default setting by user;A\nTIME:081615;N\nSTAT:Sensor works well.;8\n\n");
+  s.setReply("VV",
+             "VV\n00P\nVEND:Hokuyo Automatic Co.,Ltd.;[\nPROD:SOKUIKI Sensor URG-04LX;[\n"
+             "FIRM:3.1.00(18/Jan./2007);`\nPROT:SCIP 2.0;N\nSERI:H0614967;V\n\n");
+  s.setReply("PP",
+             "PP\n00P\nMODL:URG-04LX(Hokuyo Automatic Co.,Ltd.);N\nDMIN:20;4\nDMAX:5600;_\nARES:1024;\\\n"
+             "AMIN:44;7\nAMAX:725;o\nAFRT:384;6\nSCAN:600;e\n\n");
+  s.setReply("II",
+             "II\n00P\nMODL:URG-04LX(Hokuyo Automatic Co.,Ltd.);N\nLASR:OFF;7\n"
+             "SCSP:Initial(600[rpm])<-Default setting by user;A\nMESM:IDLE;:\n"
+             "SBPS:19200[bps]<-Default setting by user;A\nTIME:081615;N\nSTAT:Sensor works well.;8\n\n");
   s.setReply("GD0044072501", test::readCapture());
 }
 }  // namespace
@@ -181,8 +184,8 @@ TEST(ScipDevice, ClusterAndTwoCharacterScans)
   dev.startStreaming(r);
   const RawScan scan = dev.readScan(1.0);
   ASSERT_EQ(scan.values.size(), 26u);
-  EXPECT_EQ(scan.values[0], 600u);   // min of steps 100..103
-  EXPECT_EQ(scan.values[25], 1100u); // the partial last group: step 200
+  EXPECT_EQ(scan.values[0], 600u);    // min of steps 100..103
+  EXPECT_EQ(scan.values[25], 1100u);  // the partial last group: step 200
   EXPECT_EQ(scan.cluster, 4);
 }
 
@@ -290,8 +293,14 @@ TEST(ScipDevice, SilenceIsATimeoutAndUnplugAnIoError)
 
 TEST(ScipDevice, ParameterParsingRejectsMissingAndCorruptKeys)
 {
-  const std::vector<std::string> pp = {"MODL:URG-04LX(Hokuyo Automatic Co.,Ltd.);N", "DMIN:20;4", "DMAX:5600;_",
-                                       "ARES:1024;\\", "AMIN:44;7", "AMAX:725;o", "AFRT:384;6", "SCAN:600;e"};
+  const std::vector<std::string> pp = {"MODL:URG-04LX(Hokuyo Automatic Co.,Ltd.);N",
+                                       "DMIN:20;4",
+                                       "DMAX:5600;_",
+                                       "ARES:1024;\\",
+                                       "AMIN:44;7",
+                                       "AMAX:725;o",
+                                       "AFRT:384;6",
+                                       "SCAN:600;e"};
   EXPECT_NO_THROW(parseParameters(pp, false));
   auto missing = pp;
   missing.pop_back();

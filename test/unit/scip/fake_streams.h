@@ -19,9 +19,9 @@ class EmulatorStream : public common::ByteStream
 public:
   explicit EmulatorStream(sim::UrgProfile profile, const sim::UrgFaults& faults = {},
                           sim::UrgScanSource source = nullptr, double start_s = 100.0)
-    : now_(start_s), emulator_(profile, faults, std::move(source), start_s)
-  {
-  }
+    : now_(start_s),
+      emulator_(profile, faults, std::move(source), start_s)
+  {}
   void write(std::string_view bytes) override
   {
     if (unplugged_)

@@ -175,10 +175,13 @@ TEST(UrgEmulator, MalformedCommandsGetTheSensorsStatuses)
 TEST(UrgEmulator, StreamingCountdownIntervalAndLaserOff)
 {
   int generated = 0;
-  UrgEmulator emu(UrgProfile::Ug01, {}, [&](double, UrgRawScan& raw) {
-    ++generated;
-    std::fill(raw.begin(), raw.end(), 1000);
-  }, 0.0);
+  UrgEmulator emu(
+      UrgProfile::Ug01, {},
+      [&](double, UrgRawScan& raw) {
+        ++generated;
+        std::fill(raw.begin(), raw.end(), 1000);
+      },
+      0.0);
   EXPECT_EQ(emu.receive("MD0044072501103;x\n", 0.01), "MD0044072501103;x\n00P\n\n");
   std::string out;
   for (double t = 0.01; t < 1.0; t += 0.005)
@@ -197,16 +200,20 @@ TEST(UrgEmulator, StreamingCountdownIntervalAndLaserOff)
 
 TEST(UrgEmulator, ClusterTakesTheMinimumValidValueAndMsCaps)
 {
-  UrgEmulator emu(UrgProfile::Ug01, {}, [](double, UrgRawScan& raw) {
-    for (std::size_t s = 0; s < raw.size(); ++s)
-      raw[s] = s % 3 == 0 ? 7 : 5000 + static_cast<std::uint32_t>(s);
-  }, 0.0);
+  UrgEmulator emu(
+      UrgProfile::Ug01, {},
+      [](double, UrgRawScan& raw) {
+        for (std::size_t s = 0; s < raw.size(); ++s)
+          raw[s] = s % 3 == 0 ? 7 : 5000 + static_cast<std::uint32_t>(s);
+      },
+      0.0);
   emu.receive("BM\n", 0.0);
   std::string out = emu.receive("GD0045005003\n", 0.0) + emu.advance(0.2);
   auto l = lines(out);
   ASSERT_EQ(l.size(), 5u);
   // steps 45 (code 7), 46, 47 -> 5046; steps 48 (code 7) .. 50 -> 5049
-  EXPECT_EQ(l[3], scip::encodeValue(5046, 3) + scip::encodeValue(5049, 3) + scip::checksum(scip::encodeValue(5046, 3) + scip::encodeValue(5049, 3)));
+  EXPECT_EQ(l[3], scip::encodeValue(5046, 3) + scip::encodeValue(5049, 3) +
+                      scip::checksum(scip::encodeValue(5046, 3) + scip::encodeValue(5049, 3)));
   out = emu.receive("GS0048004801\n", 0.2);
   l = lines(out);
   ASSERT_EQ(l.size(), 5u);

@@ -52,10 +52,7 @@ std::function<double(double)> constant(double tilt)
 
 // Range of step s to the floor z = 0 for a laser at height h pitched down by `down` (the URDF
 // mount has no rotation): direction (cos a cos d, sin a, -cos a sin d).
-double floorRange(double h, double down, int step)
-{
-  return h / (std::cos(UrgGeometry::angle(step)) * std::sin(down));
-}
+double floorRange(double h, double down, int step) { return h / (std::cos(UrgGeometry::angle(step)) * std::sin(down)); }
 }  // namespace
 
 TEST(LaserModel, StepAngles)
@@ -178,7 +175,7 @@ TEST(LaserModel, TooCloseIsCodeSixAndALoneReturnIsCodeSeven)
   EXPECT_EQ(raw[385], UrgCodes::NO_RETURN);
   EXPECT_EQ(raw[384], UrgCodes::NEIGHBOURS);  // 1996 mm, but alone between two errors
   model.scan({0, 3.0, 0}, constant(0.0), 0.0, raw);
-  EXPECT_EQ(raw[384], UrgCodes::OTHERS);      // 10 mm: below DMIN
+  EXPECT_EQ(raw[384], UrgCodes::OTHERS);  // 10 mm: below DMIN
 }
 
 TEST(LaserModel, MixedPixelAtADepthEdge)
@@ -272,7 +269,8 @@ TEST(LaserModel, EachStepUsesTheTiltAtItsOwnTime)
   const double t0 = 10.0;
   const double t_switch = t0 + 300.5 * UrgGeometry::STEP_TIME_S;
   UrgRawScan raw;
-  model.scan({0, 0, 0}, [&](double t) { return t < t_switch ? -0.5 : -0.3; }, t0, raw);
+  model.scan(
+      {0, 0, 0}, [&](double t) { return t < t_switch ? -0.5 : -0.3; }, t0, raw);
   EXPECT_EQ(raw[300], static_cast<std::uint32_t>(std::round(1000 * floorRange(h, 0.5, 300))));
   EXPECT_EQ(raw[301], static_cast<std::uint32_t>(std::round(1000 * floorRange(h, 0.3, 301))));
 }

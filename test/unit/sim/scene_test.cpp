@@ -69,8 +69,8 @@ TEST(Scene, MinimalSceneHasFlatGroundAndStartPose)
 
 TEST(Scene, WallBecomesABoxAlongItsEndPoints)
 {
-  const Scene s = parseScene(MINIMAL + "walls:\n  - {from: [0, 0], to: [3, 4], thickness_m: 0.1, height_m: 0.5}\n",
-                             "w.yaml", ".");
+  const Scene s =
+      parseScene(MINIMAL + "walls:\n  - {from: [0, 0], to: [3, 4], thickness_m: 0.1, height_m: 0.5}\n", "w.yaml", ".");
   ASSERT_EQ(s.boxes.size(), 1u);
   EXPECT_NEAR(s.boxes[0].size_x_m, 5.0, 1e-12);
   EXPECT_NEAR(s.boxes[0].center_x_m, 1.5, 1e-12);
@@ -80,8 +80,9 @@ TEST(Scene, WallBecomesABoxAlongItsEndPoints)
 
 TEST(Scene, HeightmapImagePathIsRelativeToTheSceneFile)
 {
-  const Scene s = parseScene(MINIMAL + "ground: {type: heightmap, image: h.pgm, resolution_m: 0.1, "
-                                       "height_scale_m: 1, origin: [0, 0, 0]}\n",
+  const Scene s = parseScene(MINIMAL +
+                                 "ground: {type: heightmap, image: h.pgm, resolution_m: 0.1, "
+                                 "height_scale_m: 1, origin: [0, 0, 0]}\n",
                              "/a/b/s.yaml", "/a/b");
   EXPECT_EQ(s.ground.type, GroundSpec::Type::Heightmap);
   EXPECT_EQ(s.ground.image_path, "/a/b/h.pgm");
@@ -133,8 +134,9 @@ TEST(Scene, SyntaxErrorAndNonMappingAreRejected)
 TEST(Scene, MissingFileAndMissingImageAreConfigErrors)
 {
   EXPECT_THROW(loadScene("no_such_scene_anywhere"), ConfigError);
-  const Scene s = parseScene(MINIMAL + "ground: {type: heightmap, image: missing.pgm, resolution_m: 0.1, "
-                                       "height_scale_m: 1, origin: [0, 0, 0]}\n",
+  const Scene s = parseScene(MINIMAL +
+                                 "ground: {type: heightmap, image: missing.pgm, resolution_m: 0.1, "
+                                 "height_scale_m: 1, origin: [0, 0, 0]}\n",
                              "img.yaml", "/nonexistent");
   try
   {
@@ -171,8 +173,8 @@ TEST(Scene, CorridorIsAbout1p3MetresWideAndClosedAhead)
   const double right = world->castRay(o, {0, -1, 0}, 10.0, inc);
   EXPECT_NEAR(left + right, 1.3, 0.05);
   const Eigen::Vector3d ahead(std::cos(p.yaw_rad), std::sin(p.yaw_rad), 0.0);
-  EXPECT_GT(world->castRay(o, ahead, 10.0, inc), 0.0);   // closed end in front
-  EXPECT_LT(world->castRay(o, -ahead, 2.9, inc), 0.0);   // open behind (at least 2.9 m)
+  EXPECT_GT(world->castRay(o, ahead, 10.0, inc), 0.0);  // closed end in front
+  EXPECT_LT(world->castRay(o, -ahead, 2.9, inc), 0.0);  // open behind (at least 2.9 m)
   // Walls are 0.5 m high: a ray at 0.55 m passes over them.
   EXPECT_LT(world->castRay({p.x_m, p.y_m, 0.55}, {0, 1, 0}, 10.0, inc), 0.0);
   // The corridor is narrower than a U-turn needs: turning radius plus half the width, twice.
@@ -207,10 +209,10 @@ TEST(Scene, MarsYardHasSlopeCraterAndRocks)
 {
   const auto world = World::load("mars_yard", geometry());
   EXPECT_NEAR(world->groundHeight(0.0, 0.0), 0.0, 1e-3);
-  EXPECT_NEAR(world->groundHeight(7.0, 0.0), 0.30, 0.015);     // plateau behind the slope
-  EXPECT_NEAR(world->groundHeight(2.5, 2.5), -0.15, 0.015);    // crater bottom
-  EXPECT_GT(world->groundHeight(2.5, 2.5 + 0.8), 0.03);        // rim
+  EXPECT_NEAR(world->groundHeight(7.0, 0.0), 0.30, 0.015);   // plateau behind the slope
+  EXPECT_NEAR(world->groundHeight(2.5, 2.5), -0.15, 0.015);  // crater bottom
+  EXPECT_GT(world->groundHeight(2.5, 2.5 + 0.8), 0.03);      // rim
   EXPECT_GE(world->scene().cylinders.size(), 4u);
-  EXPECT_TRUE(world->footprintCollides({2.9, -2.8, 0.0}));     // the boulder
-  EXPECT_FALSE(world->footprintCollides({1.3, -0.6, 0.0}));    // over a pebble below the clearance
+  EXPECT_TRUE(world->footprintCollides({2.9, -2.8, 0.0}));   // the boulder
+  EXPECT_FALSE(world->footprintCollides({1.3, -0.6, 0.0}));  // over a pebble below the clearance
 }

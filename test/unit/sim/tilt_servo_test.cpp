@@ -172,8 +172,10 @@ TEST(TiltServo, ContinuousSweepTiltFollowsTheInterpolatedTelemetry)
       double lag = 0.0;
       for (std::size_t i = 0; i < tr.t.size() && tr.t[i] < duration; ++i)
         lag = std::max(lag, std::fabs(tr.p[i] - (from + rate * tr.t[i])));
-      std::printf("spacing %.4f rad, phase %.3f s: worst deviation from the interpolation %.2e rad (increment "
-                  "%.2e), lag %.2e rad\n", spacing_rad, phase_s, worst, rate * period, lag);
+      std::printf(
+          "spacing %.4f rad, phase %.3f s: worst deviation from the interpolation %.2e rad (increment "
+          "%.2e), lag %.2e rad\n",
+          spacing_rad, phase_s, worst, rate * period, lag);
       EXPECT_LT(lag, 3 * rate * period);
     }
 }

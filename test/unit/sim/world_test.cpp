@@ -77,9 +77,9 @@ TEST(RayCaster, PlaneDistanceAndIncidence)
   const double d = w.castRay({0, 0, 1.2}, {std::cos(M_PI / 6), 0.0, -std::sin(M_PI / 6)}, 5.0, inc);
   EXPECT_NEAR(d, 2.0, 1e-12);
   EXPECT_NEAR(inc, M_PI / 3, 1e-9);
-  EXPECT_LT(w.castRay({0, 0, 1.2}, {1, 0, 0}, 5.0, inc), 0.0);     // parallel
-  EXPECT_LT(w.castRay({0, 0, 1.2}, {0, 0, 1}, 5.0, inc), 0.0);     // away
-  EXPECT_LT(w.castRay({0, 0, 1.2}, {0, 0, -1}, 0.99, inc), 0.0);   // beyond max range
+  EXPECT_LT(w.castRay({0, 0, 1.2}, {1, 0, 0}, 5.0, inc), 0.0);    // parallel
+  EXPECT_LT(w.castRay({0, 0, 1.2}, {0, 0, 1}, 5.0, inc), 0.0);    // away
+  EXPECT_LT(w.castRay({0, 0, 1.2}, {0, 0, -1}, 0.99, inc), 0.0);  // beyond max range
   // The direction need not be normalised.
   EXPECT_NEAR(w.castRay({0, 0, 1.2}, {0, 0, -7}, 5.0, inc), 1.0, 1e-12);
 }
@@ -87,8 +87,8 @@ TEST(RayCaster, PlaneDistanceAndIncidence)
 TEST(RayCaster, BoxFacesAndFloatingBoxes)
 {
   Scene s = flat();
-  s.boxes.push_back(box(3.0, 0.0, 1.0, 2.0, 0.5));                   // faces at x = 2.5 .. 3.5
-  s.boxes.push_back(box(0.0, 5.0, 1.0, 1.0, 0.1, 0.0, 0.4));          // floats: z 0.4 .. 0.5
+  s.boxes.push_back(box(3.0, 0.0, 1.0, 2.0, 0.5));            // faces at x = 2.5 .. 3.5
+  s.boxes.push_back(box(0.0, 5.0, 1.0, 1.0, 0.1, 0.0, 0.4));  // floats: z 0.4 .. 0.5
   const World w(s, geometry());
   double inc = 0.0;
   EXPECT_NEAR(w.castRay({0, 0, 0.25}, {1, 0, 0}, 5.0, inc), 2.5, 1e-12);
@@ -130,7 +130,7 @@ TEST(RayCaster, CylinderSideAndCap)
   EXPECT_LT(w.castRay({0, 0.51, 0.5}, {1, 0, 0}, 5.0, inc), 0.0);  // just misses
   EXPECT_NEAR(w.castRay({3.2, 0.1, 3.0}, {0, 0, -1}, 5.0, inc), 2.0, 1e-12);
   EXPECT_NEAR(inc, 0.0, 1e-9);
-  EXPECT_LT(w.castRay({0, 0, 1.1}, {1, 0, 0}, 5.0, inc), 0.0);     // over it
+  EXPECT_LT(w.castRay({0, 0, 1.1}, {1, 0, 0}, 5.0, inc), 0.0);  // over it
 }
 
 TEST(RayCaster, APlacedCylinderIsSeenAndCollides)
@@ -182,7 +182,7 @@ TEST(RayCaster, HeightmapSlope)
   // Pixel centre of column c is at x = -1 + (c + 0.5) * 0.1: height 0.5 + 0.01 c, i.e. slope 0.1.
   EXPECT_NEAR(w.groundHeight(-0.95, 0.5), 0.5, 1e-9);
   EXPECT_NEAR(w.groundHeight(-0.5, 0.5), 0.5 + 0.045, 1e-9);
-  EXPECT_NEAR(w.groundHeight(-5.0, 0.5), 0.5, 1e-9);          // clamped to the edge
+  EXPECT_NEAR(w.groundHeight(-5.0, 0.5), 0.5, 1e-9);  // clamped to the edge
   double inc = 0.0;
   EXPECT_NEAR(w.castRay({-0.5, 0.5, 2.0}, {0, 0, -1}, 5.0, inc), 2.0 - 0.545, 1e-6);
   EXPECT_NEAR(inc, std::atan(0.1), 1e-6);
@@ -194,10 +194,10 @@ TEST(Collision, ChassisBandDecidesWhatCollides)
 {
   const auto g = geometry();
   Scene s = flat();
-  s.boxes.push_back(box(2.0, 0.0, 0.2, 2.0, 1.0));                              // wall-like
-  s.boxes.push_back(box(2.0, 5.0, 0.2, 2.0, 0.05, 0.0, g.height_m + 0.02));     // bar above the rover
-  s.boxes.push_back(box(2.0, 10.0, 0.2, 2.0, 0.05, 0.0, g.height_m - 0.05));    // table lower than it
-  s.boxes.push_back(box(2.0, 15.0, 0.2, 2.0, g.ground_clearance_m - 0.02));     // sill below the clearance
+  s.boxes.push_back(box(2.0, 0.0, 0.2, 2.0, 1.0));                            // wall-like
+  s.boxes.push_back(box(2.0, 5.0, 0.2, 2.0, 0.05, 0.0, g.height_m + 0.02));   // bar above the rover
+  s.boxes.push_back(box(2.0, 10.0, 0.2, 2.0, 0.05, 0.0, g.height_m - 0.05));  // table lower than it
+  s.boxes.push_back(box(2.0, 15.0, 0.2, 2.0, g.ground_clearance_m - 0.02));   // sill below the clearance
   const World w(s, g);
   // Front of the footprint at x + footprint_max_x: touching the face at 1.9 collides.
   const double x_touch = 1.9 - g.footprint_max_x_m;
@@ -230,7 +230,7 @@ TEST(GroundContact, FlatRampAndSideSlope)
   const auto g = geometry();
   Scene s = flat(0.1);
   s.ramps.push_back(ramp(0.0, 0.0, 4.0, 4.0, 0.4, 0.0));        // slope 0.1 along +x over x -2..2
-  s.ramps.push_back(ramp(10.0, 0.0, 4.0, 4.0, 0.4, M_PI / 2));   // slope 0.1 along +y
+  s.ramps.push_back(ramp(10.0, 0.0, 4.0, 4.0, 0.4, M_PI / 2));  // slope 0.1 along +y
   s.ramps.back().z_base_m = 0.1;
   s.ramps.front().z_base_m = 0.1;
   const World w(s, g);

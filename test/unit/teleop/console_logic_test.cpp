@@ -13,10 +13,7 @@ using rover_turn_assist::teleop::sweepProgressText;
 
 namespace
 {
-ConsoleLogic manual()
-{
-  return ConsoleLogic(false, {"seven_atomic", "smooth"});
-}
+ConsoleLogic manual() { return ConsoleLogic(false, {"seven_atomic", "smooth"}); }
 }  // namespace
 
 TEST(ConsoleLogic, NothingToDoWithoutAPreview)
@@ -139,7 +136,7 @@ TEST(ConsoleLogic, NewGoalWithdrawsThePreviewButNotTheRunningManeuver)
 
   logic.onPreview(4);
   ASSERT_TRUE(logic.requestExecute(4).accepted);
-  logic.onPreview(5);  // kept for after the execution...
+  logic.onPreview(5);                      // kept for after the execution...
   EXPECT_EQ(logic.withdrawPreview(), 5u);  // ...until a newer goal makes it stale
   EXPECT_EQ(logic.state(), ConsoleState::Executing);
   EXPECT_EQ(logic.executingId(), 4u);
