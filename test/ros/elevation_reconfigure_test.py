@@ -94,6 +94,7 @@ class Reconfigure(unittest.TestCase):
         self.assertEqual(first.header.stamp, sweep.stamp)
         self.assertEqual(cell(first, 1.5, 0.0), 100)  # the box's top: a plateau above the step
         self.assertEqual(cell(first, 1.4, 0.0), 100)
+        self.assertEqual(cell(first, 1.302, 0.0), 100)  # the rim: a step above max_step_m
         self.assertEqual(cell(first, 2.2, 0.6), 0)    # floor
 
         def rerun(changes):
@@ -108,12 +109,13 @@ class Reconfigure(unittest.TestCase):
             self.assertEqual(g.info.map_load_time, sweep.stamp)
             return g
 
-        # A higher step threshold makes the box climbable: its top is no longer lethal, the rim
-        # stays (its slope), the floor stays free.
+        # A higher step threshold makes the box climbable: its top is no longer lethal, and its rim
+        # becomes a climbable step's edge (issue 23's rule: costly, not lethal); the floor stays free.
         tuned = rerun({'max_step_m': 0.10})
         self.assertLess(cell(tuned, 1.5, 0.0), 100)
         self.assertLess(cell(tuned, 1.4, 0.0), 100)
-        self.assertEqual(cell(tuned, 1.302, 0.0), 100)
+        self.assertLess(cell(tuned, 1.302, 0.0), 100)
+        self.assertGreater(cell(tuned, 1.302, 0.0), 50)
         self.assertEqual(cell(tuned, 2.2, 0.6), 0)
         self.assertAlmostEqual(rospy.get_param(NODE + '/max_step_m'), 0.10)
 
