@@ -171,6 +171,10 @@ std::optional<ManeuverOutcome> ManeuverExecutor::outcome(const PlanarPose& odom_
     state = State::FAILED;
   if (state == State::RUNNING || state == State::STOPPING)
     return std::nullopt;
+  // A failed run's ABORT goes out on the I/O thread (takeAbort): collected before that, the C167
+  // would keep driving the queued segments until its watchdog stops it.
+  if (state == State::FAILED && run_->sent > 0 && !run_->abort_sent && link_up)
+    return std::nullopt;
   ManeuverOutcome o;
   if (state == State::SUCCEEDED)
   {

@@ -811,7 +811,8 @@ void C167BridgeNode::onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const bp::PlanarPose pose = odometry_.state().pose;
-      outcome = executor_.outcome(pose, connected_);
+      // Once the I/O thread has stopped, no ABORT can go out any more.
+      outcome = executor_.outcome(pose, connected_ && running_);
       if (!outcome)
         f = executor_.feedback(pose);
     }

@@ -94,8 +94,9 @@ public:
 
   /// Feedback at the current odometry pose (same frame as start()'s odom_pose). Requires active().
   ManeuverFeedback feedback(const PlanarPose& odom_pose) const;
-  /// If the run has ended (a canceled one also once link_up is false), its outcome; the executor
-  /// is then idle. @param odom_pose current odometry pose, for the final error.
+  /// If the run has ended (a canceled one also once link_up is false; a failed one with segments
+  /// queued on the C167 only once takeAbort() was taken or link_up is false), its outcome; the
+  /// executor is then idle. @param odom_pose current odometry pose, for the final error.
   std::optional<ManeuverOutcome> outcome(const PlanarPose& odom_pose, bool link_up);
 
   /// Of the active run: segments after validation, and their total length [m].

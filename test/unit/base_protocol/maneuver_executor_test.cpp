@@ -149,6 +149,9 @@ TEST(ManeuverExecutor, CollisionNackAndDroppedQueueFailTheRunAndAskForAnAbort)
     e.segmentSent(std::nullopt);
     e.segmentSent(static_cast<std::uint8_t>(NackReason::BAD_LENGTH));
     EXPECT_TRUE(e.nextSegments(4).empty());
+    // Segment 0 is queued on the C167: the run ends only after its ABORT was taken.
+    EXPECT_FALSE(e.outcome({}, true));
+    EXPECT_TRUE(e.takeAbort());
     const auto o = e.outcome({}, true);
     ASSERT_TRUE(o);
     EXPECT_EQ(o->kind, ManeuverOutcome::Kind::FAILED);
@@ -164,6 +167,7 @@ TEST(ManeuverExecutor, CollisionNackAndDroppedQueueFailTheRunAndAskForAnAbort)
     EXPECT_FALSE(e.outcome({}, true));
     e.onTelemetry(telemetry(1, 0.1, 0, true));
     e.onTelemetry(telemetry(0, 0.0, 0, false, fault::SEGMENT_ABORTED));
+    EXPECT_TRUE(e.takeAbort());
     const auto o = e.outcome({}, true);
     ASSERT_TRUE(o);
     EXPECT_EQ(o->message, "the C167 dropped the segment queue");
@@ -242,4 +246,28 @@ TEST(ManeuverExecutor, SegmentIdsAreConsecutiveAndRestartBeforeTheyWrap)
     e.fail("next");
     ASSERT_TRUE(e.outcome({}, true));
   }
+}
+
+TEST(ManeuverExecutor, AFailedRunWithQueuedSegmentsEndsOnlyAfterItsAbortOrWithTheLinkDown)
+{
+  ManeuverExecutor e(config());
+  ASSERT_EQ(e.start({straight(1.0), straight(1.0)}, LINK_UP, {}), "");
+  sendAll(e, 4);
+  e.fail("emergency stop");
+  // Collected before the I/O thread sent ABORT, the C167 would drive the queue to its watchdog.
+  EXPECT_FALSE(e.outcome({}, true));
+  EXPECT_TRUE(e.active());
+  EXPECT_TRUE(e.takeAbort());
+  auto o = e.outcome({}, true);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->kind, ManeuverOutcome::Kind::FAILED);
+  EXPECT_EQ(o->message, "emergency stop");
+
+  // With the link down no ABORT can go out: the C167's watchdog stops the rover.
+  ASSERT_EQ(e.start({straight(1.0)}, LINK_UP, {}), "");
+  sendAll(e, 4);
+  e.fail("C167 link lost: unplugged");
+  o = e.outcome({}, false);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->kind, ManeuverOutcome::Kind::FAILED);
 }
