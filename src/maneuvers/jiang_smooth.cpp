@@ -5,7 +5,9 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <sstream>
+#include <utility>
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
@@ -23,7 +25,7 @@ constexpr double MIN_STEERING_RAD = 1e-3;
 // would have to change heading on the spot [m].
 constexpr double MIN_CONFIG_GAP_M = 0.05;
 // Laid configurations a forward transfer may skip to (bounds the tries per configuration).
-constexpr std::size_t LOOK_AHEAD = 8;
+constexpr std::size_t LOOK_AHEAD = 24;
 
 // Angle in [0, 2 pi), with values a rounding error below 2 pi snapped to 0 (no spurious full loops).
 double mod2pi(double a)
@@ -142,6 +144,16 @@ bool hasReverse(const Path& p)
   return std::any_of(p.segments.begin(), p.segments.end(), [](const Segment& s) { return s.direction < 0; });
 }
 
+// true if the path turns more than half a turn beyond the heading change it makes: a loop, not the
+// bend or S-shape a transfer between configurations along a path is meant to be.
+bool loops(const Path& p)
+{
+  double turning = 0.0;
+  for (const Segment& s : p.segments)
+    turning += std::abs(s.curvature_1pm) * s.length_m;
+  return turning > std::abs(wrapAngle(p.endPose().yaw_rad - p.startPose().yaw_rad)) + M_PI + 1e-9;
+}
+
 // Kind by the thesis' definition: reverse motion -> reversal; else the sign of the curvature
 // (the path's second derivative) along it decides.
 TransferKind classify(const Path& p)
@@ -234,9 +246,11 @@ class HolonomicPath
 public:
   HolonomicPath(const VehicleModel& v, const FootprintChecker& checker, const Waypoints& wp) : v_(v)
   {
+    std::vector<Point2> raw;
     for (const Point2& p : wp)
-      if (pts_.empty() || std::hypot(p.x_m - pts_.back().x_m, p.y_m - pts_.back().y_m) > SAME_POINT_M)
-        pts_.push_back(p);
+      if (raw.empty() || std::hypot(p.x_m - raw.back().x_m, p.y_m - raw.back().y_m) > SAME_POINT_M)
+        raw.push_back(p);
+    pts_ = merged(checker, raw, v.footprint_half_width_m);
     s_.push_back(0.0);
     for (std::size_t i = 0; i + 1 < pts_.size(); ++i)
       s_.push_back(s_.back() + std::hypot(pts_[i + 1].x_m - pts_[i].x_m, pts_[i + 1].y_m - pts_[i].y_m));
@@ -302,6 +316,37 @@ public:
   }
 
 private:
+  // The reduced path: from each kept waypoint the farthest later one whose chord stays as far from
+  // the obstacles as the waypoints it replaces (at most clearance_m, the planner's disc), so that
+  // the staircase corners of a grid path become one corner (Jiang et al.'s visibility-graph paths
+  // have no such steps).
+  static std::vector<Point2> merged(const FootprintChecker& checker, const std::vector<Point2>& raw, double clearance_m)
+  {
+    const double step = 0.5 * checker.grid().resolution_m;
+    auto distance = [&](const Point2& p) { return checker.obstacleDistanceM(p.x_m, p.y_m); };
+    auto clear = [&](std::size_t i, std::size_t j) {
+      double need = clearance_m;
+      for (std::size_t k = i; k <= j; ++k)
+        need = std::min(need, distance(raw[k]));
+      const Point2 &a = raw[i], &b = raw[j];
+      const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / step)));
+      for (int k = 0; k <= n; ++k)
+        if (distance({a.x_m + (b.x_m - a.x_m) * k / n, a.y_m + (b.y_m - a.y_m) * k / n}) < need)
+          return false;
+      return true;
+    };
+    std::vector<Point2> out{raw.front()};
+    for (std::size_t i = 0; i + 1 < raw.size();)
+    {
+      std::size_t j = raw.size() - 1;
+      while (j > i + 1 && !clear(i, j))
+        --j;
+      out.push_back(raw[j]);
+      i = j;
+    }
+    return out;
+  }
+
   const VehicleModel& v_;
   std::vector<Point2> pts_;
   std::vector<double> s_;
@@ -340,52 +385,86 @@ public:
   // allows (on both legs, headings along them), goal.
   std::vector<JiangConfiguration> lay(const Pose2& start, const Pose2& goal) const
   {
-    std::vector<JiangConfiguration> q{{start, 0.0, 0.0, 0.0}};
-    for (std::size_t k = 1; k < path_.legs(); ++k)
+    std::vector<JiangConfiguration> q;
+    // Each corner on its own, and runs of corners closer together than the full-lock radius as one
+    // turn (a grid path rounds an obstacle's tip in many small corners): the tangent points of the
+    // turn before its first corner and after its last, first..m. The cheapest chain picks.
+    const double full_lock = radiusFor(v_.max_steering_rad);
+    for (std::size_t first = 1; first < path_.legs(); ++first)
+      for (std::size_t m = first; m < path_.legs(); ++m)
+      {
+        if (m > first && path_.pointS(m) - path_.pointS(m - 1) >= full_lock)
+          break;
+        if (m > first && m + 1 < path_.legs() && path_.pointS(m + 1) - path_.pointS(m) < full_lock)
+          continue;  // the run goes on
+        layTurn(first, m, q);
+        if (m == first && !(m + 1 < path_.legs() && path_.pointS(m + 1) - path_.pointS(m) < full_lock))
+          break;  // a lone corner
+      }
+    std::stable_sort(q.begin(), q.end(),
+                     [](const JiangConfiguration& a, const JiangConfiguration& b) { return a.path_s_m < b.path_s_m; });
+    q.erase(
+        std::unique(q.begin(), q.end(),
+                    [](const JiangConfiguration& a, const JiangConfiguration& b) { return samePose(a.pose, b.pose); }),
+        q.end());
+    q.insert(q.begin(), {start, 0.0, 0.0, 0.0});
+    q.push_back({goal, path_.length(), 0.0, 0.0});
+    return q;
+  }
+
+  // The tangent points of the turn made by corners first..m, appended to q.
+  void layTurn(std::size_t first, std::size_t m, std::vector<JiangConfiguration>& q) const
+  {
     {
-      const double turn = std::abs(wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1)));
+      double turn = 0.0;
+      for (std::size_t k = first; k <= m; ++k)
+        turn += wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1));
+      const double sk = path_.pointS(first), sm = path_.pointS(m);
+      turn = std::abs(turn);
       if (turn < 1e-6)
-        continue;
-      const double sk = path_.pointS(k);
-      const double reach = 0.5 * std::min(sk - path_.pointS(k - 1), path_.pointS(k + 1) - sk);
+        return;
+      const double reach = 0.5 * std::min(sk - path_.pointS(first - 1), path_.pointS(m + 1) - sm);
       // The window of the arc grows with its radius and the radius with the window's narrowest
       // width: a few rounds reach the fixed point (the radius never shrinks).
       double tangent = 0.0;
       for (int round = 0, last = -1; round < 4; ++round)
       {
-        const double radius = radiusFor(path_.steering(sk - tangent, sk + tangent));
+        const double radius = radiusFor(path_.steering(sk - tangent, sm + tangent));
         tangent = std::min(reach, turn < M_PI - 1e-6 ? radius * std::tan(0.5 * turn) : reach);
         const int now = static_cast<int>(std::lround(tangent * 1e6));
         if (now == last)
           break;
         last = now;
       }
-      for (double s : {sk - tangent, sk + tangent})
+      for (double s : {sk - tangent, sm + tangent})
       {
-        // Along its leg; where that collides (corners hug obstacles), the corner's bisector.
-        const double leg = s < sk ? path_.legHeading(k - 1) : path_.legHeading(k);
+        // Along its leg; where that collides (corners hug obstacles), the turn's bisector.
+        const double leg = s < sk ? path_.legHeading(first - 1) : path_.legHeading(m);
         const double bisector =
-            path_.legHeading(k - 1) + 0.5 * wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1));
+            path_.legHeading(first - 1) + 0.5 * wrapAngle(path_.legHeading(m) - path_.legHeading(first - 1));
         Pose2 p = path_.at(s);
         if (s <= MIN_CONFIG_GAP_M || s >= path_.length() - MIN_CONFIG_GAP_M || !freeHeading(p, {leg, bisector}))
-          continue;
-        if (q.size() > 1 && samePose(q.back().pose, p))
           continue;
         q.push_back({p, s, 0.0, 0.0});
       }
     }
-    q.push_back({goal, path_.length(), 0.0, 0.0});
-    return q;
   }
 
   // Step 4 between a and b: a forward (direct or indirect) transfer at the stretch's steering
-  // limit; else halve the stretch at the path's midpoint; else a reversal.
+  // limit that makes a bend or an S-shape; else halve the stretch at the path's midpoint; else the
+  // cheaper of a looping forward transfer and a reversal.
   // a and b by value: q grows (and may move) while they are used. Precondition: q.back() is a.
   bool connect(const JiangConfiguration a, const JiangConfiguration b, int depth, std::vector<JiangConfiguration>& q,
                std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers) const
   {
-    if (forward(a, b, q, pieces, transfers))
+    double steering = 0.0;
+    const Path bend = forwardPath(a, b, steering);
+    if (!bend.empty() && !loops(bend))
+    {
+      add(bend, steering, b, q, pieces, transfers);
       return true;
+    }
+    const Path last_resort = fallback(a, b, bend, steering, steering);
     if (depth < config_.max_subdivision_depth && b.path_s_m - a.path_s_m > 2.0 * checker_.grid().resolution_m)
     {
       const double s = 0.5 * (a.path_s_m + b.path_s_m);
@@ -398,32 +477,21 @@ public:
         const std::size_t nq = q.size(), np = pieces.size();
         if (connect(a, mid, depth + 1, q, pieces, transfers) && connect(mid, b, depth + 1, q, pieces, transfers))
         {
-          // Forward halves are kept; halves with reversals only if cheaper than one reversal here.
+          // The halves are kept unless the last resort here costs less.
           PathBuilder halves(a.pose, v_.wheelbase_m);
           for (std::size_t i = np; i < pieces.size(); ++i)
             halves.append(pieces[i]);
-          if (!hasReverse(halves.path()))
+          if (last_resort.empty() || cost(halves.path()) <= cost(last_resort))
             return true;
-          const Path p = reversalTransfer(v_, checker_, a.pose, b.pose, config_.max_reversal_swings);
-          if (p.empty() || cost(halves.path()) <= cost(p))
-            return true;
-          q.resize(nq);
-          pieces.resize(np);
-          transfers.resize(np);
-          add(p, v_.max_steering_rad, b, q, pieces, transfers);
-          return true;
         }
         q.resize(nq);
         pieces.resize(np);
         transfers.resize(np);
       }
     }
-    // Reversals swing at full lock: the inequality bounds a continuous turn's annulus across the
-    // passage, which a multi-point turn does not sweep (its swings are checked exactly instead).
-    const Path p = reversalTransfer(v_, checker_, a.pose, b.pose, config_.max_reversal_swings);
-    if (p.empty())
+    if (last_resort.empty())
       return false;
-    add(p, v_.max_steering_rad, b, q, pieces, transfers);
+    add(last_resort, steering, b, q, pieces, transfers);
     return true;
   }
 
@@ -434,36 +502,76 @@ public:
   bool forward(const JiangConfiguration& a, const JiangConfiguration& b, std::vector<JiangConfiguration>& q,
                std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers) const
   {
-    const double steering = path_.steering(a.path_s_m, b.path_s_m);
-    // The largest angle first; gentler turns satisfy the inequality too and may miss an obstacle
-    // the tighter word's loop meets.
-    for (double scale : {1.0, 1.5, 2.0})
-    {
-      const Path p = forwardTransfer(v_, checker_, a.pose, b.pose, scale * radiusFor(steering));
-      if (p.empty())
-        continue;
-      add(p, std::atan(v_.wheelbase_m / (scale * radiusFor(steering))), b, q, pieces, transfers);
-      return true;
-    }
-    return false;
+    double steering = 0.0;
+    const Path p = forwardPath(a, b, steering);
+    if (p.empty())
+      return false;
+    add(p, steering, b, q, pieces, transfers);
+    return true;
   }
 
   double radiusFor(double steering) const { return std::max(v_.min_radius_m, v_.wheelbase_m / std::tan(steering)); }
 
 private:
+  // The first free forward transfer at the stretch's steering limit, the largest angle first:
+  // gentler turns satisfy the inequality too and may miss an obstacle the tighter word meets.
+  // steering_rad: the angle its arcs use. Empty if none is free.
+  Path forwardPath(const JiangConfiguration& a, const JiangConfiguration& b, double& steering_rad) const
+  {
+    if (samePose(a.pose, b.pose))
+      return {};
+    const double radius = radiusFor(path_.steering(a.path_s_m, b.path_s_m));
+    for (double scale : {1.0, 1.5, 2.0})
+    {
+      const Path p = firstFree(checker_, dubinsPaths(v_, a.pose, b.pose, scale * radius, 1));
+      if (p.empty())
+        continue;
+      steering_rad = std::atan(v_.wheelbase_m / (scale * radius));
+      return p;
+    }
+    return {};
+  }
+
+  // Where no bend or S-shape fits: the forward transfer with a loop or a reversal, whichever costs
+  // less (length + cusp_penalty_m * cusps). Reversals swing at full lock: the inequality bounds a
+  // continuous turn's annulus across the passage, which a multi-point turn does not sweep (its
+  // swings are checked exactly instead). Empty if neither exists.
+  Path fallback(const JiangConfiguration& a, const JiangConfiguration& b, const Path& loop, double loop_steering,
+                double& steering_rad) const
+  {
+    const Path reversal = reversalTransfer(v_, checker_, a.pose, b.pose, config_.max_reversal_swings);
+    if (!loop.empty() && (reversal.empty() || cost(loop) <= cost(reversal)))
+    {
+      steering_rad = loop_steering;
+      return loop;
+    }
+    steering_rad = v_.max_steering_rad;
+    return reversal;
+  }
+
   // The holonomic path is the footprint centre's (the planner's disc stands for the body): a
   // configuration on it has its footprint centre on the path, base_link behind it. The first
-  // heading whose footprint is free; false if none is.
+  // heading whose footprint is free there; where none is (grid paths hug the walls at corners),
+  // the footprint centre moves across the path (along the first heading's normal, nearest offset
+  // first, up to the rover's half width: still within the path's local free space). false if no
+  // placement is free.
   bool freeHeading(Pose2& pose, std::initializer_list<double> headings) const
   {
     const double ahead = 0.5 * (v_.footprint_min_x_m + v_.footprint_max_x_m);
-    for (double h : headings)
+    const double nx = -std::sin(*headings.begin()), ny = std::cos(*headings.begin());
+    const double step = 0.5 * checker_.grid().resolution_m;
+    const int offsets = static_cast<int>(std::floor(v_.footprint_half_width_m / step));
+    for (int k = 0; k <= 2 * offsets; ++k)
     {
-      const Pose2 p{pose.x_m - ahead * std::cos(h), pose.y_m - ahead * std::sin(h), h};
-      if (!checker_.collides(p))
+      const double offset = (k % 2 == 1 ? 1 : -1) * ((k + 1) / 2) * step;
+      for (double h : headings)
       {
-        pose = p;
-        return true;
+        const Pose2 p{pose.x_m + offset * nx - ahead * std::cos(h), pose.y_m + offset * ny - ahead * std::sin(h), h};
+        if (!checker_.collides(p))
+        {
+          pose = p;
+          return true;
+        }
       }
     }
     return false;
@@ -594,24 +702,96 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
       return fail(r, m.str());
     }
 
-  // Steps 3 and 4.
+  // Steps 3 and 4. As few configurations as the free space needs, at the lowest cost: from each
+  // laid configuration a forward transfer to any of the next LOOK_AHEAD, or any transfer (connect)
+  // to the adjacent one; the cheapest chain (length + cusp_penalty_m * cusps, a change of gear
+  // between transfers a cusp too) from start to goal is kept. Laid configurations are in path
+  // order, so this is a shortest path in a DAG.
   const Construction construction(v, checker, path, config);
   const auto laid = construction.lay(start, goal);
-  std::vector<Path> pieces;
-  r.report.configurations.push_back(laid.front());
-  auto& q = r.report.configurations;
-  for (std::size_t i = 0; i + 1 < laid.size();)
+  struct Chain
   {
-    // As few configurations as the free space needs: the farthest laid one (within a look-ahead)
-    // that a forward transfer reaches is the next; else the adjacent one by any transfer.
-    std::size_t next = 0;
-    for (std::size_t j = std::min(laid.size() - 1, i + LOOK_AHEAD); j > i + 1 && next == 0; --j)
-      if (construction.forward(q.back(), laid[j], q, pieces, r.report.transfers))
-        next = j;
-    if (next == 0 && !construction.connect(q.back(), laid[i + 1], 0, q, pieces, r.report.transfers))
-      return fail(r, "no direct, indirect or reversal transfer from " + poseText(laid[i].pose) + " to " +
-                         poseText(laid[i + 1].pose));
-    i = next == 0 ? i + 1 : next;
+    std::vector<JiangConfiguration> q;  // from the edge's first configuration on
+    std::vector<Path> pieces;
+    std::vector<JiangTransfer> transfers;
+    double cost = 0.0;
+    int first_gear = 1, last_gear = 1;
+  };
+  constexpr double NONE = std::numeric_limits<double>::infinity();
+  const double penalty = v.limits.cusp_penalty_m;
+  // best[i][g]: cheapest chain start -> laid[i] whose last motion is in gear g (index 0: reverse).
+  std::vector<std::array<double, 2>> best(laid.size(), {NONE, NONE});
+  std::vector<std::array<std::pair<std::size_t, int>, 2>> parent(laid.size());
+  std::vector<std::map<std::size_t, Chain>> edges(laid.size());
+  best[0] = {0.0, 0.0};
+  std::size_t reached = 0;
+  for (std::size_t i = 0; i + 1 < laid.size(); ++i)
+  {
+    if (best[i][0] == NONE && best[i][1] == NONE)
+      continue;
+    reached = i;
+    bool connected = false;  // by connect() to the first configuration it reaches
+    for (std::size_t j = i + 1; j <= std::min(laid.size() - 1, i + LOOK_AHEAD); ++j)
+    {
+      Chain e;
+      e.q.push_back(laid[i]);
+      if (!connected)
+        connected = construction.connect(laid[i], laid[j], 0, e.q, e.pieces, e.transfers);
+      else if (!construction.forward(laid[i], laid[j], e.q, e.pieces, e.transfers))
+        continue;
+      if (e.pieces.empty() && e.q.size() == 1)
+        continue;
+      PathBuilder joined(laid[i].pose, v.wheelbase_m);
+      for (const Path& p : e.pieces)
+        joined.append(p);
+      e.cost = construction.cost(joined.path());
+      if (!joined.path().empty())
+      {
+        e.first_gear = joined.path().segments.front().direction;
+        e.last_gear = joined.path().segments.back().direction;
+      }
+      for (int g : {0, 1})
+      {
+        if (best[i][g] == NONE)
+          continue;
+        const double c = best[i][g] + e.cost + (i > 0 && (g == 1) != (e.first_gear > 0) ? penalty : 0.0);
+        const int to = e.last_gear > 0 ? 1 : 0;
+        if (c < best[j][to])
+        {
+          best[j][to] = c;
+          parent[j][to] = {i, g};
+        }
+      }
+      edges[i][j] = std::move(e);
+    }
+  }
+  const std::size_t goal_i = laid.size() - 1;
+  if (best[goal_i][0] == NONE && best[goal_i][1] == NONE)
+    return fail(r, "no direct, indirect or reversal transfer from " + poseText(laid[reached].pose) + " to " +
+                       poseText(laid[reached + 1].pose));
+  std::vector<std::size_t> chain{goal_i};
+  for (int g = best[goal_i][1] <= best[goal_i][0] ? 1 : 0; chain.back() != 0;)
+  {
+    const auto [i, gi] = parent[chain.back()][g];
+    chain.push_back(i);
+    g = gi;
+  }
+  std::reverse(chain.begin(), chain.end());
+  std::vector<Path> pieces;
+  auto& q = r.report.configurations;
+  q.push_back(laid.front());
+  for (std::size_t k = 0; k + 1 < chain.size(); ++k)
+  {
+    const Chain& e = edges[chain[k]].at(chain[k + 1]);
+    const std::size_t base = q.size() - 1;
+    q.insert(q.end(), e.q.begin() + 1, e.q.end());
+    pieces.insert(pieces.end(), e.pieces.begin(), e.pieces.end());
+    for (JiangTransfer t : e.transfers)
+    {
+      t.from += base;
+      t.to += base;
+      r.report.transfers.push_back(t);
+    }
   }
 
   // Each configuration's steering angle from the narrowest width halfway to its neighbours.
