@@ -344,3 +344,45 @@ TEST(JiangSmooth, PropertiesOnSeededRandomMapsAndDeterministic)
   }
   EXPECT_GT(solved, queries / 3);  // enough solve that the invariants were exercised
 }
+
+TEST(JiangSmooth, GoalStraightBehindIsAReversalWithoutCusp)
+{
+  // Facing away from the goal, which has the same heading: backing straight there (a reversal by
+  // the definition: reverse motion) costs less than any forward transfer, which must loop.
+  const OccupancyGrid g = t::freeGrid(10.0, 6.0, 0.05);
+  const Pose2 start{3.0, 3.0, M_PI}, goal{7.0, 3.0, M_PI};
+  const auto r = smoothChecked(g, start, goal, {{{3.0, 3.0}, {7.0, 3.0}}});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(kinds(r), std::vector<TransferKind>{TransferKind::Reversal}) << describe(r);
+  EXPECT_EQ(r.path.cusps(), 0);
+  EXPECT_NEAR(r.path.lengthM(), 4.0, 1e-6);
+}
+
+TEST(JiangSmooth, UTurnRoundAWallTipWhereTheGridPathHugsIt)
+{
+  // bench_maneuvers' U-turn at 2 cm: the holonomic path rounds the wall's tip a few centimetres at
+  // a time at the planner's clearance (the rover's half width), where the footprint centred on it
+  // touches the wall. The steps are merged into one turn and the configurations moved off the wall:
+  // forward only.
+  const VehicleModel v = t::roverModel();
+  OccupancyGrid g = t::freeGrid(8.0, 8.0, 0.02);
+  fillRect(g, 3.8, 0.0, 4.2, 5.2);
+  const double c = v.footprint_half_width_m + 0.005;
+  Waypoints around{{2.0, 1.5}};
+  for (int k = 0; k <= 10; ++k)  // quarter circles of radius c about the tip's corners
+  {
+    const double a = M_PI - 0.5 * M_PI * k / 10.0;
+    around.push_back({3.8 + c * std::cos(a), 5.2 + c * std::sin(a)});
+  }
+  for (int k = 0; k <= 10; ++k)
+  {
+    const double a = 0.5 * M_PI - 0.5 * M_PI * k / 10.0;
+    around.push_back({4.2 + c * std::cos(a), 5.2 + c * std::sin(a)});
+  }
+  around.push_back({6.0, 1.5});
+  const Pose2 start{2.0, 1.5, M_PI / 2}, goal{6.0, 1.5, -M_PI / 2};
+  const auto r = smoothChecked(g, start, goal, {around});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.path.cusps(), 0) << describe(r);
+  EXPECT_EQ(countKind(r, TransferKind::Reversal), 0) << describe(r);
+}
