@@ -24,7 +24,8 @@ constexpr double MIN_STEERING_RAD = 1e-3;
 // Laid configurations closer than this to the start or goal are dropped: the transfer to them
 // would have to change heading on the spot [m].
 constexpr double MIN_CONFIG_GAP_M = 0.05;
-// Laid configurations a forward transfer may skip to (bounds the tries per configuration).
+// Laid configurations a transfer may skip to (bounds the tries per configuration; a rounded tip
+// lays a few dozen).
 constexpr std::size_t LOOK_AHEAD = 24;
 
 // Angle in [0, 2 pi), with values a rounding error below 2 pi snapped to 0 (no spurious full loops).
@@ -381,26 +382,24 @@ public:
       config_(c)
   {}
 
-  // Step 3: start, for each corner the tangent points of the arc the corner's steering limit
-  // allows (on both legs, headings along them), goal.
+  // Step 3: start, the tangent points of every corner's arc and of every run of close corners
+  // (layTurn), in path order, goal.
   std::vector<JiangConfiguration> lay(const Pose2& start, const Pose2& goal) const
   {
     std::vector<JiangConfiguration> q;
-    // Each corner on its own, and runs of corners closer together than the full-lock radius as one
-    // turn (a grid path rounds an obstacle's tip in many small corners): the tangent points of the
-    // turn before its first corner and after its last, first..m. The cheapest chain picks.
+    // Each corner on its own, and with the corners that follow it closer together than the
+    // full-lock radius as one turn (a grid path rounds an obstacle's tip in many small corners).
+    // The cheapest chain picks among them.
     const double full_lock = radiusFor(v_.max_steering_rad);
     for (std::size_t first = 1; first < path_.legs(); ++first)
-      for (std::size_t m = first; m < path_.legs(); ++m)
-      {
-        if (m > first && path_.pointS(m) - path_.pointS(m - 1) >= full_lock)
-          break;
-        if (m > first && m + 1 < path_.legs() && path_.pointS(m + 1) - path_.pointS(m) < full_lock)
-          continue;  // the run goes on
+    {
+      layTurn(first, first, q);
+      std::size_t m = first;
+      while (m + 1 < path_.legs() && path_.pointS(m + 1) - path_.pointS(m) < full_lock)
+        ++m;
+      if (m > first)
         layTurn(first, m, q);
-        if (m == first && !(m + 1 < path_.legs() && path_.pointS(m + 1) - path_.pointS(m) < full_lock))
-          break;  // a lone corner
-      }
+    }
     std::stable_sort(q.begin(), q.end(),
                      [](const JiangConfiguration& a, const JiangConfiguration& b) { return a.path_s_m < b.path_s_m; });
     q.erase(
@@ -415,38 +414,36 @@ public:
   // The tangent points of the turn made by corners first..m, appended to q.
   void layTurn(std::size_t first, std::size_t m, std::vector<JiangConfiguration>& q) const
   {
+    double turn = 0.0;
+    for (std::size_t k = first; k <= m; ++k)
+      turn += wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1));
+    const double sk = path_.pointS(first), sm = path_.pointS(m);
+    turn = std::abs(turn);
+    if (turn < 1e-6)
+      return;
+    const double reach = 0.5 * std::min(sk - path_.pointS(first - 1), path_.pointS(m + 1) - sm);
+    // The window of the arc grows with its radius and the radius with the window's narrowest
+    // width: a few rounds reach the fixed point (the radius never shrinks).
+    double tangent = 0.0;
+    for (int round = 0, last = -1; round < 4; ++round)
     {
-      double turn = 0.0;
-      for (std::size_t k = first; k <= m; ++k)
-        turn += wrapAngle(path_.legHeading(k) - path_.legHeading(k - 1));
-      const double sk = path_.pointS(first), sm = path_.pointS(m);
-      turn = std::abs(turn);
-      if (turn < 1e-6)
-        return;
-      const double reach = 0.5 * std::min(sk - path_.pointS(first - 1), path_.pointS(m + 1) - sm);
-      // The window of the arc grows with its radius and the radius with the window's narrowest
-      // width: a few rounds reach the fixed point (the radius never shrinks).
-      double tangent = 0.0;
-      for (int round = 0, last = -1; round < 4; ++round)
-      {
-        const double radius = radiusFor(path_.steering(sk - tangent, sm + tangent));
-        tangent = std::min(reach, turn < M_PI - 1e-6 ? radius * std::tan(0.5 * turn) : reach);
-        const int now = static_cast<int>(std::lround(tangent * 1e6));
-        if (now == last)
-          break;
-        last = now;
-      }
-      for (double s : {sk - tangent, sm + tangent})
-      {
-        // Along its leg; where that collides (corners hug obstacles), the turn's bisector.
-        const double leg = s < sk ? path_.legHeading(first - 1) : path_.legHeading(m);
-        const double bisector =
-            path_.legHeading(first - 1) + 0.5 * wrapAngle(path_.legHeading(m) - path_.legHeading(first - 1));
-        Pose2 p = path_.at(s);
-        if (s <= MIN_CONFIG_GAP_M || s >= path_.length() - MIN_CONFIG_GAP_M || !freeHeading(p, {leg, bisector}))
-          continue;
-        q.push_back({p, s, 0.0, 0.0});
-      }
+      const double radius = radiusFor(path_.steering(sk - tangent, sm + tangent));
+      tangent = std::min(reach, turn < M_PI - 1e-6 ? radius * std::tan(0.5 * turn) : reach);
+      const int now = static_cast<int>(std::lround(tangent * 1e6));
+      if (now == last)
+        break;
+      last = now;
+    }
+    for (double s : {sk - tangent, sm + tangent})
+    {
+      // Along its leg; where that collides (corners hug obstacles), the turn's bisector.
+      const double leg = s < sk ? path_.legHeading(first - 1) : path_.legHeading(m);
+      const double bisector =
+          path_.legHeading(first - 1) + 0.5 * wrapAngle(path_.legHeading(m) - path_.legHeading(first - 1));
+      Pose2 p = path_.at(s);
+      if (s <= MIN_CONFIG_GAP_M || s >= path_.length() - MIN_CONFIG_GAP_M || !freeHeading(p, {leg, bisector}))
+        continue;
+      q.push_back({p, s, 0.0, 0.0});
     }
   }
 
@@ -703,8 +700,9 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
     }
 
   // Steps 3 and 4. As few configurations as the free space needs, at the lowest cost: from each
-  // laid configuration a forward transfer to any of the next LOOK_AHEAD, or any transfer (connect)
-  // to the adjacent one; the cheapest chain (length + cusp_penalty_m * cusps, a change of gear
+  // laid configuration a forward transfer to any of the next LOOK_AHEAD, and any transfer (connect)
+  // to the first later one it reaches (the adjacent one unless that is wedged against an obstacle);
+  // the cheapest chain (length + cusp_penalty_m * cusps, a change of gear
   // between transfers a cusp too) from start to goal is kept. Laid configurations are in path
   // order, so this is a shortest path in a DAG.
   const Construction construction(v, checker, path, config);
