@@ -3,7 +3,7 @@
 rta_core_library(rover_turn_assist_base_protocol src/base_protocol/frame.cpp src/base_protocol/messages.cpp
   src/base_protocol/device.cpp src/base_protocol/odometry.cpp src/base_protocol/maneuver_plan.cpp
   src/base_protocol/twist_command.cpp src/base_protocol/maneuver_executor.cpp src/base_protocol/odometry_covariance.cpp
-  src/base_protocol/link_statistics.cpp)
+  src/base_protocol/link_statistics.cpp src/base_protocol/c167_bridge_config.cpp)
 target_link_libraries(rover_turn_assist_base_protocol rover_turn_assist_common)
 
 rta_core_library(rover_turn_assist_c167_emulator src/sim/c167_emulator.cpp src/sim/tilt_servo.cpp)
@@ -14,7 +14,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/base_protocol/messages_test.cpp test/unit/base_protocol/c167_emulator_test.cpp
     test/unit/base_protocol/device_test.cpp test/unit/base_protocol/odometry_test.cpp
     test/unit/base_protocol/twist_command_test.cpp test/unit/base_protocol/maneuver_executor_test.cpp
-    test/unit/base_protocol/odometry_covariance_test.cpp
+    test/unit/base_protocol/odometry_covariance_test.cpp test/unit/base_protocol/c167_bridge_config_test.cpp
     LIBS rover_turn_assist_c167_emulator rover_turn_assist_base_protocol rover_turn_assist_common)
 endif()
 

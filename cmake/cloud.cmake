@@ -1,7 +1,7 @@
 # cloud: per-sweep point clouds from tilted scans, range and mount calibration (issue 4, docs/cloud.md).
 rta_core_library(rover_turn_assist_cloud src/cloud/tilt_geometry.cpp src/cloud/scan_projection.cpp
   src/cloud/sweep_assembler.cpp src/cloud/range_calibration.cpp src/cloud/mount_calibration.cpp
-  src/cloud/calibration_file.cpp)
+  src/cloud/calibration_file.cpp src/cloud/cloud_assembler_config.cpp src/cloud/mount_calibration_node_config.cpp)
 target_include_directories(rover_turn_assist_cloud SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS}
   ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(rover_turn_assist_cloud rover_turn_assist_common ${PCL_LIBRARIES} ${YAML_CPP_LIBRARIES})
@@ -33,12 +33,13 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/cloud/scan_projection_test.cpp test/unit/cloud/sweep_assembler_test.cpp
     test/unit/cloud/range_calibration_test.cpp test/unit/cloud/mount_calibration_test.cpp
     test/unit/cloud/calibration_file_test.cpp test/unit/cloud/range_calibration_tool_test.cpp
+    test/unit/cloud/node_config_test.cpp
     LIBS rover_turn_assist_cloud)
   # range_calibration_tool_test runs the executable.
   add_dependencies(cloud_unit_test range_calibration_tool)
   target_compile_definitions(cloud_unit_test PRIVATE RTA_RANGE_CALIBRATION_TOOL="$<TARGET_FILE:range_calibration_tool>")
   # The ROS layer's projection through a hand-filled tf2::BufferCore: no roscore needed.
-  rta_add_gtest(cloud_ros_unit_test SOURCES test/unit/cloud/cloud_tf_test.cpp test/unit/cloud/node_config_test.cpp
+  rta_add_gtest(cloud_ros_unit_test SOURCES test/unit/cloud/cloud_tf_test.cpp
     LIBS rover_turn_assist_cloud_ros)
   target_include_directories(cloud_ros_unit_test SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(cloud_ros_unit_test ${urdfdom_LIBRARIES})

@@ -12,6 +12,7 @@ rta_core_library(rover_turn_assist_elevation
   src/elevation/pcd_reader.cpp
   src/elevation/map_io.cpp
   src/elevation/mapper.cpp
+  src/elevation/mapper_node_config.cpp
   src/elevation/knowledge.cpp)
 target_include_directories(rover_turn_assist_elevation SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rover_turn_assist_elevation rover_turn_assist_common yaml-cpp ${OpenCV_LIBS})
@@ -31,7 +32,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/elevation/io_test.cpp
     test/unit/elevation/config_test.cpp
     test/unit/elevation/knowledge_test.cpp
-    test/unit/elevation/memory_test.cpp)
+    test/unit/elevation/memory_test.cpp
+    test/unit/elevation/mapper_node_config_test.cpp)
   rta_add_gtest(elevation_unit_test SOURCES ${RTA_ELEVATION_TEST_SOURCES} LIBS rover_turn_assist_elevation)
   target_include_directories(elevation_unit_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(elevation_unit_test ${PCL_LIBRARIES})

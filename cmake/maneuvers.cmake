@@ -3,7 +3,7 @@ rta_core_library(rover_turn_assist_maneuvers
   src/maneuvers/path.cpp src/maneuvers/vehicle_model.cpp src/maneuvers/footprint_checker.cpp
   src/maneuvers/atomic_maneuvers.cpp src/maneuvers/reeds_shepp.cpp src/maneuvers/maneuver_planner.cpp
   src/maneuvers/plan_report.cpp src/maneuvers/lower_bound.cpp src/maneuvers/pose_pairs.cpp
-  src/maneuvers/pose_space_bound.cpp src/maneuvers/refusal.cpp
+  src/maneuvers/pose_space_bound.cpp src/maneuvers/refusal.cpp src/maneuvers/customiser_config.cpp
   src/maneuvers/jiang_smooth.cpp)
 target_include_directories(rover_turn_assist_maneuvers SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS}
                            ${YAML_CPP_INCLUDE_DIR})
@@ -47,7 +47,7 @@ if(CATKIN_ENABLE_TESTING)
             test/unit/maneuvers/atomic_maneuvers_test.cpp test/unit/maneuvers/maneuver_planner_test.cpp
             test/unit/maneuvers/lower_bound_test.cpp test/unit/maneuvers/pose_space_bound_test.cpp
             test/unit/maneuvers/refusal_test.cpp test/unit/maneuvers/path_invariants.cpp
-            test/unit/maneuvers/jiang_smooth_test.cpp
+            test/unit/maneuvers/jiang_smooth_test.cpp test/unit/maneuvers/customiser_config_test.cpp
     LIBS rover_turn_assist_maneuvers)
   rta_add_rostest_gtest(customiser_rostest TEST test/ros/customiser_node.test SOURCES test/ros/customiser_rostest.cpp)
   if(TARGET cell_decomposition_planner_node)

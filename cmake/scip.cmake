@@ -2,7 +2,7 @@
 # node, tests and benchmark. See docs/scip.md.
 rta_core_library(rover_turn_assist_scip
   src/scip/codec.cpp src/scip/line_framer.cpp src/scip/types.cpp src/scip/range_mapping.cpp
-  src/scip/clock_offset.cpp src/scip/device.cpp)
+  src/scip/clock_offset.cpp src/scip/device.cpp src/scip/tilt_scan_config.cpp)
 target_link_libraries(rover_turn_assist_scip rover_turn_assist_common)
 
 # The emulator is a sim component (rover_sim links it) but speaks SCIP, so it lives with the codec.
@@ -29,6 +29,7 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/scip/codec_test.cpp test/unit/scip/line_framer_test.cpp
       test/unit/scip/range_mapping_test.cpp test/unit/scip/clock_offset_test.cpp
       test/unit/scip/urg_emulator_test.cpp test/unit/scip/device_test.cpp test/unit/scip/device_pty_test.cpp
+      test/unit/scip/tilt_scan_config_test.cpp
     LIBS rover_turn_assist_scip rover_turn_assist_urg_emulator)
 
   add_dependencies(tests urg_tilt_scan_node)

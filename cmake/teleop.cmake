@@ -1,6 +1,7 @@
 # teleop: delay relay, operator console, scripted operator, launch files, rviz configuration.
 rta_core_library(rover_turn_assist_teleop src/teleop/relay_rules.cpp src/teleop/console_logic.cpp
-  src/teleop/mission_options.cpp src/teleop/execution_view.cpp)
+  src/teleop/mission_options.cpp src/teleop/execution_view.cpp src/teleop/operator_console_config.cpp
+  src/teleop/delay_relay_config.cpp)
 # The execution view samples maneuvers with the customiser's path geometry (area maneuvers).
 target_link_libraries(rover_turn_assist_teleop rover_turn_assist_maneuvers)
 
@@ -24,7 +25,8 @@ install(TARGETS rover_turn_assist_teleop_ros
 if(CATKIN_ENABLE_TESTING)
   rta_add_gtest(teleop_unit_test SOURCES test/unit/teleop/delay_queue_test.cpp test/unit/teleop/relay_rules_test.cpp
     test/unit/teleop/console_logic_test.cpp test/unit/teleop/mission_options_test.cpp
-    test/unit/teleop/execution_view_test.cpp LIBS rover_turn_assist_teleop)
+    test/unit/teleop/execution_view_test.cpp test/unit/teleop/operator_console_config_test.cpp
+    test/unit/teleop/delay_relay_config_test.cpp LIBS rover_turn_assist_teleop)
   rta_add_rostest_gtest(teleop_delay_relay_rostest TEST test/ros/teleop_delay_relay.test
     SOURCES test/ros/teleop_delay_relay_rostest.cpp LIBS rover_turn_assist_teleop_ros)
   rta_add_rostest_gtest(teleop_operator_console_rostest TEST test/ros/teleop_operator_console.test

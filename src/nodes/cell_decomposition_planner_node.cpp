@@ -7,7 +7,6 @@
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
-#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/ros_io/geometry.h"
 #include "rover_turn_assist/ros_io/occupancy_grid.h"
@@ -56,16 +55,6 @@ visualization_msgs::Marker lineMarker(const std::string& ns, int type, double wi
   return m;
 }
 }  // namespace
-
-void PlannerNodeConfig::validate() const
-{
-  if (base_frame.empty())
-    throw ConfigError("parameter ~base_frame must not be empty");
-  common::requireRange(radius_margin_m, 0.0, 10.0, "parameter ~radius_margin_m", "m");
-  if (lethal_threshold < 1 || lethal_threshold > 100)
-    throw ConfigError("parameter ~lethal_threshold = " + std::to_string(lethal_threshold) + " must lie in [1, 100]");
-  common::requireRange(transform_timeout_s, 0.0, 10.0, "parameter ~transform_timeout_s", "s");
-}
 
 PlannerNodeConfig readConfig(const ros::NodeHandle& pnh)
 {

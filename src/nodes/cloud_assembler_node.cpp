@@ -7,7 +7,6 @@
 #include <cstring>
 
 #include "rover_turn_assist/common/errors.h"
-#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/ros_io/laser_scan.h"
 
@@ -90,23 +89,6 @@ CloudAssemblerConfig readConfig(const ros::NodeHandle& pnh)
   return c;
 }
 }  // namespace
-
-void CloudAssemblerConfig::validate() const
-{
-  if (fixed_frame.empty())
-    throw ConfigError("parameter ~fixed_frame must not be empty");
-  common::requireRange(tf_tolerance_s, 0.0, 10.0, "parameter ~tf_tolerance_s", "s");
-  try
-  {
-    sweep.validate();
-  }
-  catch (const ConfigError& e)
-  {
-    throw ConfigError(std::string("parameter ~") + e.what());
-  }
-  if (queue_size <= 0)
-    throw ConfigError("parameter ~queue_size must be > 0");
-}
 
 CloudAssemblerNode::CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),

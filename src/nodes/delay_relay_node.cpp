@@ -86,19 +86,6 @@ DelayRelayConfig readConfig(const ros::NodeHandle& pnh)
 }
 }  // namespace
 
-void DelayRelayConfig::validate() const
-{
-  common::requireNonNegative(connect_timeout_s, "parameter ~connect_timeout_s");
-  common::requireNonNegative(delay_s, "parameter ~delay_s");
-  if (max_queue < 1)
-    throw ConfigError("parameter ~max_queue must be >= 1, got " + std::to_string(max_queue));
-  common::requirePositive(poll_rate_hz, "parameter ~poll_rate_hz");
-  common::requireRange(poll_rate_hz, 0.0, 10000.0, "parameter ~poll_rate_hz", "Hz");
-  if (rules.empty())
-    throw ConfigError("nothing to relay: set ~topics or ~operator_ns with ~uplink/~downlink");
-  teleop::validateRelayRules(rules);
-}
-
 DelayRelayNode::DelayRelayNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
 {
   const DelayRelayConfig config = readConfig(pnh);

@@ -16,7 +16,6 @@
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/package_path.h"
-#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/map_io.h"
 #include "rover_turn_assist/nodes/params.h"
@@ -50,13 +49,6 @@ ElevationMapperNodeConfig readConfig(const ros::NodeHandle& pnh)
   return c;
 }
 }  // namespace
-
-void ElevationMapperNodeConfig::validate() const
-{
-  if (fixed_frame.empty() || robot_frame.empty())
-    throw ConfigError("parameters ~fixed_frame and ~robot_frame must not be empty");
-  common::requireRange(mesh_cell_stride, 1, 100, "parameter ~mesh_cell_stride");
-}
 
 ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),

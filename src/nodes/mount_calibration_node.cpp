@@ -12,7 +12,6 @@
 #include "rover_turn_assist/cloud/tilt_geometry.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/package_path.h"
-#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 
 namespace rover_turn_assist::nodes
@@ -73,14 +72,6 @@ MountCalibrationNodeConfig readConfig(const ros::NodeHandle& pnh)
   return config;
 }
 }  // namespace
-
-void MountCalibrationNodeConfig::validate() const
-{
-  if (base_frame.empty())
-    throw ConfigError("parameter ~base_frame must not be empty");
-  common::requirePositive(sweep_timeout_s, "parameter ~sweep_timeout_s");
-  cloud::validate(calibration);
-}
 
 MountCalibrationNode::MountCalibrationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),

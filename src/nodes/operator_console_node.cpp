@@ -11,7 +11,6 @@
 
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/common/errors.h"
-#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/ros_io/geometry.h"
 #include "rover_turn_assist/ros_io/maneuver_path.h"
@@ -94,18 +93,6 @@ visualization_msgs::InteractiveMarker menuMarker(const std::string& frame, const
   return marker;
 }
 }  // namespace
-
-void OperatorConsoleConfig::validate() const
-{
-  common::requireNonNegative(server_wait_s, "parameter ~server_wait_s");
-  if (console_frame.empty())
-    throw ConfigError("parameter ~console_frame must not be empty");
-  if (methods.empty())
-    throw ConfigError("parameter ~methods must name at least one method");
-  for (const auto& m : methods)
-    if (m.empty() || m.find(' ') != std::string::npos)
-      throw ConfigError("parameter ~methods: '" + m + "' is not a method name");
-}
 
 OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),

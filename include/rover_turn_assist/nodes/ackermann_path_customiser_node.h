@@ -21,27 +21,11 @@
 #include "rover_turn_assist/common/footprint_free_grid.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/maneuvers/maneuver_planner.h"
+#include "rover_turn_assist/maneuvers/customiser_config.h"
 
 namespace rover_turn_assist::nodes
 {
-/// The node's private parameters (docs/maneuvers.md), read by readConfig() in the node.
-struct CustomiserNodeConfig
-{
-  /// ~maneuver_speed_mps, ~cusp_penalty_m, ~clearance_margin_m
-  maneuvers::VehicleLimits limits;
-  /// ~lethal_threshold, ~unknown_is_obstacle, ~max_turn_pieces, ~max_subdivision_depth
-  maneuvers::ManeuverPlannerConfig planner;
-  std::string base_frame = "base_link";
-  std::string default_method = "auto";  ///< a maneuvers::parseMethod name
-  int alternatives = 3;                 ///< holonomic paths asked for, 0..32
-  double tf_timeout_s = 0.5;            ///< [s], [0, 10]
-  double holonomic_timeout_s = 5.0;     ///< [s], (0, 60]
-  double marker_step_m = 1.0;           ///< [m], [0.05, 5]
-
-  /// The core configs first (their own wording), then the node's values.
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using maneuvers::CustomiserNodeConfig;
 
 class AckermannPathCustomiserNode
 {

@@ -14,21 +14,11 @@
 #include "rover_turn_assist/PlanHolonomic.h"
 #include "rover_turn_assist/common/footprint_free_grid.h"
 #include "rover_turn_assist/planning/cell_decomposition_planner.h"
+#include "rover_turn_assist/planning/planner_node_config.h"
 
 namespace rover_turn_assist::nodes
 {
-/// Parameters of cell_decomposition_planner_node (private namespace).
-struct PlannerNodeConfig
-{
-  double radius_margin_m = 0.05;         ///< added to the footprint half width to get the robot radius
-  bool unknown_is_obstacle = true;       ///< unknown cells (-1) and the outside of the map are obstacles
-  int lethal_threshold = 50;             ///< occupancy >= this is an obstacle, 1..100
-  double transform_timeout_s = 0.2;      ///< wait for tf when start/goal are not in the map frame
-  std::string base_frame = "base_link";  ///< the rover: its footprint at the latest pose is free
-
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using planning::PlannerNodeConfig;
 
 /// Read and validate the private parameters; unknown private keys are rejected.
 /// @throw ConfigError naming the key.

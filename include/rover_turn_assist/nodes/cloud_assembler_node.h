@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "rover_turn_assist/SweepInfo.h"
+#include "rover_turn_assist/cloud/cloud_assembler_config.h"
 #include "rover_turn_assist/cloud/scan_projection.h"
 #include "rover_turn_assist/cloud/sweep_assembler.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
@@ -59,17 +60,7 @@ std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::Buff
 /// header.stamp = the sweep's start stamp; one row, dense.
 sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const std::string& frame_id);
 
-/// The node's private parameters (docs/cloud.md), read by readConfig() in the node.
-struct CloudAssemblerConfig
-{
-  std::string fixed_frame = "odom";
-  double tf_tolerance_s = 0.1;          ///< [s], [0, 10]
-  cloud::SweepAssembler::Config sweep;  ///< ~sweep_wait_s, ~max_buffered_scans
-  int queue_size = 200;                 ///< scans, > 0
-
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using cloud::CloudAssemblerConfig;
 
 /// ROS wrapper of cloud::SweepAssembler. Subscribes `scan` (through a tf2 message filter) and
 /// `sweep`; publishes `sweep_cloud` (latched) and diagnostics. Parameters: docs/cloud.md.

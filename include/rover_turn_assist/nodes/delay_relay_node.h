@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rover_turn_assist/teleop/delay_queue.h"
+#include "rover_turn_assist/teleop/delay_relay_config.h"
 #include "rover_turn_assist/teleop/relay_rules.h"
 
 namespace rover_turn_assist::nodes
@@ -26,18 +27,7 @@ struct RawMessage
 };
 using RawMessageConstPtr = boost::shared_ptr<const RawMessage>;
 
-/// The node's private parameters (docs/teleop.md), read by readConfig() in the node.
-struct DelayRelayConfig
-{
-  double delay_s = 0.0;                  ///< [s] of every rule that names none
-  int max_queue = 1000;                  ///< messages held per topic
-  double poll_rate_hz = 100.0;           ///< (0, 10000]
-  double connect_timeout_s = 2.0;        ///< [s]
-  std::vector<teleop::RelayRule> rules;  ///< ~topics, then ~operator_ns with ~uplink/~downlink
-
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using teleop::DelayRelayConfig;
 
 /// Subscribes every rule's input topic and republishes on its output after the rule's delay.
 /// The output is advertised with the input's type (and latched if the input publisher latches)

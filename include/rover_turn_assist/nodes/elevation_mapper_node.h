@@ -21,22 +21,11 @@
 #include "rover_turn_assist/SaveMap.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/elevation/mapper.h"
+#include "rover_turn_assist/elevation/mapper_node_config.h"
 
 namespace rover_turn_assist::nodes
 {
-/// The node's own private parameters (docs/elevation.md), read by readConfig() in the node; the
-/// mapper's thresholds and the filter chain are the core's (readSettings(), also on reload_config).
-struct ElevationMapperNodeConfig
-{
-  std::string fixed_frame = "odom";
-  std::string robot_frame = "base_link";
-  bool follow_robot = true;
-  int mesh_cell_stride = 4;  ///< cells between mesh vertices, 1..100
-  std::vector<std::string> map_layers{"mean", "variance", "count", "min", "max", "filtered", "class"};
-
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using elevation::ElevationMapperNodeConfig;
 
 /// Subscribes `sweep_cloud` and `odom` (ages the fused map, marks the driven path); publishes `elevation_map`, `traversability` (latched),
 /// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`; dynamic_reconfigure

@@ -17,6 +17,7 @@
 
 #include "rover_turn_assist/CalibrateMount.h"
 #include "rover_turn_assist/cloud/mount_calibration.h"
+#include "rover_turn_assist/cloud/mount_calibration_node_config.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 
 namespace rover_turn_assist::nodes
@@ -25,19 +26,7 @@ namespace rover_turn_assist::nodes
 /// @throw DataError if the cloud has no float32 x, y, z and tilt fields.
 std::vector<cloud::TiltedPoint> cloudPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& T);
 
-/// The node's private parameters (docs/cloud.md), read by readConfig() in the node.
-struct MountCalibrationNodeConfig
-{
-  std::string calibration_file;  ///< empty: ROS_HOME/rover_turn_assist/calibration.yaml
-  std::string base_frame = "base_link";
-  bool calibrate_on_start = false;
-  bool write_file = true;         ///< of the calibration on start
-  double sweep_timeout_s = 30.0;  ///< [s], > 0
-  cloud::MountCalibrationConfig calibration;
-
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using cloud::MountCalibrationNodeConfig;
 
 /// Subscribes `sweep_cloud` on its own spinner thread so that the service can wait for a fresh
 /// sweep; offers `calibrate_mount` (rover_turn_assist/CalibrateMount). With ~calibrate_on_start it

@@ -26,21 +26,11 @@
 #include "rover_turn_assist/SweepAction.h"
 #include "rover_turn_assist/SweepInfo.h"
 #include "rover_turn_assist/teleop/console_logic.h"
+#include "rover_turn_assist/teleop/operator_console_config.h"
 
 namespace rover_turn_assist::nodes
 {
-/// The node's private parameters (docs/teleop.md), read by readConfig() in the node.
-struct OperatorConsoleConfig
-{
-  std::string console_frame = "base_link";
-  double server_wait_s = 5.0;  ///< [s] for the action servers at start-up
-  bool auto_execute = false;   ///< execute a preview without the operator's confirmation
-  std::vector<std::string> methods{"auto",    "seven_atomic", "six_atomic", "smooth",
-                                   "lattice", "turn",         "shift",      "reeds_shepp"};
-
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using teleop::OperatorConsoleConfig;
 
 /// See docs/teleop.md for topics, services and parameters. Callbacks may run on several spinner
 /// threads: the state is guarded by one mutex, which is never held across a service call.

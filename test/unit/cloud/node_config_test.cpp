@@ -4,29 +4,12 @@
 #include <limits>
 #include <string>
 
-#include "rover_turn_assist/common/errors.h"
-#include "rover_turn_assist/nodes/cloud_assembler_node.h"
-#include "rover_turn_assist/nodes/mount_calibration_node.h"
+#include "../common/config_refusal.h"
+#include "rover_turn_assist/cloud/cloud_assembler_config.h"
+#include "rover_turn_assist/cloud/mount_calibration_node_config.h"
 
-using namespace rover_turn_assist;
-using namespace rover_turn_assist::nodes;
-
-namespace
-{
-template <class Config>
-std::string refusal(const Config& c)
-{
-  try
-  {
-    c.validate();
-  }
-  catch (const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
+using namespace rover_turn_assist::cloud;
+using rover_turn_assist::test::refusal;
 
 TEST(CloudAssemblerConfig, DefaultsPassAndEachBadValueIsNamed)
 {
