@@ -246,7 +246,7 @@ int main(int argc, char** argv)
       {
         const auto r = planner.plan(m, q.start, q.goal, paths);
         Outcome o;
-        o.success = r.error == ManeuverError::Ok;
+        o.success = r.error == PlanError::Ok;
         o.time_ms = 1e3 * r.metrics.planning_time_s + holonomic_ms;
         o.length_m = o.success ? r.path.lengthM() : 0.0;
         o.length_ratio = o.success ? r.path.lengthM() / lower : 0.0;
@@ -450,9 +450,9 @@ int main(int argc, char** argv)
       for (Method m : {Method::Smooth, Method::Lattice, Method::Auto})
       {
         const auto r = planner.plan(m, start, goal, paths);
-        ratios[m].push_back(r.error == ManeuverError::Ok ? r.path.lengthM() / lower : 0.0);
+        ratios[m].push_back(r.error == PlanError::Ok ? r.path.lengthM() / lower : 0.0);
         if (m == Method::Auto && b.direct_blocked)
-          auto_vs_bound.push_back(r.error == ManeuverError::Ok ? r.path.lengthM() / b.lower.length_m : 0.0);
+          auto_vs_bound.push_back(r.error == PlanError::Ok ? r.path.lengthM() / b.lower.length_m : 0.0);
         std::cerr << "open ground (" << start.x_m << ", " << start.y_m << ", " << start.yaw_rad << ") -> (" << goal.x_m
                   << ", " << goal.y_m << ", " << goal.yaw_rad << "): " << toString(m) << " " << ratios[m].back()
                   << " x lower bound, " << r.path.cusps() << " cusps: " << r.message << "\n";
@@ -508,7 +508,7 @@ int main(int argc, char** argv)
       {
         const auto t0 = Clock::now();
         const auto paths = holonomicPaths(holonomic, vehicle, start, goal);
-        ok = ok && planner.plan(m, start, goal, paths).error == ManeuverError::Ok;
+        ok = ok && planner.plan(m, start, goal, paths).error == PlanError::Ok;
         t.push_back(ms(Clock::now() - t0));
       }
       results.push_back(bench::entry(

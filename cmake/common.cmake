@@ -1,6 +1,6 @@
 # common: errors, range checks of the configurations, vehicle geometry from the URDF.
 rta_core_library(rover_turn_assist_common src/common/vehicle_geometry.cpp src/common/serial_port.cpp
-                 src/common/package_path.cpp src/common/validate.cpp)
+                 src/common/package_path.cpp src/common/validate.cpp src/common/plan_error.cpp)
 target_include_directories(rover_turn_assist_common SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(rover_turn_assist_common ${urdfdom_LIBRARIES} util)
 

@@ -16,22 +16,6 @@ namespace
 bool finitePose(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad); }
 }  // namespace
 
-const char* toString(ManeuverError error)
-{
-  switch (error)
-  {
-    case ManeuverError::Ok: return "ok";
-    case ManeuverError::StartInvalid: return "start invalid";
-    case ManeuverError::GoalInvalid: return "goal invalid";
-    case ManeuverError::StartInObstacle: return "start in obstacle";
-    case ManeuverError::GoalInObstacle: return "goal in obstacle";
-    case ManeuverError::GoalUnknown: return "goal unknown";
-    case ManeuverError::NoPath: return "no path";
-    case ManeuverError::NoMap: return "no map";
-  }
-  return "unknown";
-}
-
 void validate(const ManeuverPlannerConfig& config)
 {
   if (config.checker.lethal_threshold < 1 || config.checker.lethal_threshold > 100)
@@ -82,14 +66,14 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
   const auto t0 = std::chrono::steady_clock::now();
   ManeuverResult r;
   r.method = method;
-  auto fail = [&](ManeuverError e, const std::string& msg) {
+  auto fail = [&](PlanError e, const std::string& msg) {
     r.error = e;
     r.message = msg;
     r.metrics.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
   if (!hasMap())
-    return fail(ManeuverError::NoMap, "no occupancy grid received yet");
+    return fail(PlanError::NoMap, "no occupancy grid received yet");
   const auto& grid = impl_->checker->grid();
   auto inside = [&](const Pose2& p) {
     int cx, cy;
@@ -97,35 +81,35 @@ ManeuverResult ManeuverPlanner::plan(Method method, const Pose2& start, const Po
     return grid.inside(cx, cy);
   };
   if (!finitePose(start))
-    return fail(ManeuverError::StartInvalid, "start pose is not finite");
+    return fail(PlanError::StartInvalid, "start pose is not finite");
   if (!finitePose(goal))
-    return fail(ManeuverError::GoalInvalid, "goal pose is not finite");
+    return fail(PlanError::GoalInvalid, "goal pose is not finite");
   if (!inside(start))
-    return fail(ManeuverError::StartInvalid, "start is outside the map");
+    return fail(PlanError::StartInvalid, "start is outside the map");
   if (!inside(goal))
-    return fail(ManeuverError::GoalInvalid, "goal is outside the map");
+    return fail(PlanError::GoalInvalid, "goal is outside the map");
   if (impl_->checker->collides(start))
-    return fail(ManeuverError::StartInObstacle, "the rover's footprint at the start touches an obstacle");
+    return fail(PlanError::StartInObstacle, "the rover's footprint at the start touches an obstacle");
   if (impl_->checker->collides(goal))
   {
     // Unseen ground is a reason to sweep, an obstacle a reason to pick another goal.
     const FootprintContact c = impl_->checker->contact(goal);
     if (c.unknown && !c.lethal && !c.outside)
-      return fail(ManeuverError::GoalUnknown, "the rover's footprint at the goal is on ground not seen yet");
-    return fail(ManeuverError::GoalInObstacle, "the rover's footprint at the goal touches an obstacle");
+      return fail(PlanError::GoalUnknown, "the rover's footprint at the goal is on ground not seen yet");
+    return fail(PlanError::GoalInObstacle, "the rover's footprint at the goal touches an obstacle");
   }
 
   const PlanningContext ctx{{impl_->vehicle, *impl_->checker, impl_->config.max_turn_pieces}, impl_->config};
   const Attempt a =
       runMethod(ctx, method, {start, goal, holonomic_paths, std::numeric_limits<double>::infinity(), false});
   if (!a.path)
-    return fail(ManeuverError::NoPath, a.reason);
+    return fail(PlanError::NoPath, a.reason);
   r.method = a.method;
   r.path = *a.path;
   r.holonomic = a.holonomic;
   r.message = std::string(toString(a.method)) + (a.detail.empty() ? "" : ": " + a.detail);
 
-  r.error = ManeuverError::Ok;
+  r.error = PlanError::Ok;
   r.metrics.length_m = r.path.lengthM();
   r.metrics.cusps = r.path.cusps();
   r.metrics.max_curvature_1pm = r.path.maxAbsCurvature1pm();

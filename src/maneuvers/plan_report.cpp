@@ -11,22 +11,6 @@
 
 namespace rover_turn_assist::maneuvers
 {
-const char* errorCodeName(ManeuverError error)
-{
-  switch (error)
-  {
-    case ManeuverError::Ok: return "OK";
-    case ManeuverError::StartInvalid: return "START_INVALID";
-    case ManeuverError::GoalInvalid: return "GOAL_INVALID";
-    case ManeuverError::StartInObstacle: return "START_IN_OBSTACLE";
-    case ManeuverError::GoalInObstacle: return "GOAL_IN_OBSTACLE";
-    case ManeuverError::GoalUnknown: return "GOAL_UNKNOWN";
-    case ManeuverError::NoPath: return "NO_PATH";
-    case ManeuverError::NoMap: return "NO_MAP";
-  }
-  return "UNKNOWN";
-}
-
 std::string reportJson(const ManeuverResult& result, const std::string& error_code, const std::string& method_name)
 {
   using nlohmann::json;

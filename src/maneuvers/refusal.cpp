@@ -15,25 +15,25 @@ const char* toString(RefusedBy part)
   return "unknown";
 }
 
-Refusal explainRefusal(ManeuverError error, const std::string& planner_message, const std::string& holonomic_failure)
+Refusal explainRefusal(PlanError error, const std::string& planner_message, const std::string& holonomic_failure)
 {
   switch (error)
   {
-    case ManeuverError::GoalUnknown:
+    case PlanError::GoalUnknown:
       return {RefusedBy::GoalFootprint, "goal is on ground the rover has not seen yet: request a sweep"};
-    case ManeuverError::GoalInObstacle:
+    case PlanError::GoalInObstacle:
       return {RefusedBy::GoalFootprint, "the rover does not fit at the goal: its footprint there touches an obstacle"};
-    case ManeuverError::StartInObstacle:
+    case PlanError::StartInObstacle:
       return {RefusedBy::StartFootprint,
               "the rover's footprint where it stands touches an obstacle: request a sweep or drive it clear"};
-    case ManeuverError::NoMap: return {RefusedBy::Input, "no traversability map yet: request a sweep"};
-    case ManeuverError::NoPath:
+    case PlanError::NoMap: return {RefusedBy::Input, "no traversability map yet: request a sweep"};
+    case PlanError::NoPath:
       if (!holonomic_failure.empty())
         return {RefusedBy::HolonomicPlanner, "no drivable way: every passage to the goal is narrower than the rover"};
       return {RefusedBy::Customiser, "no drivable way: the passage to the goal is too tight for every maneuver method"};
-    case ManeuverError::StartInvalid:
-    case ManeuverError::GoalInvalid:
-    case ManeuverError::Ok: break;
+    case PlanError::StartInvalid:
+    case PlanError::GoalInvalid:
+    case PlanError::Ok: break;
   }
   return {RefusedBy::Input, planner_message};
 }

@@ -26,18 +26,18 @@ namespace
 namespace mv = maneuvers;
 using Response = PlanManeuver::Response;
 
-uint8_t toSrvCode(mv::ManeuverError e)
+uint8_t toSrvCode(mv::PlanError e)
 {
   switch (e)
   {
-    case mv::ManeuverError::Ok: return Response::OK;
-    case mv::ManeuverError::StartInvalid: return Response::START_INVALID;
-    case mv::ManeuverError::GoalInvalid: return Response::GOAL_INVALID;
-    case mv::ManeuverError::StartInObstacle: return Response::START_IN_OBSTACLE;
-    case mv::ManeuverError::GoalInObstacle: return Response::GOAL_IN_OBSTACLE;
-    case mv::ManeuverError::GoalUnknown: return Response::GOAL_UNKNOWN;
-    case mv::ManeuverError::NoPath: return Response::NO_PATH;
-    case mv::ManeuverError::NoMap: return Response::NO_MAP;
+    case mv::PlanError::Ok: return Response::OK;
+    case mv::PlanError::StartInvalid: return Response::START_INVALID;
+    case mv::PlanError::GoalInvalid: return Response::GOAL_INVALID;
+    case mv::PlanError::StartInObstacle: return Response::START_IN_OBSTACLE;
+    case mv::PlanError::GoalInObstacle: return Response::GOAL_IN_OBSTACLE;
+    case mv::PlanError::GoalUnknown: return Response::GOAL_UNKNOWN;
+    case mv::PlanError::NoPath: return Response::NO_PATH;
+    case mv::PlanError::NoMap: return Response::NO_MAP;
   }
   return Response::NO_PATH;
 }
@@ -447,7 +447,7 @@ AckermannPathCustomiserNode::Outcome AckermannPathCustomiserNode::plan(
   m.start = ros_io::toPose2DMsg(start);
   m.goal = ros_io::toPose2DMsg(goal);
   m.metrics.planning_time_s = r.metrics.planning_time_s;
-  if (r.error != mv::ManeuverError::Ok)
+  if (r.error != mv::PlanError::Ok)
     return o;
   m.id = next_id_++;
   for (const auto& s : r.path.segments)

@@ -23,7 +23,9 @@ std::uint8_t toSrvCode(planning::PlanError e)
     case planning::PlanError::StartInvalid: return PlanHolonomic::Response::START_INVALID;
     case planning::PlanError::GoalInvalid: return PlanHolonomic::Response::GOAL_INVALID;
     case planning::PlanError::StartInObstacle: return PlanHolonomic::Response::START_IN_OBSTACLE;
-    case planning::PlanError::GoalInObstacle: return PlanHolonomic::Response::GOAL_IN_OBSTACLE;
+    case planning::PlanError::GoalInObstacle:
+    // The holonomic planner never tells unseen ground apart (its unknown cells are obstacles).
+    case planning::PlanError::GoalUnknown: return PlanHolonomic::Response::GOAL_IN_OBSTACLE;
     case planning::PlanError::NoPath: return PlanHolonomic::Response::NO_PATH;
     case planning::PlanError::NoMap: return PlanHolonomic::Response::NO_MAP;
   }

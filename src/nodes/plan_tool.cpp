@@ -157,7 +157,7 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
     std::string error_code;
     if (holonomic_only)
     {
-      result.error = hplan.error == planning::PlanError::Ok ? ManeuverError::Ok : ManeuverError::NoPath;
+      result.error = hplan.error == planning::PlanError::Ok ? PlanError::Ok : PlanError::NoPath;
       result.message = hplan.message.empty() ? "holonomic path" : hplan.message;
       if (!paths.empty())
       {
@@ -165,7 +165,7 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
         result.metrics.length_m = hplan.paths.front().length_m;
       }
       result.metrics.planning_time_s = holonomic_s;
-      error_code = planning::toString(hplan.error);
+      error_code = common::toString(hplan.error);
       code = hplan.error == planning::PlanError::Ok       ? EXIT_FOUND
              : hplan.error == planning::PlanError::NoPath ? EXIT_NO_PATH
                                                           : EXIT_BAD_INPUT;
@@ -176,13 +176,13 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
       planner.setMap(grid);
       result = planner.plan(method, start, goal, paths);
       result.metrics.planning_time_s += holonomic_s;
-      if (paths.empty() && result.error == ManeuverError::NoPath)
+      if (paths.empty() && result.error == PlanError::NoPath)
         result.message += " (holonomic planner: " + hplan.message + ")";
-      error_code = errorCodeName(result.error);
-      code = result.error == ManeuverError::Ok       ? EXIT_FOUND
-             : result.error == ManeuverError::NoPath ? EXIT_NO_PATH
-                                                     : EXIT_BAD_INPUT;
-      if (result.error == ManeuverError::Ok)
+      error_code = toString(result.error);
+      code = result.error == PlanError::Ok       ? EXIT_FOUND
+             : result.error == PlanError::NoPath ? EXIT_NO_PATH
+                                                 : EXIT_BAD_INPUT;
+      if (result.error == PlanError::Ok)
         result.message += ", holonomic planner " + std::to_string(1e3 * holonomic_s) + " ms";
     }
     if (opt.count("--png"))
@@ -198,7 +198,7 @@ int runPlanTool(const std::vector<std::string>& args, std::ostream& out, std::os
     // ConfigError, DataError, IoError: unreadable or invalid files.
     result.message = e.what();
   }
-  result.error = ManeuverError::NoPath;
+  result.error = PlanError::NoPath;
   return finish(EXIT_BAD_INPUT, "BAD_INPUT");
 }
 }  // namespace rover_turn_assist::maneuvers

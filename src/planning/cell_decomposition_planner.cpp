@@ -44,21 +44,6 @@ void validate(const PlannerConfig& config)
     throw ConfigError("lethal_threshold: " + std::to_string(config.lethal_threshold) + " not in [1, 100]");
 }
 
-const char* toString(PlanError error)
-{
-  switch (error)
-  {
-    case PlanError::Ok: return "OK";
-    case PlanError::StartInvalid: return "START_INVALID";
-    case PlanError::GoalInvalid: return "GOAL_INVALID";
-    case PlanError::StartInObstacle: return "START_IN_OBSTACLE";
-    case PlanError::GoalInObstacle: return "GOAL_IN_OBSTACLE";
-    case PlanError::NoPath: return "NO_PATH";
-    case PlanError::NoMap: return "NO_MAP";
-  }
-  return "UNKNOWN";
-}
-
 struct CellDecompositionPlanner::Impl
 {
   PlannerConfig config;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rover_turn_assist/common/occupancy_grid.h"
+#include "rover_turn_assist/common/plan_error.h"
 #include "rover_turn_assist/maneuvers/footprint_checker.h"
 #include "rover_turn_assist/maneuvers/path.h"
 #include "rover_turn_assist/maneuvers/vehicle_model.h"
@@ -28,22 +29,8 @@ const char* toString(Method method);
 /// @return false if the name is unknown.
 bool parseMethod(const std::string& name, Method& method);
 
-/// Outcome of plan(); mirrors srv/PlanManeuver.srv's codes 0..6 and 9 (the node adds its own).
-/// Not planning::PlanError although most names match: those are about the holonomic planner's
-/// point and disc in the grown grid, these about the rover's footprint at a base_link pose, and
-/// only the footprint tells unseen ground (GoalUnknown) from an obstacle.
-enum class ManeuverError
-{
-  Ok,
-  StartInvalid,
-  GoalInvalid,
-  StartInObstacle,
-  GoalInObstacle,
-  GoalUnknown,  ///< the goal footprint touches no obstacle, only ground not seen yet (unknown_is_obstacle)
-  NoPath,
-  NoMap
-};
-const char* toString(ManeuverError error);
+/// Outcome of plan(); the customiser adds its own service codes.
+using common::PlanError;
 
 /// A holonomic path (start ... goal) in the grid frame [m].
 using Waypoints = std::vector<Point2>;
@@ -60,7 +47,7 @@ struct ManeuverMetrics
 
 struct ManeuverResult
 {
-  ManeuverError error = ManeuverError::NoPath;
+  PlanError error = PlanError::NoPath;
   std::string message;           ///< why it failed, or which holonomic path / method was used
   Method method = Method::Auto;  ///< the method that produced the path (never Auto on success)
   Path path;
@@ -95,7 +82,7 @@ public:
 
   /// Plan from start to goal (grid frame). Methods that follow a holonomic path try the paths in
   /// order (shortest first) and take the first that yields a collision-free maneuver. Every path
-  /// returned with ManeuverError::Ok ends at the goal, respects the curvature bound and is
+  /// returned with PlanError::Ok ends at the goal, respects the curvature bound and is
   /// collision-free at every sample. Never throws on bad input: the error and message say why.
   ManeuverResult plan(Method method, const Pose2& start, const Pose2& goal,
                       const std::vector<Waypoints>& holonomic_paths) const;

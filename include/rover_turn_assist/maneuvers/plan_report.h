@@ -10,12 +10,9 @@ namespace rover_turn_assist::maneuvers
 /// Spacing of the "poses" samples in the JSON [m] (the contract says <= 2 cm).
 constexpr double REPORT_POSE_STEP_M = 0.02;
 
-/// Upper-case name of an error as in srv/PlanManeuver.srv ("OK", "NO_PATH", ...).
-const char* errorCodeName(ManeuverError error);
-
 /// The JSON document: success, error (code name), message, method, holonomic_waypoints, segments,
 /// poses (every <= REPORT_POSE_STEP_M, [x, y, yaw, dir]), metrics. Lengths in m, angles in rad.
-/// @param[in] error_code  code name written as "error" (e.g. errorCodeName(result.error), or
+/// @param[in] error_code  code name written as "error" (e.g. toString(result.error), or
 ///                        "BAD_INPUT" / "UNKNOWN_METHOD" when planning never ran)
 /// @param[in] method_name written as "method" (the requested one when planning never ran)
 std::string reportJson(const ManeuverResult& result, const std::string& error_code, const std::string& method_name);

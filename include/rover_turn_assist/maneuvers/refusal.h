@@ -30,5 +30,5 @@ struct Refusal
 /// @param planner_message    ManeuverResult::message (shown for input errors)
 /// @param holonomic_failure  why the holonomic planner gave no path (the caller shows it as the
 ///                           detail); empty if it gave paths or was not asked (direct methods)
-Refusal explainRefusal(ManeuverError error, const std::string& planner_message, const std::string& holonomic_failure);
+Refusal explainRefusal(PlanError error, const std::string& planner_message, const std::string& holonomic_failure);
 }  // namespace rover_turn_assist::maneuvers

@@ -44,7 +44,7 @@ private:
     uint8_t error_code = PlanManeuver::Response::NO_PATH;
     std::string message;
     std::string holonomic_failure;  ///< why plan_holonomic gave no path (empty: it gave some or was not asked)
-    std::optional<maneuvers::ManeuverError> planner_error;  ///< set when the maneuver planner ran
+    std::optional<maneuvers::PlanError> planner_error;  ///< set when the maneuver planner ran
     Maneuver maneuver;
   };
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rover_turn_assist/common/occupancy_grid.h"
+#include "rover_turn_assist/common/plan_error.h"
 #include "rover_turn_assist/common/point2.h"
 
 namespace rover_turn_assist::planning
@@ -28,22 +29,8 @@ struct PlannerConfig
 /// @throw ConfigError naming the bad field.
 void validate(const PlannerConfig& config);
 
-/// Outcome of plan(); mirrors the error codes of srv/PlanHolonomic.srv. Not
-/// maneuvers::ManeuverError although most names match: StartInObstacle / GoalInObstacle here mean
-/// the point lies in the grown grid (the robot's disc, unknown cells included when
-/// unknown_is_obstacle), not that the rover's footprint at a pose touches an obstacle.
-enum class PlanError
-{
-  Ok,
-  StartInvalid,
-  GoalInvalid,
-  StartInObstacle,
-  GoalInObstacle,
-  NoPath,
-  NoMap
-};
-/// Name of the error as in srv/PlanHolonomic.srv ("OK", "START_INVALID", ...).
-const char* toString(PlanError error);
+/// Outcome of plan() (never GoalUnknown: unknown cells are obstacles or free by unknown_is_obstacle).
+using common::PlanError;
 
 /// A point in the map frame [m] (the customiser's waypoints are the same type).
 using common::Point2;

@@ -94,9 +94,9 @@ TEST_P(BenchMaps, EveryResultSatisfiesTheInvariants)
          {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp, Method::Auto})
     {
       const auto r = planner.plan(m, start, goal, paths);
-      if (r.error != ManeuverError::Ok)
+      if (r.error != PlanError::Ok)
       {
-        EXPECT_EQ(r.error, ManeuverError::NoPath);
+        EXPECT_EQ(r.error, PlanError::NoPath);
         EXPECT_FALSE(r.message.empty());
         continue;
       }
@@ -126,7 +126,7 @@ TEST(BenchMapsCusps, ABendNeedsNoReversal)
   const auto paths = map.paths(start, goal, 3);
   ASSERT_FALSE(paths.empty());
   const auto r = map.planner.plan(Method::Lattice, start, goal, paths);
-  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+  ASSERT_EQ(r.error, PlanError::Ok) << r.message;
   EXPECT_EQ(t::pathViolation(r.path, start, goal, map.grid, map.v), "");
   EXPECT_EQ(r.path.cusps(), 0) << r.message;
   EXPECT_LT(r.path.lengthM(), 24.9);  // 24.93 m with the reversal
@@ -145,7 +145,7 @@ std::pair<Pose2, Pose2> berlinQuery(double sx, double sy, double gx, double gy)
 void expectAutoWithinTenPercentOf(BenchMap& map, const Pose2& start, const Pose2& goal, double bound)
 {
   const auto r = map.planner.plan(Method::Auto, start, goal, map.paths(start, goal, 3));
-  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+  ASSERT_EQ(r.error, PlanError::Ok) << r.message;
   EXPECT_GE(r.path.lengthM(), bound);
   EXPECT_LE(r.path.lengthM(), 1.1 * bound);
 }
@@ -198,7 +198,7 @@ TEST(OpenGround, AutoStaysWithinTenPercentOfTheLowerBoundWhereTheDirectCurveIsBl
                              std::to_string(goal.x_m) + ", " + std::to_string(goal.y_m) + ")";
     ++checked;
     const auto r = map.planner.plan(Method::Auto, start, goal, map.paths(start, goal, 3));
-    ASSERT_EQ(r.error, ManeuverError::Ok) << line << ": " << r.message;
+    ASSERT_EQ(r.error, PlanError::Ok) << line << ": " << r.message;
     EXPECT_EQ(t::pathViolation(r.path, start, goal, map.grid, map.v), "") << line;
     if (map.planner.checker().pathFree(reedsSheppPath(map.v, start, goal, map.v.min_radius_m)))
       continue;

@@ -284,7 +284,7 @@ TEST(ReferenceBlockedMask, HeadingsCloseADiagonalGapOnlyTheDiscFits)
     EXPECT_TRUE(std::isinf(headings.length_m));
     // Nothing gets through: a path here would prove the mask wrong.
     const std::vector<Waypoints> holonomic{{{0.7, 0.7}, {5.2, 5.2}}};
-    EXPECT_NE(planner.plan(Method::Auto, start, goal, holonomic).error, ManeuverError::Ok);
+    EXPECT_NE(planner.plan(Method::Auto, start, goal, holonomic).error, PlanError::Ok);
   }
   {
     // Two cells wider, the rectangle fits along the band: the same bound, and a path at least that long.

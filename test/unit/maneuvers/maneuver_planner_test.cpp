@@ -31,7 +31,7 @@ ManeuverResult planChecked(const ManeuverPlanner& planner, const OccupancyGrid& 
                            const Pose2& goal, const std::vector<Waypoints>& paths)
 {
   ManeuverResult r = planner.plan(m, start, goal, paths);
-  if (r.error == ManeuverError::Ok)
+  if (r.error == PlanError::Ok)
   {
     EXPECT_NE(r.method, Method::Auto);
     EXPECT_EQ(t::pathViolation(r.path, start, goal, grid, planner.vehicle()), "") << toString(m) << ": " << r.message;
@@ -70,24 +70,24 @@ TEST(ManeuverPlanner, RejectsBadConfiguration)
 TEST(ManeuverPlanner, BadInputNamesTheReason)
 {
   ManeuverPlanner none(t::roverModel(), ManeuverPlannerConfig{});
-  EXPECT_EQ(none.plan(Method::Auto, {1, 1, 0}, {2, 2, 0}, {}).error, ManeuverError::NoMap);
+  EXPECT_EQ(none.plan(Method::Auto, {1, 1, 0}, {2, 2, 0}, {}).error, PlanError::NoMap);
 
   OccupancyGrid g = t::freeGrid(6.0, 6.0, 0.05);
   fillRect(g, 4.0, 4.0, 4.5, 4.5);
   const auto planner = makePlanner(g);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(planner.plan(Method::Auto, {nan, 1, 0}, {2, 2, 0}, {}).error, ManeuverError::StartInvalid);
-  EXPECT_EQ(planner.plan(Method::Auto, {2, 2, 0}, {2, 2, nan}, {}).error, ManeuverError::GoalInvalid);
+  EXPECT_EQ(planner.plan(Method::Auto, {nan, 1, 0}, {2, 2, 0}, {}).error, PlanError::StartInvalid);
+  EXPECT_EQ(planner.plan(Method::Auto, {2, 2, 0}, {2, 2, nan}, {}).error, PlanError::GoalInvalid);
   const auto outside = planner.plan(Method::Auto, {2, 2, 0}, {9, 2, 0}, {});
-  EXPECT_EQ(outside.error, ManeuverError::GoalInvalid);
+  EXPECT_EQ(outside.error, PlanError::GoalInvalid);
   EXPECT_NE(outside.message.find("outside"), std::string::npos);
-  EXPECT_EQ(planner.plan(Method::Auto, {4.2, 4.2, 0}, {2, 2, 0}, {}).error, ManeuverError::StartInObstacle);
-  EXPECT_EQ(planner.plan(Method::Smooth, {2, 2, 0}, {4.0, 3.8, 0}, {}).error, ManeuverError::GoalInObstacle);
+  EXPECT_EQ(planner.plan(Method::Auto, {4.2, 4.2, 0}, {2, 2, 0}, {}).error, PlanError::StartInObstacle);
+  EXPECT_EQ(planner.plan(Method::Smooth, {2, 2, 0}, {4.0, 3.8, 0}, {}).error, PlanError::GoalInObstacle);
   const auto no_wp = planner.plan(Method::SevenAtomic, {2, 2, 0}, {3, 2, 0}, {});
-  EXPECT_EQ(no_wp.error, ManeuverError::NoPath);
+  EXPECT_EQ(no_wp.error, PlanError::NoPath);
   EXPECT_NE(no_wp.message.find("holonomic"), std::string::npos);
   const auto turn_far = planner.plan(Method::Turn, {2, 2, 0}, {3, 2, 0}, {});
-  EXPECT_EQ(turn_far.error, ManeuverError::NoPath);
+  EXPECT_EQ(turn_far.error, PlanError::NoPath);
   EXPECT_NE(turn_far.message.find("start position"), std::string::npos);
 }
 
@@ -99,7 +99,7 @@ TEST(ManeuverPlanner, UnreachableGoalIsNoPath)
   for (Method m : ALL_METHODS)
   {
     const auto r = planChecked(planner, g, m, {2, 2, 0}, {6, 2, 0}, {{{2, 2}, {6, 2}}});
-    EXPECT_EQ(r.error, ManeuverError::NoPath) << toString(m);
+    EXPECT_EQ(r.error, PlanError::NoPath) << toString(m);
   }
 }
 
@@ -109,13 +109,13 @@ TEST(ManeuverPlanner, TurnAndShiftOnOpenGround)
   const auto planner = makePlanner(g);
   const Pose2 start{3, 3, 0.4};
   const auto turn = planChecked(planner, g, Method::Turn, start, {3, 3, 0.4 + 2.0}, {});
-  ASSERT_EQ(turn.error, ManeuverError::Ok);
+  ASSERT_EQ(turn.error, PlanError::Ok);
   EXPECT_EQ(turn.path.cusps(), 2);  // room for the single 3-segment maneuver
   const auto shift =
       planChecked(planner, g, Method::Shift, start, {3.0 - 0.4 * std::sin(0.4), 3.0 + 0.4 * std::cos(0.4), 0.4}, {});
-  ASSERT_EQ(shift.error, ManeuverError::Ok);
+  ASSERT_EQ(shift.error, PlanError::Ok);
   EXPECT_EQ(shift.path.cusps(), 2);
-  EXPECT_EQ(planner.plan(Method::Shift, start, {3.5, 3, 1.0}, {}).error, ManeuverError::NoPath);
+  EXPECT_EQ(planner.plan(Method::Shift, start, {3.5, 3, 1.0}, {}).error, PlanError::NoPath);
 }
 
 TEST(ManeuverPlanner, SevenAtomicAndLatticeReverseTheHeadingInTheCorridor)
@@ -131,7 +131,7 @@ TEST(ManeuverPlanner, SevenAtomicAndLatticeReverseTheHeadingInTheCorridor)
   for (Method m : {Method::SevenAtomic, Method::Lattice, Method::Auto})
   {
     const auto r = planChecked(planner, g, m, start, goal, holonomic);
-    EXPECT_EQ(r.error, ManeuverError::Ok) << toString(m) << ": " << r.message;
+    EXPECT_EQ(r.error, PlanError::Ok) << toString(m) << ": " << r.message;
     EXPECT_GT(r.path.cusps(), 2) << toString(m);  // a multi-point turn
   }
 }
@@ -147,7 +147,7 @@ TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
        {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp, Method::Auto})
   {
     const auto r = planChecked(planner, g, m, start, goal, holonomic);
-    EXPECT_EQ(r.error, ManeuverError::Ok) << toString(m) << ": " << r.message;
+    EXPECT_EQ(r.error, PlanError::Ok) << toString(m) << ": " << r.message;
   }
   // auto is never worse than a method it could have picked.
   const double penalty = planner.vehicle().limits.cusp_penalty_m;
@@ -155,7 +155,7 @@ TEST(ManeuverPlanner, EveryMethodFollowsAnLShapedRoute)
   for (Method m : {Method::SixAtomic, Method::SevenAtomic, Method::Lattice, Method::ReedsShepp})
   {
     const auto r = planner.plan(m, start, goal, holonomic);
-    if (r.error == ManeuverError::Ok)
+    if (r.error == PlanError::Ok)
     {
       EXPECT_LE(best.path.lengthM() + penalty * best.path.cusps(), r.path.lengthM() + penalty * r.path.cusps() + 1e-9);
     }
@@ -177,13 +177,13 @@ TEST(ManeuverPlanner, AtomicMethodsTurnWhereThereIsRoom)
   const Pose2 start{3.8, 1.25, 0.0}, goal{5.5, 7.0, M_PI / 2};
   const std::vector<Waypoints> holonomic{{{3.8, 1.25}, {4.6, 1.78}, {5.22, 2.28}, {5.5, 7.0}}};
   const auto r = planChecked(planner, g, Method::SevenAtomic, start, goal, holonomic);
-  EXPECT_EQ(r.error, ManeuverError::Ok) << r.message;
+  EXPECT_EQ(r.error, PlanError::Ok) << r.message;
   // A U-turn in the street: both methods turn in the square, on the goal's line, then drive to the goal.
   const Pose2 from{1.5, 1.5, 0.0}, back{4.0, 1.5, M_PI};
   for (Method m : {Method::SixAtomic, Method::SevenAtomic})
   {
     const auto u = planChecked(planner, g, m, from, back, {{{1.5, 1.5}, {4.0, 1.5}}});
-    EXPECT_EQ(u.error, ManeuverError::Ok) << toString(m) << ": " << u.message;
+    EXPECT_EQ(u.error, PlanError::Ok) << toString(m) << ": " << u.message;
   }
 }
 
@@ -197,11 +197,11 @@ TEST(ManeuverPlanner, LatticeRetriesOnTheNextShortestPath)
   const Waypoints through_slit{{1.5, 3.0}, {4.0, 2.95}, {6.0, 2.95}, {8.5, 3.0}};
   const Waypoints around{{1.5, 3.0}, {3.8, 5.1}, {6.2, 5.1}, {8.5, 3.0}};
   const auto r = planChecked(planner, g, Method::Lattice, start, goal, {through_slit, around});
-  ASSERT_EQ(r.error, ManeuverError::Ok) << r.message;
+  ASSERT_EQ(r.error, PlanError::Ok) << r.message;
   EXPECT_NE(r.message.find("holonomic path 2/2"), std::string::npos) << r.message;
   ASSERT_EQ(r.holonomic.size(), around.size());
   const auto only_slit = planner.plan(Method::Lattice, start, goal, {through_slit});
-  EXPECT_EQ(only_slit.error, ManeuverError::NoPath);
+  EXPECT_EQ(only_slit.error, PlanError::NoPath);
   EXPECT_EQ(only_slit.message.rfind("lattice: local free space", 0), 0u) << only_slit.message;
 }
 
@@ -232,7 +232,7 @@ TEST(ManeuverPlanner, PropertiesOnSeededRandomMaps)
       const std::vector<Waypoints> holonomic{{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}};
       for (Method m :
            {Method::SixAtomic, Method::SevenAtomic, Method::Smooth, Method::Lattice, Method::ReedsShepp, Method::Auto})
-        solved += planChecked(planner, g, m, start, goal, holonomic).error == ManeuverError::Ok;
+        solved += planChecked(planner, g, m, start, goal, holonomic).error == PlanError::Ok;
     }
   }
   EXPECT_GT(solved, 40);  // most queries solve, so the invariants were exercised

@@ -193,7 +193,7 @@ std::string autoPathNoShorterThan(const ManeuverPlanner& planner, const common::
                                   const Pose2& goal, const Waypoints& holonomic, double bound_m)
 {
   const auto r = planner.plan(Method::Auto, start, goal, {holonomic});
-  if (r.error != ManeuverError::Ok)
+  if (r.error != PlanError::Ok)
     return "no path: " + r.message;
   const std::string violation = pathViolation(r.path, start, goal, grid, planner.vehicle());
   if (!violation.empty())

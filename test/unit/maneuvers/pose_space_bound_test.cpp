@@ -46,7 +46,7 @@ TEST(PoseSpaceBound, NoPlannedPathIsShorterAndItIsNoLooserThanTheHeadingMask)
       EXPECT_GE(b, h) << "map " << map << " query " << q;
       tighter += b > h + 1e-9;
       const auto r = planner.plan(Method::Auto, start, goal, {{{start.x_m, start.y_m}, {goal.x_m, goal.y_m}}});
-      if (r.error != ManeuverError::Ok)
+      if (r.error != PlanError::Ok)
         continue;
       ++compared;
       EXPECT_EQ(test::pathViolation(r.path, start, goal, g, v), "");

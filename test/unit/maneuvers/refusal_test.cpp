@@ -54,36 +54,36 @@ TEST(Refusal, GoalOnUnseenGroundIsNotAnObstacle)
   ManeuverPlanner planner(t::roverModel(), ManeuverPlannerConfig{});
   planner.setMap(testGrid());
   const Pose2 start{1.0, 1.0, 0.0};
-  EXPECT_EQ(planner.plan(Method::Auto, start, {4.5, 1.0, 0.0}, {}).error, ManeuverError::GoalUnknown);
-  EXPECT_EQ(planner.plan(Method::Auto, start, {3.8, 1.0, 0.0}, {}).error, ManeuverError::GoalUnknown);
-  EXPECT_EQ(planner.plan(Method::Auto, start, {1.6, 4.2, 0.0}, {}).error, ManeuverError::GoalInObstacle);
+  EXPECT_EQ(planner.plan(Method::Auto, start, {4.5, 1.0, 0.0}, {}).error, PlanError::GoalUnknown);
+  EXPECT_EQ(planner.plan(Method::Auto, start, {3.8, 1.0, 0.0}, {}).error, PlanError::GoalUnknown);
+  EXPECT_EQ(planner.plan(Method::Auto, start, {1.6, 4.2, 0.0}, {}).error, PlanError::GoalInObstacle);
   // Next to the wall and on unseen ground at once: the obstacle decides.
   OccupancyGrid g = testGrid();
   t::fillRect(g, 3.9, 0.0, 4.1, 6.0);
   planner.setMap(g);
-  EXPECT_EQ(planner.plan(Method::Auto, start, {3.8, 1.0, 0.0}, {}).error, ManeuverError::GoalInObstacle);
+  EXPECT_EQ(planner.plan(Method::Auto, start, {3.8, 1.0, 0.0}, {}).error, PlanError::GoalInObstacle);
   // Where unknown ground is not an obstacle, the goal there can be planned.
   ManeuverPlannerConfig optimistic;
   optimistic.checker.unknown_is_obstacle = false;
   ManeuverPlanner open(t::roverModel(), optimistic);
   open.setMap(testGrid());
-  EXPECT_NE(open.plan(Method::Auto, start, {4.5, 1.0, 0.0}, {}).error, ManeuverError::GoalUnknown);
+  EXPECT_NE(open.plan(Method::Auto, start, {4.5, 1.0, 0.0}, {}).error, PlanError::GoalUnknown);
 }
 
 TEST(Refusal, EachErrorNamesThePartAndAReasonInPlainWords)
 {
-  auto check = [](ManeuverError e, const std::string& holonomic, RefusedBy part, const std::string& words) {
+  auto check = [](PlanError e, const std::string& holonomic, RefusedBy part, const std::string& words) {
     const Refusal r = explainRefusal(e, "planner message", holonomic);
     EXPECT_EQ(r.refused_by, part) << toString(e);
     EXPECT_NE(r.reason.find(words), std::string::npos) << r.reason;
     EXPECT_EQ(r.reason.find('\n'), std::string::npos) << "one line";
   };
-  check(ManeuverError::GoalUnknown, "", RefusedBy::GoalFootprint, "not seen yet: request a sweep");
-  check(ManeuverError::GoalInObstacle, "", RefusedBy::GoalFootprint, "obstacle");
-  check(ManeuverError::StartInObstacle, "", RefusedBy::StartFootprint, "where it stands");
-  check(ManeuverError::NoPath, "plan_holonomic: no path", RefusedBy::HolonomicPlanner, "narrower than the rover");
-  check(ManeuverError::NoPath, "", RefusedBy::Customiser, "too tight for every maneuver method");
-  check(ManeuverError::NoMap, "", RefusedBy::Input, "request a sweep");
-  check(ManeuverError::GoalInvalid, "", RefusedBy::Input, "planner message");
+  check(PlanError::GoalUnknown, "", RefusedBy::GoalFootprint, "not seen yet: request a sweep");
+  check(PlanError::GoalInObstacle, "", RefusedBy::GoalFootprint, "obstacle");
+  check(PlanError::StartInObstacle, "", RefusedBy::StartFootprint, "where it stands");
+  check(PlanError::NoPath, "plan_holonomic: no path", RefusedBy::HolonomicPlanner, "narrower than the rover");
+  check(PlanError::NoPath, "", RefusedBy::Customiser, "too tight for every maneuver method");
+  check(PlanError::NoMap, "", RefusedBy::Input, "request a sweep");
+  check(PlanError::GoalInvalid, "", RefusedBy::Input, "planner message");
   EXPECT_STREQ(toString(RefusedBy::HolonomicPlanner), "holonomic_planner");
 }
