@@ -648,7 +648,7 @@ bool C167BridgeNode::onSetTilt(rover_turn_assist::SetTilt::Request& req, rover_t
   std::future<std::string> outcome = reply->get_future();
   const double angle = req.angle_rad;
   const double timeout = config_.command_timeout_s;
-  post([reply, angle, timeout](bp::C167Device* dev) {
+  post([this, reply, angle, timeout](bp::C167Device* dev) {
     if (!dev)
     {
       reply->set_value("C167 link is down");
@@ -658,6 +658,16 @@ bool C167BridgeNode::onSetTilt(rover_turn_assist::SetTilt::Request& req, rover_t
     {
       const auto nack = dev->request(bp::Servo{angle}, timeout);
       reply->set_value(nack ? "C167 refused SERVO: " + bp::nackReasonName(nack->reason) : "");
+    }
+    catch (const TimeoutError& e)
+    {
+      // A set-point moves only the laser and a repeat replaces it, so a late reply (a stalled
+      // host or device) fails this request alone; the link is judged by its telemetry
+      // (telemetry_timeout_s), as the protocol says. Ending the session here would stop joint_states
+      // for a reconnect and fail every set-point meanwhile.
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++unanswered_servo_;
+      reply->set_value(e.what());
     }
     catch (const std::exception& e)
     {
@@ -888,6 +898,7 @@ void C167BridgeNode::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s
   stat.add("garbage bytes", total.garbage_bytes);
   stat.add("NACKs", total.nacks);
   stat.add("refused commands", refused_commands_);
+  stat.add("SERVO without reply", unanswered_servo_);
   stat.add("odometry glitches", odometry_.glitches());
   stat.add("odometry outages bridged", odometry_.bridgedOutages());
   stat.add("odometry fresh references", odometry_.freshReferences());

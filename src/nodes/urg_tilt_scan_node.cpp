@@ -585,6 +585,19 @@ bool UrgTiltScanNode::commandTilt(double angle_rad)
   return true;
 }
 
+bool UrgTiltScanNode::commandTiltWithin(double angle_rad, const ros::WallTime& give_up)
+{
+  // The bridge fails a set-point while the C167 link reconnects or when a loaded machine delays
+  // the reply; the servo holds its last one meanwhile, so trying again loses nothing.
+  while (!commandTilt(angle_rad))
+  {
+    if (!sweepActive() || ros::WallTime::now() > give_up)
+      return false;
+    ros::WallDuration(SETPOINT_PERIOD_S).sleep();
+  }
+  return true;
+}
+
 bool UrgTiltScanNode::waitForAngle(double angle_rad, const ros::Time& commanded, std::unique_lock<std::mutex>& lock)
 {
   // Only joint states received after the command count: an old one may sit at the same angle.
@@ -624,7 +637,7 @@ bool UrgTiltScanNode::waitForJointStateAfter(const ros::Time& t, std::unique_loc
 bool UrgTiltScanNode::moveTo(double angle_rad, std::unique_lock<std::mutex>& lock)
 {
   const ros::Time commanded = ros::Time::now();
-  if (!commandTilt(angle_rad))
+  if (!commandTiltWithin(angle_rad, ros::WallTime::now() + ros::WallDuration(config_.tilt_timeout_s)))
     return false;
   lock.lock();
   return waitForAngle(angle_rad, commanded, lock);
@@ -684,6 +697,7 @@ bool UrgTiltScanNode::runContinuousSweep(const SweepPlan& plan, bool descending,
     window_.open = false;
   };
   const ros::WallTime w0 = ros::WallTime::now();
+  ros::WallTime last_accepted = w0;
   ros::Time last_command;
   for (int k = 1;; ++k)
   {
@@ -707,13 +721,25 @@ bool UrgTiltScanNode::runContinuousSweep(const SweepPlan& plan, bool descending,
       reportProgress(done, expected, duration - t);
     }
     last_command = ros::Time::now();
-    if (!commandTilt(t >= duration ? to : from + sign * plan.rate_rad_s * t))
+    const ros::WallTime now = ros::WallTime::now();
+    if (t >= duration)
+    {
+      if (!commandTiltWithin(to, now + ros::WallDuration(config_.tilt_timeout_s)))
+      {
+        close();
+        return false;
+      }
+      break;
+    }
+    // A set-point the bridge could not deliver is superseded by the next one, and every ray has
+    // its tilt from tf, so the ramp goes on; only a servo out of reach for tilt_timeout_s ends it.
+    if (commandTilt(from + sign * plan.rate_rad_s * t))
+      last_accepted = now;
+    else if (now - last_accepted > ros::WallDuration(config_.tilt_timeout_s))
     {
       close();
       return false;
     }
-    if (t >= duration)
-      break;
   }
   std::unique_lock<std::mutex> lock(mutex_);
   if (!waitForAngle(to, last_command, lock))

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/package_path.h"
@@ -30,6 +31,7 @@ namespace rover_turn_assist::sim
 namespace
 {
 constexpr double TRUTH_PERIOD_S = 0.02;
+constexpr double MAX_STALL_S = 10.0;  // a longer "stall" is a typo, not a loaded machine
 constexpr double POSE_HISTORY_S = 1.0;
 // A host that stops reading must not make rover_sim block or grow without bound: beyond this many
 // unsent bytes the oldest are dropped (a real serial line loses them too).
@@ -219,6 +221,13 @@ struct RoverSim::Impl
       unplug(c167_link, seconds, t, true);
       return;
     }
+    if (verb == "stall" && (in >> seconds) && !(in >> extra) && seconds >= 0.0 && seconds <= MAX_STALL_S)
+    {
+      // What a loaded machine does to the simulator (the soak saw 0.31 s): nothing is read, written
+      // or advanced meanwhile; the hosts' bytes wait in the pseudo-terminals.
+      std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+      return;
+    }
     double x = 0.0, y = 0.0, radius = 0.0, height = 0.0;
     if (verb == "place_rock" && (in >> x >> y >> radius >> height) && !(in >> extra) && std::isfinite(x) &&
         std::isfinite(y) && radius > 0.0 && height > 0.0)
@@ -232,8 +241,8 @@ struct RoverSim::Impl
     }
     // A typo on the control FIFO must not kill a running test's simulator: report and go on.
     std::cerr << "rover_sim: control fifo: unknown command '" << line
-              << "' (expected 'unplug urg|c167 SECONDS', 'powercycle c167 SECONDS', 'place_rock X Y RADIUS_M HEIGHT_M' "
-                 "or 'quit')"
+              << "' (expected 'unplug urg|c167 SECONDS', 'powercycle c167 SECONDS', 'stall SECONDS', "
+                 "'place_rock X Y RADIUS_M HEIGHT_M' or 'quit')"
               << std::endl;
   }
 

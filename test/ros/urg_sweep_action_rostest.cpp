@@ -1,7 +1,8 @@
 // The sweep action of urg_tilt_scan_node in continuous mode against rover_sim (urg_sim_sweep_action.test):
-// progress, result, cancel, a second goal while one runs, bad goals. The tests run in order on one
-// node, which must keep serving after every refusal and cancel.
+// progress, result, cancel, a second goal while one runs, bad goals, a stalled simulator. The tests
+// run in order on one node, which must keep serving after every refusal and cancel.
 #include <actionlib/client/simple_action_client.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rover_turn_assist/SweepAction.h>
@@ -10,8 +11,10 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include <algorithm>
+#include <map>
 #include <mutex>
 
+#include "c167_test_helpers.h"
 #include "wait_for.h"
 
 namespace
@@ -27,6 +30,7 @@ protected:
     scan_sub_ = nh_.subscribe("scan", 500, &UrgSweepAction::onScan, this);
     sweep_sub_ = nh_.subscribe("sweep", 10, &UrgSweepAction::onSweep, this);
     joint_sub_ = nh_.subscribe("joint_states", 2000, &UrgSweepAction::onJoint, this);
+    diag_sub_ = nh_.subscribe("/diagnostics", 10, &UrgSweepAction::onDiagnostics, this);
     spinner_.start();
     client_ = std::make_unique<Client>(nh_, "sweep", false);
     ASSERT_TRUE(client_->waitForServer(ros::Duration(60.0)));
@@ -46,6 +50,14 @@ protected:
   {
     std::lock_guard<std::mutex> l(mutex_);
     joints_.push_back(*m);
+  }
+  void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    for (const auto& st : m->status)
+      if (st.name.find("C167 link") != std::string::npos)
+        for (const auto& kv : st.values)
+          link_[kv.key] = kv.value;
   }
   void onFeedback(const rover_turn_assist::SweepFeedbackConstPtr& f)
   {
@@ -70,13 +82,14 @@ protected:
 
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{2};
-  ros::Subscriber scan_sub_, sweep_sub_, joint_sub_;
+  ros::Subscriber scan_sub_, sweep_sub_, joint_sub_, diag_sub_;
   std::unique_ptr<Client> client_;
   std::mutex mutex_;
   std::vector<sensor_msgs::LaserScan> scans_;
   std::vector<rover_turn_assist::SweepInfo> sweeps_;
   std::vector<sensor_msgs::JointState> joints_;
   std::vector<rover_turn_assist::SweepFeedback> feedback_;
+  std::map<std::string, std::string> link_;  ///< c167_bridge's "C167 link" diagnostics
 };
 
 TEST_F(UrgSweepAction, ContinuousSweepReportsProgressAndEveryScanSeesItsOwnTilt)
@@ -192,6 +205,27 @@ TEST_F(UrgSweepAction, BadGoalsAreRejectedWithOneClearReasonAndTheNodeKeepsServi
   ASSERT_TRUE(client_->waitForResult(ros::Duration(60.0)));
   EXPECT_EQ(client_->getState(), State::SUCCEEDED) << client_->getState().getText();
   EXPECT_EQ(client_->getResult()->info.scan_count, 3u);
+}
+
+TEST_F(UrgSweepAction, ASweepRidesOutAStalledSimulatorWithTheC167LinkUp)
+{
+  // The 10-minute soak's one failed mission: rover_sim stood still for 0.31 s on a loaded machine,
+  // the ACK of a SERVO set-point came after command_timeout_s (0.2 s), the bridge dropped the link
+  // and the sweep aborted at 72 %. A stall shorter than telemetry_timeout_s (0.5 s) must cost
+  // neither.
+  std::string fifo;
+  ASSERT_TRUE(ros::param::get("~control_fifo", fifo));
+  send(rover_turn_assist::SweepGoal());
+  ASSERT_TRUE(waitFor(30.0, [&] { return !feedback_.empty() && feedback_.back().scans_done >= 3; }));
+  ASSERT_TRUE(c167_test::control(fifo, "stall 0.35"));
+  ASSERT_TRUE(client_->waitForResult(ros::Duration(60.0)));
+  EXPECT_EQ(client_->getState(), State::SUCCEEDED) << client_->getState().getText();
+  EXPECT_GE(client_->getResult()->info.scan_count, 10u);  // about 30, less the scans of the stall
+  // The stall did delay a set-point's reply (the case this test is about), and the link stayed up.
+  ASSERT_TRUE(waitFor(10.0, [&] { return link_.count("SERVO without reply") && link_["SERVO without reply"] != "0"; }))
+      << "no SERVO reply was late: the stall did not hit a set-point";
+  std::lock_guard<std::mutex> l(mutex_);
+  EXPECT_EQ(link_["link losses"], "0") << link_["last error"];
 }
 }  // namespace
 

@@ -161,7 +161,8 @@ private:
   base_protocol::WheelOdometry odometry_;
   base_protocol::LinkStatistics link_stats_;
   std::uint64_t refused_commands_ = 0;
-  std::string last_join_;  ///< how the odometry joined the latest reconnect (outageJoinName)
+  std::uint64_t unanswered_servo_ = 0;  ///< SERVO requests whose ACK came too late (link kept)
+  std::string last_join_;               ///< how the odometry joined the latest reconnect (outageJoinName)
   std::string last_error_;
   bool drive_pending_ = false;
   base_protocol::Drive drive_cmd_;

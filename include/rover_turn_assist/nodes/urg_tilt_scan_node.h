@@ -159,6 +159,7 @@ private:
   void finishGoal(bool ok, const SweepInfo& info, const std::string& why);
   bool runContinuousSweep(const SweepPlan& plan, bool descending, SweepInfo& info);
   bool commandTilt(double angle_rad);
+  bool commandTiltWithin(double angle_rad, const ros::WallTime& give_up);  // tries again until give_up
   bool waitForAngle(double angle_rad, const ros::Time& commanded, std::unique_lock<std::mutex>& lock);
   // Command the angle and wait for it; lock (on mutex_, not held) is held on return.
   bool moveTo(double angle_rad, std::unique_lock<std::mutex>& lock);
