@@ -29,8 +29,8 @@ namespace
 {
 using elevation::ParamMap;
 
-const std::vector<std::string> NODE_KEYS{"fixed_frame",      "robot_frame", "follow_robot",
-                                         "mesh_cell_stride", "map_layers",  "elevation_filters"};
+const std::vector<std::string> NODE_KEYS{"fixed_frame", "robot_frame",       "follow_robot",   "mesh_cell_stride",
+                                         "map_layers",  "elevation_filters", "tf_cache_time_s"};
 
 ElevationMapperNodeConfig readConfig(const ros::NodeHandle& pnh)
 {
@@ -46,6 +46,7 @@ ElevationMapperNodeConfig readConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "follow_robot", c.follow_robot);
   readParam(pnh, "mesh_cell_stride", c.mesh_cell_stride);
   readParam(pnh, "map_layers", c.map_layers);
+  readParam(pnh, "tf_cache_time_s", c.tf_cache_time_s);
   c.validate();
   return c;
 }
@@ -56,12 +57,12 @@ void ElevationMapperNodeConfig::validate() const
   if (fixed_frame.empty() || robot_frame.empty())
     throw ConfigError("parameters ~fixed_frame and ~robot_frame must not be empty");
   common::requireRange(mesh_cell_stride, 1, 100, "parameter ~mesh_cell_stride");
+  common::requirePositive(tf_cache_time_s, "parameter ~tf_cache_time_s");
 }
 
 ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),
     pnh_(pnh),
-    tf_listener_(tf_buffer_),
     diagnostics_(nh, pnh)
 {
   vehicle_ = vehicleFromParamServer(nh_);
@@ -71,6 +72,8 @@ ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh
   follow_robot_ = config.follow_robot;
   mesh_cell_stride_ = config.mesh_cell_stride;
   map_layers_ = config.map_layers;
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(config.tf_cache_time_s));
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
 
   settings_ = readSettings();
   mapper_ = std::make_unique<elevation::Mapper>(settings_.mapper, elevation::FilterChain(settings_.filters), 0.0, 0.0);
@@ -303,7 +306,8 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   if (!msg.header.frame_id.empty() && msg.header.frame_id != fixed_frame_)
   {
     // lookupTransform throws tf2::TransformException (a std::exception): caught by the callback.
-    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, msg.header.frame_id, msg.header.stamp, ros::Duration(0.2));
+    const auto tf =
+        tf_buffer_->lookupTransform(fixed_frame_, msg.header.frame_id, msg.header.stamp, ros::Duration(0.2));
     const auto& r = tf.transform.rotation;
     const auto& t = tf.transform.translation;
     T_fixed_cloud = Eigen::Translation3f(t.x, t.y, t.z) * Eigen::Quaternionf(r.w, r.x, r.y, r.z);
@@ -329,7 +333,7 @@ void ElevationMapperNode::processCloud(const sensor_msgs::PointCloud2& msg)
   {
     try
     {
-      const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, when, ros::Duration(0.1));
+      const auto tf = tf_buffer_->lookupTransform(fixed_frame_, robot_frame_, when, ros::Duration(0.1));
       const auto& r = tf.transform.rotation;
       const auto& t = tf.transform.translation;
       const Eigen::Isometry3d T_map_base(Eigen::Translation3d(t.x, t.y, t.z) * Eigen::Quaterniond(r.w, r.x, r.y, r.z));
@@ -407,7 +411,7 @@ std::optional<elevation::RobotPose> ElevationMapperNode::robotPose()
 {
   try
   {
-    const auto tf = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
+    const auto tf = tf_buffer_->lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
     return elevation::RobotPose{tf.transform.translation.x, tf.transform.translation.y,
                                 tf2::getYaw(tf.transform.rotation)};
   }

@@ -27,6 +27,9 @@ class BadConfig(unittest.TestCase):
     def test_elevation_mapper_mesh_stride(self):
         self.expect_refused('elevation_mapper_node', '~mesh_cell_stride', '_mesh_cell_stride:=0')
 
+    def test_elevation_mapper_tf_cache(self):
+        self.expect_refused('elevation_mapper_node', '~tf_cache_time_s', '_tf_cache_time_s:=0.0')
+
     def test_elevation_mapper_layers_wrong_type(self):
         self.expect_refused('elevation_mapper_node', 'map_layers', '_map_layers:=5')
 

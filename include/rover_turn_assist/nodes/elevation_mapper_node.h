@@ -32,6 +32,9 @@ struct ElevationMapperNodeConfig
   std::string robot_frame = "base_link";
   bool follow_robot = true;
   int mesh_cell_stride = 4;  ///< cells between mesh vertices, 1..100
+  /// tf history kept [s], > 0: the shadows are cast from the pose at the sweep cloud's stamp, its
+  /// first scan, which a continuous 0.25 deg sweep (20 s) leaves twice tf's default 10 s behind.
+  double tf_cache_time_s = 60.0;
   std::vector<std::string> map_layers{"mean", "variance", "count", "min", "max", "filtered", "class"};
 
   /// @throw ConfigError naming the first bad parameter.
@@ -97,8 +100,8 @@ private:
   std::optional<elevation::RobotPose> last_robot_;
   std::optional<Eigen::Vector3d> last_laser_;
   bool cloud_current_ = false, mesh_current_ = false;  ///< the latched view shows last_
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;         ///< sized by ~tf_cache_time_s, hence made after readConfig
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber cloud_sub_, odom_sub_;
   ros::Publisher map_pub_, trav_pub_, knowledge_pub_, cloud_pub_, mesh_pub_;
   ros::ServiceServer save_srv_, reload_srv_;
