@@ -1,6 +1,7 @@
 #include "rover_turn_assist/cloud/scan_projection.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "rover_turn_assist/common/errors.h"
@@ -76,6 +77,36 @@ std::size_t projectScan(const ScanRays& scan, const std::vector<PoseKnot>& knots
     }
   }
   return added;
+}
+
+std::size_t dropMixedPixels(ScanRays& scan, double min_angle_rad)
+{
+  if (!(min_angle_rad >= 0.0 && min_angle_rad < M_PI / 2.0))
+    throw DataError("mixed pixel filter: min_angle_rad must be in [0, pi/2), got " + std::to_string(min_angle_rad));
+  const std::vector<float> given = scan.ranges_m;
+  const auto usable = [&](float r) { return std::isfinite(r) && r >= scan.range_min_m && r <= scan.range_max_m; };
+  const double sd = std::sin(scan.angle_increment_rad), cd = std::cos(scan.angle_increment_rad);
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i < given.size(); ++i)
+  {
+    if (!usable(given[i]))
+      continue;
+    for (std::size_t j : {i - 1, i + 1})
+    {
+      if (j >= given.size() || !usable(given[j]))  // i - 1 wraps round for i = 0
+        continue;
+      // In the scan plane with ray i along x: the point's way back to the laser is -x, its
+      // neighbour lies at r_j (cos d, sin d).
+      const double angle = std::atan2(std::abs(given[j] * sd), given[i] - given[j] * cd);
+      if (angle < min_angle_rad || angle > M_PI - min_angle_rad)
+      {
+        scan.ranges_m[i] = std::numeric_limits<float>::quiet_NaN();
+        ++dropped;
+        break;
+      }
+    }
+  }
+  return dropped;
 }
 
 std::size_t projectScan(const ScanRays& scan, const ScanPoses& poses, std::vector<SweepPoint>& out)

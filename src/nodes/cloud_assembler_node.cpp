@@ -34,7 +34,8 @@ double TiltReference::tiltOf(const Eigen::Matrix3d& R_tilt_base_laser) const
 
 std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
                              const std::string& fixed_frame, const TiltReference& tilt,
-                             std::vector<cloud::SweepPoint>& out)
+                             std::vector<cloud::SweepPoint>& out, double mixed_pixel_min_angle_rad,
+                             std::uint64_t* mixed_pixels)
 {
   if (scan.ranges.empty())
     return 0;
@@ -49,7 +50,11 @@ std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::Buff
     k.tilt_rad = tilt.tiltOf(tf2::transformToEigen(tf.lookupTransform(tilt.tilt_base_frame, laser, t)).linear());
     knots.push_back(k);
   }
-  return cloud::projectScan(ros_io::toScanRays(scan), knots, out);
+  cloud::ScanRays rays = ros_io::toScanRays(scan);
+  const std::size_t dropped = cloud::dropMixedPixels(rays, mixed_pixel_min_angle_rad);
+  if (mixed_pixels)
+    *mixed_pixels += dropped;
+  return cloud::projectScan(rays, knots, out);
 }
 
 sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const std::string& frame_id)
@@ -75,10 +80,12 @@ namespace
 {
 CloudAssemblerConfig readConfig(const ros::NodeHandle& pnh)
 {
-  rejectUnknownParams(pnh, {"fixed_frame", "tf_tolerance_s", "sweep_wait_s", "max_buffered_scans", "queue_size"});
+  rejectUnknownParams(pnh, {"fixed_frame", "tf_tolerance_s", "mixed_pixel_min_angle_rad", "sweep_wait_s",
+                            "max_buffered_scans", "queue_size"});
   CloudAssemblerConfig c;
   readParam(pnh, "fixed_frame", c.fixed_frame);
   readParam(pnh, "tf_tolerance_s", c.tf_tolerance_s);
+  readParam(pnh, "mixed_pixel_min_angle_rad", c.mixed_pixel_min_angle_rad);
   readParam(pnh, "sweep_wait_s", c.sweep.sweep_wait_s);
   int max_buffered = static_cast<int>(c.sweep.max_buffered_scans);
   readParam(pnh, "max_buffered_scans", max_buffered);
@@ -96,6 +103,7 @@ void CloudAssemblerConfig::validate() const
   if (fixed_frame.empty())
     throw ConfigError("parameter ~fixed_frame must not be empty");
   common::requireRange(tf_tolerance_s, 0.0, 10.0, "parameter ~tf_tolerance_s", "s");
+  common::requireRange(mixed_pixel_min_angle_rad, 0.0, 1.5, "parameter ~mixed_pixel_min_angle_rad", "rad");
   try
   {
     sweep.validate();
@@ -116,6 +124,7 @@ CloudAssemblerNode::CloudAssemblerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
 {
   const CloudAssemblerConfig config = readConfig(pnh_);
   fixed_frame_ = config.fixed_frame;
+  mixed_pixel_min_angle_rad_ = config.mixed_pixel_min_angle_rad;
   const int queue_size = config.queue_size;
   const double tf_tolerance_s = config.tf_tolerance_s;
   assembler_ = std::make_unique<cloud::SweepAssembler>(config.sweep);
@@ -147,7 +156,7 @@ void CloudAssemblerNode::scanCallback(const sensor_msgs::LaserScanConstPtr& scan
   try
   {
     std::vector<cloud::SweepPoint> points;
-    projectLaserScan(*scan, tf_buffer_, fixed_frame_, tilt_, points);
+    projectLaserScan(*scan, tf_buffer_, fixed_frame_, tilt_, points, mixed_pixel_min_angle_rad_, &mixed_pixels_);
     assembler_->addScan(scan->header.stamp.toNSec(), std::move(points));
     publishReady();
   }
@@ -228,6 +237,7 @@ void CloudAssemblerNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& s
   status.add("fixed frame", fixed_frame_);
   status.add("scans received", scans_received_);
   status.add("scans dropped (tf)", scans_tf_dropped_);
+  status.add("rays dropped (mixed pixels)", mixed_pixels_);
   status.add("scans late", c.scans_late);
   status.add("scans discarded", c.scans_discarded);
   status.add("sweeps published", sweeps_published_);

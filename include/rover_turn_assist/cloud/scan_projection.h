@@ -44,6 +44,18 @@ struct PoseKnot
   double tilt_rad = 0.0;
 };
 
+/// Mixed pixels (veiling points): where the beam spot straddles a depth edge (a rock's rim
+/// against the ground behind it) the URG-04LX reports a range between the two surfaces, a point
+/// floating in the air behind the edge, which the elevation map turns into an obstacle beside
+/// the real one. Such a point and its neighbouring ray's point lie on a line the laser sees far
+/// more grazing than any surface it measures well. As laser_filters' ScanShadowsFilter (window
+/// 1): a finite ray is set to NaN where the angle at its point between the way back to the laser
+/// and the line to either neighbour's point is below min_angle_rad or above pi - min_angle_rad.
+/// Decided on the ranges as given (a dropped ray still counts as the neighbour of the next).
+/// Ranges outside [range_min_m, range_max_m] are no neighbours. min_angle_rad 0 drops nothing.
+/// @return the number of rays dropped. @throw DataError if min_angle_rad is not in [0, pi/2).
+std::size_t dropMixedPixels(ScanRays& scan, double min_angle_rad);
+
 /// Ray indices of the knots for a scan of n rays: every stride-th ray and the last one, so that
 /// the pose is looked up at most stride - 1 rays away from any ray. @throw DataError if stride == 0.
 std::vector<std::size_t> knotRays(std::size_t n, std::size_t stride);

@@ -11,6 +11,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -49,11 +50,14 @@ constexpr std::size_t KNOT_STRIDE_RAYS = 16;
 /// tilt_base -> laser.
 /// @param[in] tf transforms (fixed_frame <- scan frame, tilt_base <- scan frame over the scan's rays).
 /// @param[out] out points appended, time_offset_s relative to header.stamp.
+/// @param mixed_pixel_min_angle_rad rays dropped first as cloud::dropMixedPixels (0: none)
+/// @param[out] mixed_pixels if given, the number of rays dropped so is added to it.
 /// @return points appended.
 /// @throw tf2::TransformException if a transform is not available (nothing is appended then).
 std::size_t projectLaserScan(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
                              const std::string& fixed_frame, const TiltReference& tilt,
-                             std::vector<cloud::SweepPoint>& out);
+                             std::vector<cloud::SweepPoint>& out, double mixed_pixel_min_angle_rad = 0.0,
+                             std::uint64_t* mixed_pixels = nullptr);
 
 /// PointCloud2 with float32 fields x, y, z [m, frame_id], tilt [rad], time_offset [s from header.stamp];
 /// header.stamp = the sweep's start stamp; one row, dense.
@@ -63,7 +67,10 @@ sensor_msgs::PointCloud2 toPointCloud2(const cloud::AssembledSweep& sweep, const
 struct CloudAssemblerConfig
 {
   std::string fixed_frame = "odom";
-  double tf_tolerance_s = 0.1;          ///< [s], [0, 10]
+  double tf_tolerance_s = 0.1;  ///< [s], [0, 10]
+  /// Rays seen along a line more grazing than this are mixed pixels, dropped
+  /// (cloud::dropMixedPixels) [rad], [0, 1.5]; 0 keeps every ray.
+  double mixed_pixel_min_angle_rad = 10.0 * M_PI / 180.0;
   cloud::SweepAssembler::Config sweep;  ///< ~sweep_wait_s, ~max_buffered_scans
   int queue_size = 200;                 ///< scans, > 0
 
@@ -106,6 +113,8 @@ private:
   diagnostic_updater::Updater diagnostics_;
   std::uint64_t scans_received_ = 0;
   std::uint64_t scans_tf_dropped_ = 0;
+  std::uint64_t mixed_pixels_ = 0;  ///< rays dropped as mixed pixels
+  double mixed_pixel_min_angle_rad_ = 0.0;
   std::uint64_t scans_tf_dropped_reported_ = 0;
   std::uint64_t sweeps_published_ = 0;
   std::uint64_t bad_sweeps_ = 0;

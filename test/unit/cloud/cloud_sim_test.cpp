@@ -52,7 +52,9 @@ std::vector<double> tilts(const VehicleGeometry& g, int n)
 }
 
 // The cloud the assembler would publish in the world frame, computed with the model geometry.
-std::vector<rc::SweepPoint> assemble(const std::vector<sim::SweepScan>& sweep, const VehicleGeometry& model)
+// mixed_pixel_min_angle_rad: rays dropped first as the node does (rc::dropMixedPixels), 0 none.
+std::vector<rc::SweepPoint> assemble(const std::vector<sim::SweepScan>& sweep, const VehicleGeometry& model,
+                                     double mixed_pixel_min_angle_rad = 0.0)
 {
   std::vector<rc::SweepPoint> pts;
   for (const auto& sc : sweep)
@@ -60,7 +62,9 @@ std::vector<rc::SweepPoint> assemble(const std::vector<sim::SweepScan>& sweep, c
     rc::ScanPoses poses;
     poses.T_fixed_laser_first = poses.T_fixed_laser_last = sc.T_world_base * model.laserPose(sc.tilt_rad);
     poses.tilt_first_rad = poses.tilt_last_rad = sc.tilt_rad;
-    rc::projectScan(toRays(sc.raw), poses, pts);
+    rc::ScanRays rays = toRays(sc.raw);
+    rc::dropMixedPixels(rays, mixed_pixel_min_angle_rad);
+    rc::projectScan(rays, poses, pts);
   }
   return pts;
 }
@@ -211,4 +215,37 @@ TEST(CloudSim, RangeCalibrationCorrectsAnInjectedLinearErrorTo2mm)
   };
   EXPECT_GT(worstMeanError(false), 0.01);
   EXPECT_LE(worstMeanError(true), 0.002);
+}
+
+// Issue 17: mars_yard swept from the start and from beside rock_1 facing the boulder (a pose of
+// the 10 m drive in e2e_mars_yard_drive.test), the simulator's default noise and mixed pixels.
+// Mixed pixels float in the air beside and behind a rock's rim, where the elevation map made them
+// obstacles up to 0.3 m outside the footprint; dropped as the cloud assembler does (10 deg), no
+// point within 0.4 m of a rock floats more than 4 cm above the ground outside it (3 cm margin:
+// range noise along the rim).
+TEST(CloudSim, MixedPixelsBesideTheMarsYardRocksAreDropped)
+{
+  const auto g = urdfGeometry();
+  const auto world = sim::World::load("mars_yard", g);
+  const auto floating = [&](const std::vector<rc::SweepPoint>& pts) {
+    std::size_t n = 0;
+    for (const auto& p : pts)
+    {
+      bool near = false, outside = true;
+      for (const auto& c : world->scene().cylinders)
+      {
+        const double d = std::hypot(p.x - c.center_x_m, p.y - c.center_y_m) - c.radius_m;
+        near |= c.height_m > 0.10 && d < 0.4;
+        outside &= d > 0.03;
+      }
+      n += near && outside && p.z > world->groundHeight(p.x, p.y) + 0.04;
+    }
+    return n;
+  };
+  for (const sim::Pose2& pose : {sim::Pose2{0.0, 0.0, 0.0}, sim::Pose2{2.68, -1.40, -111.0 * DEG}})
+  {
+    const auto sweep = sim::generateSweep(*world, g, pose, tilts(g, 201), sim::LaserModelConfig{});
+    EXPECT_GT(floating(assemble(sweep, g)), 20u) << "the scene has mixed pixels (pose " << pose.x_m << ")";
+    EXPECT_EQ(floating(assemble(sweep, g, 10.0 * DEG)), 0u) << "pose " << pose.x_m << ", " << pose.y_m;
+  }
 }

@@ -38,6 +38,9 @@ TEST(CloudAssemblerConfig, DefaultsPassAndEachBadValueIsNamed)
   c.tf_tolerance_s = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(refusal(c).find("~tf_tolerance_s"), std::string::npos);
   c = {};
+  c.mixed_pixel_min_angle_rad = M_PI / 2.0;
+  EXPECT_NE(refusal(c).find("~mixed_pixel_min_angle_rad"), std::string::npos);
+  c = {};
   c.sweep.sweep_wait_s = -1.0;
   EXPECT_NE(refusal(c).find("parameter ~sweep_wait_s"), std::string::npos);
   c = {};

@@ -152,3 +152,59 @@ TEST(ScanProjection, KnotsThatDoNotSpanTheScanAreRejected)
                rover_turn_assist::DataError);
   EXPECT_TRUE(pts.empty());
 }
+
+namespace
+{
+// A scan of 21 rays 0.35 deg apart, centred on the laser's x axis, of a plane x = 1 m for rays 0..9
+// and x = 1.5 m from ray 11 on: ray 10 straddles the edge and returns the average of both.
+rc::ScanRays edgeScan()
+{
+  rc::ScanRays s;
+  s.angle_increment_rad = 0.35 * M_PI / 180.0;
+  s.angle_min_rad = -10 * s.angle_increment_rad;
+  s.range_min_m = 0.02;
+  s.range_max_m = 5.6;
+  for (int i = 0; i <= 20; ++i)
+  {
+    const double c = std::cos(s.angle_min_rad + i * s.angle_increment_rad);
+    s.ranges_m.push_back(static_cast<float>(i < 10 ? 1.0 / c : i > 10 ? 1.5 / c : 1.25 / c));
+  }
+  return s;
+}
+}  // namespace
+
+TEST(DropMixedPixels, TheRayBetweenTwoSurfacesIsDroppedTheSurfacesKept)
+{
+  rc::ScanRays s = edgeScan();
+  EXPECT_EQ(rc::dropMixedPixels(s, 10.0 * M_PI / 180.0), 3u);
+  // The mixed ray, and the two rays beside it whose line to it is as grazing; the planes' other
+  // rays are seen at 90 deg to their neighbours.
+  for (int i = 0; i <= 20; ++i)
+    EXPECT_EQ(std::isnan(s.ranges_m[i]), i >= 9 && i <= 11) << "ray " << i;
+}
+
+TEST(DropMixedPixels, ZeroAngleKeepsEveryRay)
+{
+  rc::ScanRays s = edgeScan();
+  const auto given = s.ranges_m;
+  EXPECT_EQ(rc::dropMixedPixels(s, 0.0), 0u);
+  EXPECT_EQ(s.ranges_m, given);
+}
+
+TEST(DropMixedPixels, InvalidNeighboursAreNoNeighbours)
+{
+  rc::ScanRays s = edgeScan();
+  // The mixed ray alone between errors and a too-short range: nothing to compare it with.
+  s.ranges_m[9] = std::numeric_limits<float>::quiet_NaN();
+  s.ranges_m[11] = 0.01f;
+  EXPECT_EQ(rc::dropMixedPixels(s, 10.0 * M_PI / 180.0), 0u);
+  EXPECT_FLOAT_EQ(s.ranges_m[10], edgeScan().ranges_m[10]);
+}
+
+TEST(DropMixedPixels, AngleOutOfRangeIsRefused)
+{
+  rc::ScanRays s = edgeScan();
+  EXPECT_THROW(rc::dropMixedPixels(s, -0.1), rover_turn_assist::DataError);
+  EXPECT_THROW(rc::dropMixedPixels(s, M_PI / 2.0), rover_turn_assist::DataError);
+  EXPECT_THROW(rc::dropMixedPixels(s, std::numeric_limits<double>::quiet_NaN()), rover_turn_assist::DataError);
+}
