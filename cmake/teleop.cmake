@@ -84,6 +84,8 @@ if(CATKIN_ENABLE_TESTING)
     # A chain of goals through the pebble field (issue 23).
     rta_add_rostest_gtest(e2e_goal_chain_rostest TEST test/ros/e2e_pebbles.test
       SOURCES test/ros/e2e_goal_chain_rostest.cpp LIBS rover_turn_assist_teleop_ros)
+    # A 10 m drive with turns in mars_yard on the remembered map (issue 17).
+    add_rostest(test/ros/e2e_mars_yard_drive.test DEPENDENCIES e2e_goal_chain_rostest)
   else()
     roslaunch_add_file_check(launch/operator.launch)
   endif()

@@ -5,9 +5,11 @@
 // rover_sim's truth puts the rover within 10 cm / 5 deg of it; missions that fail leave the rover
 // where it is and the chain goes on. Private parameters: truth_file, goals (flat list x_m, y_m,
 // yaw_deg per goal), min_success_rate (fraction of the goals that must be planned and driven),
-// optionally rocks (flat list x_m, y_m, radius_m per rock, world frame; issue 17: after the
-// chain, the remembered map's lethal cells around each rock lie within the rock's footprint
-// grown by the obstacle inflation and twice the odometry's position sigma). Zero collisions over
+// optionally rocks (flat list x_m, y_m, radius_m per rock, world frame; issue 17: after each
+// goal, the map's measured and remembered lethal cells around each rock lie within the rock's
+// footprint grown by the obstacle inflation and twice the odometry's position sigma, and over the
+// chain some remembered ones were checked: memory forgets a cell within about 5 m driven, so the
+// last map alone may hold none). Zero collisions over
 // the whole chain. map = odom = the scene's world at the start (identity map -> odom, odometry
 // from the start pose).
 #include <gtest/gtest.h>
@@ -52,17 +54,23 @@ struct Latest
 /// Lethal cells within radius + 0.3 m of each rock whose knowledge is measured or remembered:
 /// how far each lies outside the rock's footprint. Obstacles are inflated by the slope window
 /// (5 cm) and one cell of edge noise; the remembered ones may have drifted by the odometry's error.
-void expectRocksInPlace(Latest& latest, const std::vector<double>& rocks)
+/// @return the remembered lethal cells checked.
+int expectRocksInPlace(Latest& latest, const std::vector<double>& rocks, int after_goal)
 {
   std::lock_guard<std::mutex> lock(latest.mutex);
-  ASSERT_TRUE(latest.grid && latest.map);
+  EXPECT_TRUE(latest.grid && latest.map) << "after goal " << after_goal;
+  if (!latest.grid || !latest.map)
+    return 0;
   const auto& g = *latest.grid;
   const std::vector<float>* knowledge = nullptr;
   for (const auto& l : latest.map->layers)
     if (l.name == rover_turn_assist::elevation::layer::KNOWLEDGE)
       knowledge = &l.data;
-  ASSERT_TRUE(knowledge && knowledge->size() == g.data.size()) << "elevation_map without knowledge";
+  EXPECT_TRUE(knowledge && knowledge->size() == g.data.size()) << "elevation_map without knowledge";
+  if (!knowledge || knowledge->size() != g.data.size())
+    return 0;
   const double allowed_m = 0.05 + g.info.resolution + 2.0 * latest.sigma_m;
+  int remembered_checked = 0;
   for (std::size_t r = 0; r + 2 < rocks.size(); r += 3)
   {
     const double rx = rocks[r], ry = rocks[r + 1], radius = rocks[r + 2];
@@ -83,11 +91,13 @@ void expectRocksInPlace(Latest& latest, const std::vector<double>& rocks)
         worst_m = std::max(worst_m, d - radius);
       }
     std::printf(
-        "rock at (%.2f, %.2f): %d remembered and %d measured lethal cells, farthest %.3f m outside "
+        "  rock at (%.2f, %.2f): %d remembered and %d measured lethal cells, farthest %.3f m outside "
         "(allowed %.3f m, odometry sigma %.3f m)\n",
         rx, ry, remembered, measured, worst_m, allowed_m, latest.sigma_m);
-    EXPECT_LE(worst_m, allowed_m) << "rock at " << rx << ", " << ry;
+    EXPECT_LE(worst_m, allowed_m) << "rock at " << rx << ", " << ry << " after goal " << after_goal;
+    remembered_checked += remembered;
   }
+  return remembered_checked;
 }
 }  // namespace
 
@@ -119,6 +129,7 @@ TEST(EndToEndGoalChain, PlansAndDrivesTheGoals)
     latest.sigma_m = std::sqrt(std::max(m->pose.covariance[0], m->pose.covariance[7]));
   });
   double driven_m = 0.0;
+  int remembered_checked = 0;
 
   int driven = 0;
   const int goals = static_cast<int>(flat.size() / 3);
@@ -150,11 +161,15 @@ TEST(EndToEndGoalChain, PlansAndDrivesTheGoals)
       if (!stage.ok)
         std::printf("  %s FAILED: %s\n", stage.name.c_str(), stage.message.c_str());
     EXPECT_EQ(after.back().collisions, 0) << "after goal " << g + 1;
+    if (!rocks.empty())
+      remembered_checked += expectRocksInPlace(latest, rocks, g + 1);
   }
   std::printf("%d of %d goals planned and driven, %.2f m driven\n", driven, goals, driven_m);
   EXPECT_GE(driven, std::ceil(min_success_rate * goals - 1e-9)) << driven << " of " << goals << " goals";
   if (!rocks.empty())
-    expectRocksInPlace(latest, rocks);
+  {
+    EXPECT_GT(remembered_checked, 0) << "no remembered rock cell was checked";
+  }
 }
 
 int main(int argc, char** argv)
