@@ -12,6 +12,7 @@ void CloudAssemblerConfig::validate() const
   if (fixed_frame.empty())
     throw ConfigError("parameter ~fixed_frame must not be empty");
   common::requireRange(tf_tolerance_s, 0.0, 10.0, "parameter ~tf_tolerance_s", "s");
+  common::requireRange(mixed_pixel_min_angle_rad, 0.0, 1.5, "parameter ~mixed_pixel_min_angle_rad", "rad");
   try
   {
     sweep.validate();

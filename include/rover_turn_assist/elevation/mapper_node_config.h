@@ -14,6 +14,9 @@ struct ElevationMapperNodeConfig
   std::string robot_frame = "base_link";
   bool follow_robot = true;
   int mesh_cell_stride = 4;  ///< cells between mesh vertices, 1..100
+  /// tf history kept [s], > 0: the shadows are cast from the pose at the sweep cloud's stamp, its
+  /// first scan, which a continuous 0.25 deg sweep (20 s) leaves twice tf's default 10 s behind.
+  double tf_cache_time_s = 60.0;
   std::vector<std::string> map_layers{"mean", "variance", "count", "min", "max", "filtered", "class"};
 
   /// @throw ConfigError naming the first bad parameter.

@@ -86,8 +86,8 @@ private:
   std::optional<elevation::RobotPose> last_robot_;
   std::optional<Eigen::Vector3d> last_laser_;
   bool cloud_current_ = false, mesh_current_ = false;  ///< the latched view shows last_
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;         ///< sized by ~tf_cache_time_s, hence made after readConfig
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber cloud_sub_, odom_sub_;
   ros::Publisher map_pub_, trav_pub_, knowledge_pub_, cloud_pub_, mesh_pub_;
   ros::ServiceServer save_srv_, reload_srv_;

@@ -2,6 +2,7 @@
 // filter chain are the core's: config_test.cpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "../common/config_refusal.h"
@@ -26,6 +27,8 @@ TEST(ElevationMapperNodeConfig, EachBadValueIsNamed)
       {"~robot_frame", [](auto& c) { c.robot_frame = ""; }},
       {"~mesh_cell_stride", [](auto& c) { c.mesh_cell_stride = 0; }},
       {"~mesh_cell_stride", [](auto& c) { c.mesh_cell_stride = 101; }},
+      {"~tf_cache_time_s", [](auto& c) { c.tf_cache_time_s = 0.0; }},
+      {"~tf_cache_time_s", [](auto& c) { c.tf_cache_time_s = std::nan(""); }},
   };
   expectEachRefused(ElevationMapperNodeConfig{}, bad);
 }
