@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rover_turn_assist/common/errors.h"
+#include "filters/filter_ops.h"
 #include "window_ops.h"
 
 namespace rover_turn_assist::elevation
@@ -15,6 +16,68 @@ namespace rover_turn_assist::elevation
 namespace
 {
 constexpr float INF = std::numeric_limits<float>::infinity();
+
+/// Sums of one row of plane-fit windows: box of m, mh, mh^2, ramp of mh, ramp of m.
+enum PlaneChannel
+{
+  BM,
+  BMH,
+  BMH2,
+  RMH,
+  RM,
+  CH
+};
+
+/// One row step of the plane fit's column sums: the ramps lose the box (every offset drops by
+/// one), the leaving row's sums go out of the box (its ramp weight drop_weight), the entering
+/// row's come in (add_weight). Per column the operations are those of a pass per step in that
+/// order, so the sums are bit-identical to such passes. A missing row is a row of zeros, which
+/// changes no sum (none is ever -0).
+RTA_ROW_LOOP void stepColumns(std::size_t W, const float* const* drop, double drop_weight, const float* const* add,
+                              double add_weight, double* __restrict n, double* __restrict s, double* __restrict ss,
+                              double* __restrict sx, double* __restrict nx, double* __restrict ramp_mh,
+                              double* __restrict ramp_m)
+{
+  const float *d_m = drop[BM], *d_mh = drop[BMH], *d_mh2 = drop[BMH2], *d_rmh = drop[RMH], *d_rm = drop[RM];
+  const float *a_m = add[BM], *a_mh = add[BMH], *a_mh2 = add[BMH2], *a_rmh = add[RMH], *a_rm = add[RM];
+  for (std::size_t x = 0; x < W; ++x)
+  {
+    const double rmh = ramp_mh[x] - s[x] + drop_weight * d_mh[x];
+    const double rm = ramp_m[x] - n[x] + drop_weight * d_m[x];
+    n[x] = n[x] - d_m[x] + a_m[x];
+    s[x] = s[x] - d_mh[x] + a_mh[x];
+    ss[x] = ss[x] - d_mh2[x] + a_mh2[x];
+    sx[x] = sx[x] - d_rmh[x] + a_rmh[x];
+    nx[x] = nx[x] - d_rm[x] + a_rm[x];
+    ramp_mh[x] = rmh + add_weight * a_mh[x];
+    ramp_m[x] = rm + add_weight * a_m[x];
+  }
+}
+
+/// Row sums from the prefix sums (in double, over a row padded with k unknown cells each side)
+/// of m, mh, mh^2 and of t m, t mh (t: padded position): box = P[x+2k+1] - P[x], ramp =
+/// Q[x+2k+1] - Q[x] - (x+k) box.
+RTA_ROW_LOOP void rowSumsFromPrefix(std::size_t W, std::size_t k, const double* pm, const double* ph, const double* ph2,
+                                    const double* qm, const double* qh, float* const* out)
+{
+  float* __restrict o_m = out[BM];
+  float* __restrict o_mh = out[BMH];
+  float* __restrict o_mh2 = out[BMH2];
+  float* __restrict o_rmh = out[RMH];
+  float* __restrict o_rm = out[RM];
+  const std::size_t span = 2 * k + 1;
+  for (std::size_t x = 0; x < W; ++x)
+  {
+    // Through int: a 64-bit integer to double does not vectorise before AVX-512.
+    const double centre = static_cast<double>(static_cast<int>(x + k));
+    const double box_m = pm[x + span] - pm[x], box_h = ph[x + span] - ph[x];
+    o_m[x] = static_cast<float>(box_m);
+    o_mh[x] = static_cast<float>(box_h);
+    o_mh2[x] = static_cast<float>(ph2[x + span] - ph2[x]);
+    o_rm[x] = static_cast<float>(qm[x + span] - qm[x] - centre * box_m);
+    o_rmh[x] = static_cast<float>(qh[x + span] - qh[x] - centre * box_h);
+  }
+}
 
 /// Local least-squares plane of the known heights over a (2k+1)^2 window (cropped at the
 /// border) of every known cell: its squared gradient and the RMS of the heights about it. With
@@ -26,30 +89,33 @@ constexpr float INF = std::numeric_limits<float>::infinity();
 /// Two fused passes whose cost does not grow with k, writing only the two results: each row is
 /// summed along x from prefix sums in double into a ring of 2k+2 rows; the columns follow by
 /// running sums in double (the box adds the entering row and drops the leaving one; the ramp
-/// follows R(y) = R(y-1) + k v(y-k-1) + (k+1) v(y+k) - B(y)).
+/// follows R(y) = R(y-1) + k v(y-k-1) + (k+1) v(y+k) - B(y)). Rows without a known cell are
+/// skipped (their sums are zeros).
 void planeFit(const std::vector<float>& hgt, int w, int h, int k, double resolution_m, std::vector<float>& grad2,
               std::vector<float>& rough)
 {
   const std::size_t W = static_cast<std::size_t>(w);
   const int ring = 2 * k + 2;
-  // Row sums per channel: box of m, mh, mh^2, ramp of mh, ramp of m.
-  enum
-  {
-    BM,
-    BMH,
-    BMH2,
-    RMH,
-    RM,
-    CH
+  thread_local std::vector<float> rows;
+  rows.resize(static_cast<std::size_t>(CH * ring) * W);
+  std::vector<char> row_known(static_cast<std::size_t>(ring), 0);
+  std::vector<const float*> sums_of(static_cast<std::size_t>(ring) * CH);
+  for (int r = 0; r < ring; ++r)
+    for (int c = 0; c < CH; ++c)
+      sums_of[static_cast<std::size_t>(r) * CH + c] = rows.data() + (static_cast<std::size_t>(r) * CH + c) * W;
+  // The sums of row y, null if it has no known cell.
+  auto rowSums = [&](int y) {
+    return row_known[y % ring] ? sums_of.data() + static_cast<std::size_t>(y % ring) * CH : nullptr;
   };
-  std::vector<float> rows(static_cast<std::size_t>(CH * ring) * W);
-  auto rowSums = [&](int c, int y) { return rows.data() + (static_cast<std::size_t>(y % ring) * CH + c) * W; };
-  // Row sums from prefix sums in double over the row padded with k unknown cells each side:
-  // box = P[x+2k+1] - P[x], ramp = Q[x+2k+1] - Q[x] - (x+k) box with Q the prefix of t v(t).
   const std::size_t L = W + 2 * static_cast<std::size_t>(k) + 1;
-  std::vector<double> pm(L), ph(L), ph2(L), qm(L), qh(L);
+  thread_local std::vector<double> pm, ph, ph2, qm, qh;
+  for (auto* p : {&pm, &ph, &ph2, &qm, &qh})
+    p->resize(L);
   auto sumRow = [&](int y) {
     const float* src = hgt.data() + static_cast<std::size_t>(y) * W;
+    row_known[y % ring] = std::any_of(src, src + W, [](float v) { return v == v; });
+    if (!row_known[y % ring])
+      return;
     double am = 0.0, ah = 0.0, ah2 = 0.0, bm = 0.0, bh = 0.0;
     for (std::size_t t = 0; t < L; ++t)
     {
@@ -70,41 +136,20 @@ void planeFit(const std::vector<float>& hgt, int w, int h, int k, double resolut
       bm += u;
       bh += u * d;
     }
-    float* out_bm = rowSums(BM, y);
-    float* out_bmh = rowSums(BMH, y);
-    float* out_bmh2 = rowSums(BMH2, y);
-    float* out_rmh = rowSums(RMH, y);
-    float* out_rm = rowSums(RM, y);
-    const std::size_t span = 2 * static_cast<std::size_t>(k) + 1;
-    for (std::size_t x = 0; x < W; ++x)
-    {
-      const double centre = static_cast<double>(x + k);
-      const double box_m = pm[x + span] - pm[x], box_h = ph[x + span] - ph[x];
-      out_bm[x] = static_cast<float>(box_m);
-      out_bmh[x] = static_cast<float>(box_h);
-      out_bmh2[x] = static_cast<float>(ph2[x + span] - ph2[x]);
-      out_rm[x] = static_cast<float>(qm[x + span] - qm[x] - centre * box_m);
-      out_rmh[x] = static_cast<float>(qh[x + span] - qh[x] - centre * box_h);
-    }
-  };
-  // Column accumulators: box of the five row sums, and ramps of the box of m and of mh.
-  std::vector<double> acc(CH * W, 0.0), ramp_mh(W, 0.0), ramp_m(W, 0.0);
-  auto addRow = [&](int y, double sign, double ramp_weight) {
+    float* out[CH];
     for (int c = 0; c < CH; ++c)
-    {
-      const float* in = rowSums(c, y);
-      double* a = acc.data() + c * W;
-      for (std::size_t x = 0; x < W; ++x)
-        a[x] += sign * in[x];
-    }
-    const float* bmh = rowSums(BMH, y);
-    const float* bm = rowSums(BM, y);
-    for (std::size_t x = 0; x < W; ++x)
-    {
-      ramp_mh[x] += ramp_weight * bmh[x];
-      ramp_m[x] += ramp_weight * bm[x];
-    }
+      out[c] = rows.data() + (static_cast<std::size_t>(y % ring) * CH + c) * W;
+    rowSumsFromPrefix(W, static_cast<std::size_t>(k), pm.data(), ph.data(), ph2.data(), qm.data(), qh.data(), out);
   };
+  const std::vector<float> zero_row(W, 0.0f);
+  const float* const zeros[CH] = {zero_row.data(), zero_row.data(), zero_row.data(), zero_row.data(), zero_row.data()};
+  // Column sums: box of the five row sums, and ramps of the box of m and of mh.
+  std::vector<double> acc(CH * W, 0.0), ramp_mh(W, 0.0), ramp_m(W, 0.0);
+  double* n = acc.data() + BM * W;
+  double* s = acc.data() + BMH * W;
+  double* ss = acc.data() + BMH2 * W;
+  double* sx = acc.data() + RMH * W;
+  double* nx = acc.data() + RM * W;
   const double sum_i2 = (2.0 * k + 1.0) * k * (k + 1.0) * (2.0 * k + 1.0) / 3.0;
   const double inv_denom = 1.0 / (sum_i2 * resolution_m);
   // Variance of a plane z = gx x + gy y over the full window, per unit gradient squared.
@@ -114,38 +159,35 @@ void planeFit(const std::vector<float>& hgt, int w, int h, int k, double resolut
   for (int y = 0; y <= std::min(k, h - 1); ++y)
   {
     sumRow(y);
-    addRow(y, 1.0, y);
+    if (const float* const* in = rowSums(y))
+      for (std::size_t x = 0; x < W; ++x)
+      {
+        n[x] += in[BM][x];
+        s[x] += in[BMH][x];
+        ss[x] += in[BMH2][x];
+        sx[x] += in[RMH][x];
+        nx[x] += in[RM][x];
+        ramp_mh[x] += static_cast<double>(y) * in[BMH][x];
+        ramp_m[x] += static_cast<double>(y) * in[BM][x];
+      }
   }
   for (int y = 0; y < h; ++y)
   {
     if (y > 0)
     {
-      const int add = y + k, drop = y - k - 1;
       // Every offset drops by one: ramp -= box(y-1); the leaving row had offset -k - 1 after
       // that shift, the entering row has +k.
-      const double* bm = acc.data() + BM * W;
-      const double* bmh = acc.data() + BMH * W;
-      for (std::size_t x = 0; x < W; ++x)
-      {
-        ramp_mh[x] -= bmh[x];
-        ramp_m[x] -= bm[x];
-      }
-      if (drop >= 0)
-        addRow(drop, -1.0, k + 1.0);
+      const int add = y + k, drop = y - k - 1;
       if (add < h)
-      {
         sumRow(add);
-        addRow(add, 1.0, k);
-      }
+      const float* const* leaving = drop >= 0 ? rowSums(drop) : nullptr;
+      const float* const* entering = add < h ? rowSums(add) : nullptr;
+      stepColumns(W, leaving ? leaving : zeros, k + 1.0, entering ? entering : zeros, k, n, s, ss, sx, nx,
+                  ramp_mh.data(), ramp_m.data());
     }
     const float* src = hgt.data() + static_cast<std::size_t>(y) * W;
     float* g2 = grad2.data() + static_cast<std::size_t>(y) * W;
     float* ro = rough.data() + static_cast<std::size_t>(y) * W;
-    const double* n = acc.data() + BM * W;
-    const double* s = acc.data() + BMH * W;
-    const double* ss = acc.data() + BMH2 * W;
-    const double* sx = acc.data() + RMH * W;
-    const double* nx = acc.data() + RM * W;
     for (std::size_t x = 0; x < W; ++x)
     {
       if (!(src[x] == src[x]))
