@@ -470,13 +470,14 @@ ElevationMap ElevationGrid::toMap() const
       &layer::CLASS, &layer::ELEVATION,         &layer::MOTION_VARIANCE, &layer::KNOWLEDGE};
   const int w = geometry_.width, h = geometry_.height;
   const std::size_t W = static_cast<std::size_t>(w);
-  // Row by row: a row of every layer is filled and written while it is in cache, then appended
-  // (filling whole layers first and scattering the cells into them missed the cache per cell).
+  // Row by row: a row of every layer is appended with its default and written while it is in
+  // cache (filling whole layers first and scattering the cells into them missed the cache per
+  // cell).
   std::vector<float> data[LAYERS];
   for (auto& d : data)
     d.reserve(geometry_.cells());
-  std::vector<float> row(LAYERS * W);
-  auto at = [&](Layer l, int cx) -> float& { return row[l * W + static_cast<std::size_t>(cx)]; };
+  float* row[LAYERS];  // this row of each layer
+  auto at = [&](Layer l, int cx) -> float& { return row[l][cx]; };
   bool any_gap = false;
   // height_motion_var: the motion variance of the cell's heights, NaN = no heights kept.
   auto write = [&](const Cell& c, int cx, Knowledge knowledge, double motion_var, double height_motion_var) {
@@ -507,10 +508,13 @@ ElevationMap ElevationGrid::toMap() const
   for (int cy = 0; cy < h; ++cy)
   {
     for (int l = 0; l < LAYERS; ++l)
-      std::fill_n(row.begin() + l * W, W,
-                  l == COUNT  ? 0.0f
-                  : l == KNOW ? static_cast<float>(Knowledge::NEVER_SEEN)
-                              : NaNf);
+    {
+      data[l].insert(data[l].end(), W,
+                     l == COUNT  ? 0.0f
+                     : l == KNOW ? static_cast<float>(Knowledge::NEVER_SEEN)
+                                 : NaNf);
+      row[l] = data[l].data() + static_cast<std::size_t>(cy) * W;
+    }
     if (!config_.fuse_sweeps)
     {
       // Replace mode: only the last sweep's cells hold data, so visit just those of this row.
@@ -534,8 +538,6 @@ ElevationMap ElevationGrid::toMap() const
           write(c, cx, k, motion_var, height_motion_var);
       }
     }
-    for (int l = 0; l < LAYERS; ++l)
-      data[l].insert(data[l].end(), row.begin() + l * W, row.begin() + (l + 1) * W);
   }
   ElevationMap map(geometry_);
   for (int l = 0; l < LAYERS; ++l)
