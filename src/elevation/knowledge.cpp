@@ -1,7 +1,5 @@
 #include "rover_turn_assist/elevation/knowledge.h"
 
-#include <cmath>
-
 #include "rover_turn_assist/elevation/traversability.h"
 
 namespace rover_turn_assist::elevation
@@ -26,12 +24,19 @@ common::OccupancyGrid knowledgeGrid(const ElevationMap& map)
 {
   const auto& knowledge = map.layer(layer::KNOWLEDGE);
   common::OccupancyGrid out = gridLike(map, knowledgeValue(Knowledge::NEVER_SEEN));
+  // A table by value: this runs on every cell, and std::floor is a library call without SSE4.1.
+  constexpr int VALUES = static_cast<int>(Knowledge::BOUNDED) + 1;
+  std::int8_t value[VALUES];
+  for (int k = 0; k < VALUES; ++k)
+    value[k] = knowledgeValue(static_cast<Knowledge>(k));
   for (std::size_t i = 0; i < knowledge.size(); ++i)
   {
     const float k = knowledge[i];
-    const bool valid =
-        std::isfinite(k) && k >= 0.0f && k <= static_cast<float>(Knowledge::BOUNDED) && k == std::floor(k);
-    out.data[i] = knowledgeValue(valid ? static_cast<Knowledge>(static_cast<int>(k)) : Knowledge::NEVER_SEEN);
+    if (!(k >= 0.0f && k <= static_cast<float>(VALUES - 1)))  // NaN too
+      continue;
+    const int ki = static_cast<int>(k);
+    if (static_cast<float>(ki) == k)
+      out.data[i] = value[ki];
   }
   return out;
 }
