@@ -117,25 +117,33 @@ void planeFit(const std::vector<float>& hgt, int w, int h, int k, double resolut
     if (!row_known[y % ring])
       return;
     double am = 0.0, ah = 0.0, ah2 = 0.0, bm = 0.0, bh = 0.0;
-    for (std::size_t t = 0; t < L; ++t)
-    {
+    auto store = [&](std::size_t t) {
       pm[t] = am;
       ph[t] = ah;
       ph2[t] = ah2;
       qm[t] = bm;
       qh[t] = bh;
-      if (t < static_cast<std::size_t>(k) || t >= W + k)
-        continue;
-      const float v = src[t - k];
-      if (!(v == v))
-        continue;
-      const double d = v, u = static_cast<double>(t);
-      am += 1.0;
+    };
+    const std::size_t pad = static_cast<std::size_t>(k);
+    std::size_t t = 0;
+    for (; t < pad; ++t)
+      store(t);
+    // Without a branch on the cell (known cells are scattered: it mispredicts): an unknown cell
+    // adds zeros, which change no sum (none is ever -0).
+    for (; t < W + pad; ++t)
+    {
+      store(t);
+      const float v = src[t - pad];
+      const bool known = v == v;
+      const double m = known ? 1.0 : 0.0, d = known ? static_cast<double>(v) : 0.0, u = static_cast<double>(t);
+      am += m;
       ah += d;
       ah2 += d * d;
-      bm += u;
+      bm += m * u;
       bh += u * d;
     }
+    for (; t < L; ++t)
+      store(t);
     float* out[CH];
     for (int c = 0; c < CH; ++c)
       out[c] = rows.data() + (static_cast<std::size_t>(y % ring) * CH + c) * W;
