@@ -131,11 +131,48 @@ std::vector<Path> dubinsPaths(const VehicleModel& v, const Pose2& from, const Po
   return out;
 }
 
+// Discs along the footprint that cover it: each covers one of COVER_DISCS equal lengths.
+constexpr int COVER_DISCS = 4;
+
+// true if the footprint at the pose is surely free: every covering disc is farther from the
+// nearest obstacle (or the grid's edge) than its radius. A few distance look-ups where the exact
+// test visits every cell under the footprint; the checker's own shortcut (one disc round the whole
+// rectangle) leaves every pose within 0.4 m of a wall to the exact test, and transfers along a
+// wall have hundreds of those.
+bool surelyFree(const VehicleModel& v, const FootprintChecker& checker, const Pose2& pose)
+{
+  const double piece = (v.footprint_max_x_m - v.footprint_min_x_m) / COVER_DISCS;
+  const double radius = std::hypot(0.5 * piece, v.footprint_half_width_m);
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  for (int k = 0; k < COVER_DISCS; ++k)
+  {
+    const double along = v.footprint_min_x_m + (k + 0.5) * piece;
+    // obstacleDistanceM is a lower bound of the distance to the nearest obstacle square.
+    if (!(checker.obstacleDistanceM(pose.x_m + along * c, pose.y_m + along * s) > radius + 1e-9))
+      return false;
+  }
+  return true;
+}
+
+// checker.collides(pose), the sure free cases first (the same answer).
+bool collides(const VehicleModel& v, const FootprintChecker& checker, const Pose2& pose)
+{
+  return !surelyFree(v, checker, pose) && checker.collides(pose);
+}
+
+// checker.pathFree(p) with collides() above: the same samples (a coarse pass, then every sample at
+// sampleStepM), the same answer.
+bool pathFree(const VehicleModel& v, const FootprintChecker& checker, const Path& p)
+{
+  const auto free = [&](const PathSample& x) { return !collides(v, checker, x.pose); };
+  return visitSamples(p, 8.0 * checker.sampleStepM(), free) && visitSamples(p, checker.sampleStepM(), free);
+}
+
 // First free path of a length-sorted list; empty if none.
-Path firstFree(const FootprintChecker& checker, const std::vector<Path>& candidates)
+Path firstFree(const VehicleModel& v, const FootprintChecker& checker, const std::vector<Path>& candidates)
 {
   for (const Path& p : candidates)
-    if (!p.empty() && checker.pathFree(p))
+    if (!p.empty() && pathFree(v, checker, p))
       return p;
   return {};
 }
@@ -202,8 +239,8 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
   auto finishFrom = [&](const PathBuilder& head) {
     bool found = false;
     for (int gear : {-1, 1})
-      found = consider(head.path(), firstFree(checker, dubinsPaths(v, head.pose(), to, rho, gear))) || found;
-    return consider(head.path(), firstFree(checker, {reedsSheppPath(v, head.pose(), to, rho)})) || found;
+      found = consider(head.path(), firstFree(v, checker, dubinsPaths(v, head.pose(), to, rho, gear))) || found;
+    return consider(head.path(), firstFree(v, checker, {reedsSheppPath(v, head.pose(), to, rho)})) || found;
   };
   for (int sense : {1, -1})
     for (int first_gear : {-1, 1})
@@ -219,7 +256,7 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
         const int max_steps = static_cast<int>(std::floor(M_PI * rho / step));
         int free_steps = 0;
         while (free_steps < max_steps &&
-               !checker.collides(integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
+               !collides(v, checker, integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
           ++free_steps;
         if (free_steps < 2)
           break;  // wedged: this variant cannot swing
@@ -461,7 +498,17 @@ public:
       add(bend, steering, b, q, pieces, transfers);
       return true;
     }
-    const Path last_resort = fallback(a, b, bend, steering, steering);
+    // The last resort is built only where its cost decides (a reversal's swings are the dearest
+    // footprint checks of a transfer).
+    const double bend_steering = steering;
+    Path last_resort;
+    bool resorted = false;
+    const auto lastResort = [&]() -> const Path& {
+      if (!resorted)
+        last_resort = fallback(a, b, bend, bend_steering, steering);
+      resorted = true;
+      return last_resort;
+    };
     if (depth < config_.max_subdivision_depth && b.path_s_m - a.path_s_m > 2.0 * checker_.grid().resolution_m)
     {
       const double s = 0.5 * (a.path_s_m + b.path_s_m);
@@ -478,7 +525,12 @@ public:
           PathBuilder halves(a.pose, v_.wheelbase_m);
           for (std::size_t i = np; i < pieces.size(); ++i)
             halves.append(pieces[i]);
-          if (last_resort.empty() || cost(halves.path()) <= cost(last_resort))
+          // A reversal is no shorter than the Reeds-Shepp distance at full lock: halves cheaper than
+          // that and than the loop win without building it.
+          const double c = cost(halves.path());
+          if ((bend.empty() || c <= cost(bend)) && c < reedsSheppDistance(a.pose, b.pose, v_.min_radius_m) - 1e-6)
+            return true;
+          if (lastResort().empty() || c <= cost(lastResort()))
             return true;
         }
         q.resize(nq);
@@ -486,10 +538,24 @@ public:
         transfers.resize(np);
       }
     }
-    if (last_resort.empty())
+    if (lastResort().empty())
       return false;
     add(last_resort, steering, b, q, pieces, transfers);
     return true;
+  }
+
+  // No forward transfer from a to b is shorter than this: the shortest Dubins word at the
+  // stretch's steering limit (the gentler retries are longer still) [m].
+  double forwardLowerBound(const JiangConfiguration& a, const JiangConfiguration& b) const
+  {
+    const double r = radiusFor(path_.steering(a.path_s_m, b.path_s_m));
+    const double dx = b.pose.x_m - a.pose.x_m, dy = b.pose.y_m - a.pose.y_m;
+    const double chord = std::atan2(dy, dx);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Word& w :
+         dubinsWords(std::hypot(dx, dy) / r, mod2pi(a.pose.yaw_rad - chord), mod2pi(b.pose.yaw_rad - chord)))
+      best = std::min(best, r * (w.length[0] + w.length[1] + w.length[2]));
+    return std::max(best == std::numeric_limits<double>::infinity() ? 0.0 : best, std::hypot(dx, dy)) - 1e-9;
   }
 
   double cost(const Path& p) const { return p.lengthM() + v_.limits.cusp_penalty_m * p.cusps(); }
@@ -520,7 +586,7 @@ private:
     const double radius = radiusFor(path_.steering(a.path_s_m, b.path_s_m));
     for (double scale : {1.0, 1.5, 2.0})
     {
-      const Path p = firstFree(checker_, dubinsPaths(v_, a.pose, b.pose, scale * radius, 1));
+      const Path p = firstFree(v_, checker_, dubinsPaths(v_, a.pose, b.pose, scale * radius, 1));
       if (p.empty())
         continue;
       steering_rad = std::atan(v_.wheelbase_m / (scale * radius));
@@ -665,7 +731,7 @@ Path forwardTransfer(const VehicleModel& v, const FootprintChecker& checker, con
 {
   if (samePose(from, to))
     return {};
-  return firstFree(checker, dubinsPaths(v, from, to, std::max(radius_m, v.min_radius_m), 1));
+  return firstFree(v, checker, dubinsPaths(v, from, to, std::max(radius_m, v.min_radius_m), 1));
 }
 
 JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, const Pose2& start, const Pose2& goal,
@@ -735,7 +801,10 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
       e.q.push_back(laid[i]);
       if (!connected)
         connected = construction.connect(laid[i], laid[j], 0, e.q, e.pieces, e.transfers);
-      else if (!construction.forward(laid[i], laid[j], e.q, e.pieces, e.transfers))
+      // A forward transfer ends in forward gear: where even its lower bound cannot beat the
+      // cheapest forward arrival at laid[j] so far, its footprint checks are skipped (same result).
+      else if (std::min(best[i][0], best[i][1]) + construction.forwardLowerBound(laid[i], laid[j]) >= best[j][1] ||
+               !construction.forward(laid[i], laid[j], e.q, e.pieces, e.transfers))
         continue;
       if (e.pieces.empty() && e.q.size() == 1)
         continue;
