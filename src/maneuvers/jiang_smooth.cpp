@@ -27,6 +27,9 @@ constexpr double MIN_CONFIG_GAP_M = 0.05;
 // Laid configurations a transfer may skip to (bounds the tries per configuration; a rounded tip
 // lays a few dozen).
 constexpr std::size_t LOOK_AHEAD = 24;
+// Spacing and reach of the configurations laid along the start's and goal's headings [m].
+constexpr double APPROACH_STEP_M = 0.25;
+constexpr double APPROACH_MAX_M = 2.0;
 
 // Angle in [0, 2 pi), with values a rounding error below 2 pi snapped to 0 (no spurious full loops).
 double mod2pi(double a)
@@ -135,20 +138,23 @@ std::vector<Path> dubinsPaths(const VehicleModel& v, const Pose2& from, const Po
 constexpr int COVER_DISCS = 4;
 
 // true if the footprint at the pose is surely free: every covering disc is farther from the
-// nearest obstacle (or the grid's edge) than its radius. A few distance look-ups where the exact
-// test visits every cell under the footprint; the checker's own shortcut (one disc round the whole
-// rectangle) leaves every pose within 0.4 m of a wall to the exact test, and transfers along a
-// wall have hundreds of those.
+// nearest obstacle (or the grid's edge) than its radius, with the margin the checker's own
+// shortcut uses (the point and the obstacle each within half a cell diagonal of their cell
+// centres). A few distance look-ups where the exact test visits every cell under the footprint;
+// that shortcut (one disc round the whole rectangle) leaves every pose within 0.4 m of a wall to
+// the exact test, and transfers along a wall have hundreds of those.
 bool surelyFree(const VehicleModel& v, const FootprintChecker& checker, const Pose2& pose)
 {
+  const auto& g = checker.grid();
   const double piece = (v.footprint_max_x_m - v.footprint_min_x_m) / COVER_DISCS;
-  const double radius = std::hypot(0.5 * piece, v.footprint_half_width_m);
+  const double clear = std::hypot(0.5 * piece, v.footprint_half_width_m) + g.resolution_m * M_SQRT2 + 1e-9;
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   for (int k = 0; k < COVER_DISCS; ++k)
   {
     const double along = v.footprint_min_x_m + (k + 0.5) * piece;
-    // obstacleDistanceM is a lower bound of the distance to the nearest obstacle square.
-    if (!(checker.obstacleDistanceM(pose.x_m + along * c, pose.y_m + along * s) > radius + 1e-9))
+    int cx, cy;
+    g.worldToCell(pose.x_m + along * c, pose.y_m + along * s, cx, cy);
+    if (!g.inside(cx, cy) || !(checker.cellDistanceM(cx, cy) > clear))
       return false;
   }
   return true;
@@ -445,6 +451,28 @@ public:
         q.end());
     q.insert(q.begin(), {start, 0.0, 0.0, 0.0});
     q.push_back({goal, path_.length(), 0.0, 0.0});
+    return q;
+  }
+
+  // Configurations in the start's and the goal's clearance along their headings: ahead of the
+  // start and behind the goal, every APPROACH_STEP_M as far as the footprint stays free (at most
+  // APPROACH_MAX_M). Where a street's last corner is far off the goal heading, the bend from the
+  // corner into the goal's line may fit where the one into the goal itself scrapes a wall.
+  std::vector<JiangConfiguration> approaches(const Pose2& start, const Pose2& goal) const
+  {
+    std::vector<JiangConfiguration> q;
+    const double length = path_.length();
+    for (const auto& [end, sense] : {std::pair<Pose2, int>{start, 1}, std::pair<Pose2, int>{goal, -1}})
+      for (double d = APPROACH_STEP_M; d <= APPROACH_MAX_M + 1e-9; d += APPROACH_STEP_M)
+      {
+        const Pose2 p{end.x_m + sense * d * std::cos(end.yaw_rad), end.y_m + sense * d * std::sin(end.yaw_rad),
+                      end.yaw_rad};
+        if (checker_.collides(p))
+          break;
+        // Between the start and the goal in path order (the DAG's order), near its own end.
+        const double s = std::clamp(sense > 0 ? d : length - d, MIN_CONFIG_GAP_M, length - MIN_CONFIG_GAP_M);
+        q.push_back({p, s, 0.0, 0.0});
+      }
     return q;
   }
 
@@ -772,7 +800,29 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   // between transfers a cusp too) from start to goal is kept. Laid configurations are in path
   // order, so this is a shortest path in a DAG.
   const Construction construction(v, checker, path, config);
-  const auto laid = construction.lay(start, goal);
+  auto laid = construction.lay(start, goal);
+  // extra[i]: laid[i] is one of the approaches, joined by forward transfers only; the DAG over the
+  // other configurations keeps every edge it had, so the cheapest chain can only get cheaper.
+  std::vector<bool> extra(laid.size(), false);
+  {
+    const auto more = construction.approaches(start, goal);
+    laid.insert(laid.end() - 1, more.begin(), more.end());
+    extra.insert(extra.end() - 1, more.size(), true);
+    std::vector<std::size_t> order(laid.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      order[k] = k;
+    std::stable_sort(order.begin() + 1, order.end() - 1,
+                     [&](std::size_t a, std::size_t b) { return laid[a].path_s_m < laid[b].path_s_m; });
+    std::vector<JiangConfiguration> sorted;
+    std::vector<bool> sorted_extra;
+    for (std::size_t k : order)
+    {
+      sorted.push_back(laid[k]);
+      sorted_extra.push_back(extra[k]);
+    }
+    laid = std::move(sorted);
+    extra = std::move(sorted_extra);
+  }
   struct Chain
   {
     std::vector<JiangConfiguration> q;  // from the edge's first configuration on
@@ -795,11 +845,13 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
       continue;
     reached = i;
     bool connected = false;  // by connect() to the first configuration it reaches
-    for (std::size_t j = i + 1; j <= std::min(laid.size() - 1, i + LOOK_AHEAD); ++j)
+    for (std::size_t j = i + 1, ahead = 0; j < laid.size(); ++j)
     {
+      if (!extra[j] && ++ahead > LOOK_AHEAD)
+        break;
       Chain e;
       e.q.push_back(laid[i]);
-      if (!connected)
+      if (!connected && !extra[i] && !extra[j])
         connected = construction.connect(laid[i], laid[j], 0, e.q, e.pieces, e.transfers);
       // A forward transfer ends in forward gear: where even its lower bound cannot beat the
       // cheapest forward arrival at laid[j] so far, its footprint checks are skipped (same result).

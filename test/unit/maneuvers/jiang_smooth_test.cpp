@@ -386,3 +386,29 @@ TEST(JiangSmooth, UTurnRoundAWallTipWhereTheGridPathHugsIt)
   EXPECT_EQ(r.path.cusps(), 0) << describe(r);
   EXPECT_EQ(countKind(r, TransferKind::Reversal), 0) << describe(r);
 }
+
+TEST(JiangSmooth, GoalApproachedAlongItsHeadingFromItsClearance)
+{
+  // bench_maneuvers' U-turn at 1 cm with the planner's holonomic path (it hugs the tip in 1 cm
+  // steps). The configurations on the path alone give 11.1 m (the bend off the tip meets the goal
+  // itself); one laid 2 m behind the goal along its heading takes the bend into the goal's line
+  // and a straight in: 10.1 m, still forward only.
+  OccupancyGrid g = t::freeGrid(8.0, 8.0, 0.01);
+  fillRect(g, 3.8, 0.0, 4.2, 5.2);
+  const Waypoints holonomic{{2, 1.5},      {3.595, 5.29}, {3.605, 5.31}, {3.635, 5.35}, {3.645, 5.36},
+                            {3.685, 5.39}, {3.705, 5.4},  {3.735, 5.41}, {3.795, 5.42}, {4, 5.425},
+                            {4.205, 5.42}, {4.265, 5.41}, {4.295, 5.4},  {4.315, 5.39}, {4.355, 5.36},
+                            {4.365, 5.35}, {4.395, 5.31}, {4.405, 5.29}, {6, 1.5}};
+  const Pose2 start{2.0, 1.5, M_PI / 2}, goal{6.0, 1.5, -M_PI / 2};
+  const auto r = smoothChecked(g, start, goal, {holonomic});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.path.cusps(), 0) << describe(r);
+  EXPECT_LT(r.path.lengthM(), 10.5) << describe(r);
+  const auto& q = r.report.configurations;
+  ASSERT_GE(q.size(), 3u);
+  const Pose2& before = q[q.size() - 2].pose;
+  EXPECT_NEAR(before.x_m, goal.x_m, 1e-9) << describe(r);
+  EXPECT_GT(before.y_m, goal.y_m + 0.2) << describe(r);
+  EXPECT_NEAR(wrapAngle(before.yaw_rad - goal.yaw_rad), 0.0, 1e-9) << describe(r);
+  EXPECT_EQ(r.report.transfers.back().kind, TransferKind::Direct) << describe(r);
+}
