@@ -463,7 +463,7 @@ teleop::Decision OperatorConsoleNode::requestSweep()
         sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
         publishProgressText(state == actionlib::SimpleClientGoalState::SUCCEEDED ? "sweep done"
                                                                                  : "sweep " + state.toString());
-        publishStatus("sweep " + state.toString() + (why.empty() ? "" : ": " + why));
+        publishStatus(teleop::sweepOutcomeText(state.toString(), why));
       },
       actionlib::SimpleActionClient<rover_turn_assist::SweepAction>::SimpleActiveCallback(),
       [this](const rover_turn_assist::SweepFeedbackConstPtr& f) {

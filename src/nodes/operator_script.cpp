@@ -14,6 +14,7 @@
 #include "rover_turn_assist/PlanManeuver.h"
 #include "rover_turn_assist/SweepInfo.h"
 #include "rover_turn_assist/ros_io/geometry.h"
+#include "rover_turn_assist/teleop/console_logic.h"
 
 namespace rover_turn_assist::nodes
 {
@@ -141,6 +142,8 @@ OperatorScript::OperatorScript(ros::NodeHandle nh, teleop::MissionOptions option
         std::lock_guard<std::mutex> lock(mutex_);
         status_ = *m;
         have_status_ = true;
+        if (teleop::isSweepFailure(m->message))
+          last_sweep_failure_ = {m->header.stamp, m->message};
       }));
 }
 
@@ -239,9 +242,14 @@ MissionReport OperatorScript::run()
             return fail("operator_console_node does not listen on " + command_pub_.getTopic());
           requested = ros::Time::now();
           command("sweep");
-          if (!wait_new(last_sweep_, requested))
-            return fail("no sweep finished (urg_tilt_scan_node / c167_bridge_node)");
-          return std::string("sweep done");
+          // The console's report of a failed sweep ends the stage at once, with its reason.
+          const bool ended = waitFor([&] { return last_sweep_ > requested || last_sweep_failure_.first >= requested; });
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (last_sweep_ > requested)
+            return std::string("sweep done");
+          if (ended)
+            return fail("console: " + last_sweep_failure_.second);
+          return fail("no sweep finished (urg_tilt_scan_node / c167_bridge_node)");
         }))
       return false;
     if (!stage(report, prefix + "cloud", [&] {

@@ -135,4 +135,16 @@ std::string sweepProgressText(std::uint32_t scans_done, std::uint32_t scans_expe
   return "sweep " + std::to_string(scans_done) + "/" + std::to_string(scans_expected) + ", " +
          std::to_string(static_cast<int>(std::lround(fraction * 100.0))) + " %";
 }
+
+std::string sweepOutcomeText(const std::string& state, const std::string& why)
+{
+  return "sweep " + state + (why.empty() ? "" : ": " + why);
+}
+
+bool isSweepFailure(const std::string& status_message)
+{
+  const auto starts = [&](const std::string& prefix) { return status_message.rfind(prefix, 0) == 0; };
+  return starts("sweep request failed") || starts("sweep ABORTED") || starts("sweep PREEMPTED") ||
+         starts("sweep REJECTED") || starts("sweep RECALLED") || starts("sweep LOST");
+}
 }  // namespace rover_turn_assist::teleop

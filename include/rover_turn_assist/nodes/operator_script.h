@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rover_turn_assist/Maneuver.h"
@@ -88,6 +89,7 @@ private:
   std::vector<rover_turn_assist::ManeuverRefusal> refusals_;  ///< since start, oldest first
   rover_turn_assist::OperatorStatus status_;
   bool have_status_ = false;
+  std::pair<ros::Time, std::string> last_sweep_failure_;  ///< the console's last "sweep <failed>" status
   ros::WallTime mission_start_;
   // Last, so they go first: unsubscribing waits for a callback in flight, which still finds the
   // state above (the spinner outlives the script).

@@ -98,4 +98,9 @@ double remainingS(double progress, double duration_s);
 
 /// "sweep 23/51, 45 %": scans of a tilt sweep published so far of those it takes.
 std::string sweepProgressText(std::uint32_t scans_done, std::uint32_t scans_expected);
+/// The console's status line when a sweep ends: "sweep SUCCEEDED", "sweep ABORTED: <why>", ...
+/// @param state actionlib's terminal state name (SUCCEEDED, ABORTED, PREEMPTED, REJECTED, ...).
+std::string sweepOutcomeText(const std::string& state, const std::string& why);
+/// Whether a console status line reports a sweep that ended without a cloud (or was never sent).
+bool isSweepFailure(const std::string& status_message);
 }  // namespace rover_turn_assist::teleop

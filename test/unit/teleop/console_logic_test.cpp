@@ -125,6 +125,23 @@ TEST(ConsoleLogic, ProgressTextIsOneBasedAndClamped)
   EXPECT_EQ(sweepProgressText(0, 0), "sweep 0/0, 0 %");
 }
 
+TEST(ConsoleLogic, ASweepThatEndedWithoutACloudIsToldApartFromProgressAndSuccess)
+{
+  using rover_turn_assist::teleop::isSweepFailure;
+  using rover_turn_assist::teleop::sweepOutcomeText;
+  EXPECT_EQ(sweepOutcomeText("ABORTED", "sweep failed (servo or laser)"),
+            "sweep ABORTED: sweep failed (servo or laser)");
+  EXPECT_EQ(sweepOutcomeText("SUCCEEDED", ""), "sweep SUCCEEDED");
+  EXPECT_TRUE(isSweepFailure(sweepOutcomeText("ABORTED", "tilt set-point refused")));
+  EXPECT_TRUE(isSweepFailure(sweepOutcomeText("PREEMPTED", "")));
+  EXPECT_TRUE(isSweepFailure(sweepOutcomeText("REJECTED", "a sweep is already running")));
+  EXPECT_TRUE(isSweepFailure("sweep request failed: the sweep action is not available"));
+  EXPECT_FALSE(isSweepFailure(sweepOutcomeText("SUCCEEDED", "")));
+  EXPECT_FALSE(isSweepFailure("sweep requested"));
+  EXPECT_FALSE(isSweepFailure(sweepProgressText(23, 51)));
+  EXPECT_FALSE(isSweepFailure("maneuver 3 ABORTED"));
+}
+
 TEST(ConsoleLogic, NewGoalWithdrawsThePreviewButNotTheRunningManeuver)
 {
   ConsoleLogic logic = manual();
