@@ -92,6 +92,7 @@ Mapper::Output Mapper::compute(const std::string& frame_id, const std::optional<
   Output out;
   out.map = grid_.toMap();
   out.map.frame_id = frame_id;
+  out.map.laser = laser;
   chain_.apply(out.map);
   const std::vector<float>& heights =
       out.map.has(layer::FILTERED) ? out.map.layer(layer::FILTERED) : out.map.layer(layer::ELEVATION);

@@ -1,9 +1,11 @@
 #pragma once
 /// @file A snapshot of the elevation map: named float32 layers on one axis-aligned grid.
+#include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,6 +94,9 @@ public:
 
   const GridGeometry& geometry() const { return geometry_; }
   std::string frame_id = "odom";
+  /// Where the laser stood for the sweep (map frame), if known: fill_gaps leaves the laser's
+  /// shadows unknown (Mapper::compute sets it from its laser argument before the chain).
+  std::optional<Eigen::Vector3d> laser;
 
   /// Add a layer filled with fill, or reset an existing one to fill. @return the layer; the
   /// reference stays valid when more layers are added.

@@ -50,8 +50,9 @@ public:
   };
   /// Snapshot (with layer::KNOWLEDGE: MEASURED where the grid holds points, else NEVER_SEEN),
   /// filter and classify; with the robot's pose (in frame_id) the configured assumed-free areas
-  /// are placed there; with the laser origin of the sweep (boundingLaserOrigin) the shadows are
-  /// classified and bounded (classifyShadows) before traversability. @throw DataError if a
+  /// are placed there; with the laser origin of the sweep (boundingLaserOrigin) the chain's
+  /// fill_gaps leaves the shadows unknown (ElevationMap::laser) and they are classified and
+  /// bounded (classifyShadows) before traversability. @throw DataError if a
   /// filter lacks a layer.
   Output compute(const std::string& frame_id, const std::optional<RobotPose>& robot = std::nullopt,
                  const std::optional<Eigen::Vector3d>& laser = std::nullopt) const;

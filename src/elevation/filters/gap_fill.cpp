@@ -6,6 +6,8 @@
 #include <string>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/elevation/shadow.h"
+#include "../window_ops.h"
 
 namespace rover_turn_assist::elevation
 {
@@ -69,17 +71,35 @@ void forEachGap(const GridGeometry& g, const std::vector<float>& in, double max_
 }
 }  // namespace
 
-void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, double max_gap_m, double max_difference_m,
-                  std::vector<float>& out)
+void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, const GapFillLimits& limits,
+                  const std::vector<std::uint8_t>& shadow, std::vector<float>& out)
 {
   if (in.size() != g.cells())
     throw DataError("fill_gaps: " + std::to_string(in.size()) + " heights for " + std::to_string(g.cells()) + " cells");
+  if (!shadow.empty() && shadow.size() != g.cells())
+    throw DataError("fill_gaps: shadow mask of " + std::to_string(shadow.size()) + " cells for " +
+                    std::to_string(g.cells()));
   out = in;
+  // An edge beside a cell: the known heights within the window around it span more than a step
+  // (NaN is ignored; a window without known cells spans -inf).
+  const int r = static_cast<int>(std::floor(limits.edge_window_m / g.resolution_m + 1e-9));
+  std::vector<float> lowest, negated(in.size()), highest;
+  detail::windowMin(in, g.width, g.height, r, lowest);
+  std::transform(in.begin(), in.end(), negated.begin(), [](float v) { return -v; });
+  detail::windowMin(negated, g.width, g.height, r, highest);
+  auto atEdge = [&](std::size_t c) { return -highest[c] - lowest[c] > limits.max_difference_m; };
+  const double tan_slope = std::tan(limits.max_slope_rad);
   // Shortest bracketing gap found so far per cell [m]; the value it interpolates is in out.
   std::vector<float> best(in.size(), std::numeric_limits<float>::infinity());
-  forEachGap(g, in, max_gap_m, [&](std::size_t first, long delta, int steps, float span, float v0, float v) {
-    if (std::fabs(v - v0) > max_difference_m)
-      return;
+  forEachGap(g, in, limits.max_gap_m, [&](std::size_t first, long delta, int steps, float span, float v0, float v) {
+    if (std::fabs(v - v0) > std::min(limits.max_difference_m, span * tan_slope))
+      return;  // a step, or a ramp down an object's face
+    for (int k = 0; k <= steps; ++k)
+    {
+      const std::size_t c = first + static_cast<std::size_t>(k * delta);
+      if (atEdge(c) || (!shadow.empty() && shadow[c]))
+        return;
+    }
     for (int k = 1; k < steps; ++k)
     {
       const std::size_t c = first + static_cast<std::size_t>(k * delta);
@@ -90,6 +110,45 @@ void fillScanGaps(const GridGeometry& g, const std::vector<float>& in, double ma
       }
     }
   });
+}
+
+std::vector<std::uint8_t> shadowCells(const ElevationMap& map, const std::vector<float>& in,
+                                      const Eigen::Vector3d& laser, double min_occluder_m)
+{
+  const GridGeometry& g = map.geometry();
+  if (in.size() != g.cells())
+    throw DataError("fill_gaps: " + std::to_string(in.size()) + " heights for " + std::to_string(g.cells()) + " cells");
+  // The shadow stage's own rule on these heights: its rays, horizon and far edges.
+  ElevationMap view(g);
+  view.add(layer::ELEVATION, std::vector<float>(in));
+  if (map.has(layer::MAX))
+    view.add(layer::MAX, std::vector<float>(map.layer(layer::MAX)));
+  // Measured as the mapper labels it: points of this sweep, not a remembered or driven-over cell
+  // (the fused grid's knowledge layer), which is no evidence of where a ray went.
+  const std::vector<float>& count = map.layer(layer::COUNT);
+  const std::vector<float>* kept = map.has(layer::KNOWLEDGE) ? &map.layer(layer::KNOWLEDGE) : nullptr;
+  std::vector<float>& knowledge = view.add(layer::KNOWLEDGE, static_cast<float>(Knowledge::NEVER_SEEN));
+  for (std::size_t i = 0; i < knowledge.size(); ++i)
+    if (count[i] > 0.0f && std::isfinite(in[i]) &&
+        !(kept && ((*kept)[i] == static_cast<float>(Knowledge::REMEMBERED) ||
+                   (*kept)[i] == static_cast<float>(Knowledge::DRIVEN_OVER))))
+      knowledge[i] = static_cast<float>(Knowledge::MEASURED);
+  ShadowConfig config;
+  config.min_occluder_m = min_occluder_m;
+  classifyShadows(view, laser, config);
+  // A ray crosses a cell within half a cell of its centre, so a shadow's side is known to a cell:
+  // its 8-neighbours count as shadow too (-1 marks a shadow cell for the window minimum).
+  std::vector<float> marked(g.cells()), grown;
+  for (std::size_t i = 0; i < marked.size(); ++i)
+    marked[i] = knowledge[i] == static_cast<float>(Knowledge::SHADOWED) ||
+                        knowledge[i] == static_cast<float>(Knowledge::BOUNDED)
+                    ? -1.0f
+                    : 0.0f;
+  detail::windowMin(marked, g.width, g.height, 1, grown);
+  std::vector<std::uint8_t> shadow(g.cells(), 0);
+  for (std::size_t i = 0; i < shadow.size(); ++i)
+    shadow[i] = grown[i] < 0.0f && !std::isfinite(in[i]);
+  return shadow;
 }
 
 std::vector<float> knowledgeLayer(const GridGeometry& g, const std::vector<float>& count,
@@ -131,18 +190,23 @@ class FillGapsFilter : public MapFilter
 public:
   void configure(const ParamMap& p) override
   {
-    p.requireOnly({"max_gap_m", "max_height_difference_m"});
-    max_gap_m_ = p.getDouble("max_gap_m", 0.15, 1e-6, 10.0);
-    max_difference_m_ = p.getDouble("max_height_difference_m", 0.05, 0.0, 10.0);
+    p.requireOnly({"max_gap_m", "max_height_difference_m", "max_slope_rad", "edge_window_m", "min_occluder_m"});
+    limits_.max_gap_m = p.getDouble("max_gap_m", 0.15, 1e-6, 10.0);
+    limits_.max_difference_m = p.getDouble("max_height_difference_m", 0.05, 0.0, 10.0);
+    limits_.max_slope_rad = p.getDouble("max_slope_rad", 0.8, 0.0, 1.5);
+    limits_.edge_window_m = p.getDouble("edge_window_m", 0.05, 0.0, 1.0);
+    min_occluder_m_ = p.getDouble("min_occluder_m", 0.05, 0.0, 10.0);
   }
   void apply(const ElevationMap& map, const std::vector<float>& in, std::vector<float>& out) const override
   {
-    fillScanGaps(map.geometry(), in, max_gap_m_, max_difference_m_, out);
+    const std::vector<std::uint8_t> shadow =
+        map.laser ? shadowCells(map, in, *map.laser, min_occluder_m_) : std::vector<std::uint8_t>();
+    fillScanGaps(map.geometry(), in, limits_, shadow, out);
   }
 
 private:
-  double max_gap_m_ = 0.15;
-  double max_difference_m_ = 0.05;
+  GapFillLimits limits_;
+  double min_occluder_m_ = 0.05;
 };
 }  // namespace
 

@@ -10,6 +10,7 @@
 
 #include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/mapper.h"
+#include "rover_turn_assist/elevation/shadow.h"
 #include "rover_turn_assist/sim/laser_model.h"
 #include "rover_turn_assist/sim/world.h"
 
@@ -31,7 +32,9 @@ struct Coverage
 
 /// One sweep from tilt_min to tilt_max: stop_and_scan holds each tilt for a whole scan; continuous
 /// moves the tilt at step_rad per scan period while the sensor streams (every step at its own tilt).
-Coverage sweepCoverage(const std::string& scene, const sim::Pose2& pose, double step_rad, bool continuous)
+/// The 8 m map is centred map_ahead_m ahead of the rover (along x).
+Coverage sweepCoverage(const std::string& scene, const sim::Pose2& pose, double step_rad, bool continuous,
+                       double map_ahead_m = 0.0)
 {
   const auto vehicle = common::vehicleGeometryFromUrdfFile(SRC + "/urdf/outdoor_merlin.urdf");
   const auto world = sim::World::load(scene, vehicle);
@@ -65,10 +68,12 @@ Coverage sweepCoverage(const std::string& scene, const sim::Pose2& pose, double 
     }
   }
   MapperConfig config = loadMapperConfigFile(SRC + "/config/outdoor_merlin.yaml", vehicle);
-  Mapper mapper(config, FilterChain(loadFilterChainFile(SRC + "/config/elevation_filters.yaml")), pose.x_m, pose.y_m);
+  Mapper mapper(config, FilterChain(loadFilterChainFile(SRC + "/config/elevation_filters.yaml")),
+                pose.x_m + map_ahead_m, pose.y_m);
   mapper.integrate(pts);
   Coverage c;
-  c.out = mapper.compute("odom");
+  // From the laser origin as the node takes it: fill_gaps and the shadow stage see the shadows.
+  c.out = mapper.compute("odom", std::nullopt, boundingLaserOrigin(vehicle, world->baseTransform(pose)));
   const Eigen::Vector3d laser = model.laserInWorld(pose, 0.0).translation();
   const auto& grid = c.out.traversability;
   const GridGeometry& g = c.out.map.geometry();
@@ -127,15 +132,18 @@ TEST(Coverage, DefaultSweepKnowsNinetyPercentOfTheGroundInEveryBandOutToThreeMet
   EXPECT_LT(stop.band[2], 0.6) << "1 deg lines lie 16-40 cm apart at 2-3 m: not all of it can be filled";
 }
 
-// Filling between scan lines must not hide a 10 cm cube 2.5 m away: lines every 8 cm hit its top
-// and face, and its edges are steps fill_gaps does not bridge. (Measured: 28 of its 36 inner
-// cells lethal, the others unknown.)
+// Filling between scan lines must not hide a 10 cm cube 2.5 m away: lines every 8 cm on the floor
+// (11 cm on its top) hit its top and face; fill_gaps leaves the top between them unknown (an
+// obstacle to the planner) and every cell of the top a line hit is lethal. (Measured: 3 of its 36
+// inner cells hit, all lethal, the others unknown; before fill_gaps refused edges it filled the
+// top, 28 lethal.)
 TEST(Coverage, FillingKeepsATenCentimetreCubeAtTwoAndAHalfMetresLethal)
 {
   const Coverage c = sweepCoverage(SRC + "/test/data/scenes/box_at_2_5m.yaml", {0, 0, 0}, 0.25 * DEG, true);
   const auto& grid = c.out.traversability;
   const GridGeometry& g = c.out.map.geometry();
-  int inside = 0, lethal = 0, free = 0;
+  const auto& count = c.out.map.layer(layer::COUNT);
+  int inside = 0, measured = 0, lethal = 0, free = 0;
   for (int cy = 0; cy < g.height; ++cy)
     for (int cx = 0; cx < g.width; ++cx)
     {
@@ -143,14 +151,62 @@ TEST(Coverage, FillingKeepsATenCentimetreCubeAtTwoAndAHalfMetresLethal)
       if (std::fabs(x - 2.95) > 0.03 || std::fabs(y - 0.3) > 0.03)
         continue;  // 2 cm inside the cube's faces
       ++inside;
-      const std::int8_t v = grid.data[static_cast<std::size_t>(cy) * g.width + cx];
-      lethal += v == common::OccupancyGrid::LETHAL;
+      const std::size_t i = static_cast<std::size_t>(cy) * g.width + cx;
+      const std::int8_t v = grid.data[i];
+      measured += count[i] > 0.0f;
+      lethal += count[i] > 0.0f && v == common::OccupancyGrid::LETHAL;
       free += v != common::OccupancyGrid::LETHAL && v != common::OccupancyGrid::UNKNOWN;
     }
   ASSERT_GT(inside, 0);
-  // The top's cells the lines missed stay unknown (an obstacle to the planner), never free.
+  std::printf("cube: %d inner cells, %d measured, %d of them lethal, %d free\n", inside, measured, lethal, free);
   EXPECT_EQ(free, 0) << free << " of " << inside << " cells of the cube free";
-  EXPECT_GE(lethal, 0.6 * inside) << lethal << " of " << inside << " cells of the cube lethal";
+  ASSERT_GT(measured, 0) << "no line hit the cube's top";
+  EXPECT_EQ(lethal, measured) << "cells of the cube's top the lines hit";
+}
+
+// Around the same cube nothing is interpolated where filling would invent ground: not its top (a
+// line or two hit it, beside its edges), not its shadow (the cells the cube hides from the laser,
+// by rover_sim's ray caster), not the ramp a gap from its top or face down to the floor would
+// make (the ring 3 cm around its footprint, outside the shadow). The map reaches 1.5 m beyond
+// the shadow's end (3.6 m from the laser): a shadow that runs off the map is not found.
+TEST(Coverage, FillingInterpolatesNeitherTheCubesTopNorItsShadowNorARamp)
+{
+  const std::string scene = SRC + "/test/data/scenes/box_at_2_5m.yaml";
+  const Coverage c = sweepCoverage(scene, {0, 0, 0}, 0.25 * DEG, true, 1.5);
+  const auto vehicle = common::vehicleGeometryFromUrdfFile(SRC + "/urdf/outdoor_merlin.urdf");
+  const auto world = sim::World::load(scene, vehicle);
+  const Eigen::Vector3d laser = boundingLaserOrigin(vehicle, world->baseTransform({0, 0, 0}));
+  const auto& k = c.out.map.layer(layer::KNOWLEDGE);
+  const GridGeometry& g = c.out.map.geometry();
+  const char* names[3] = {"top", "shadow", "ramp"};
+  int cells[3] = {0, 0, 0}, interpolated[3] = {0, 0, 0}, measured[3] = {0, 0, 0};
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const double x = g.cellCenterX(cx), y = g.cellCenterY(cy);
+      if (x < 2.85 || x > 4.0 || std::fabs(y - 0.3) > 0.4)
+        continue;
+      const double out = std::max(std::fabs(x - 2.95), std::fabs(y - 0.3)) - 0.05;  // outside the footprint [m]
+      const Eigen::Vector3d ground(x, y, 0.0);
+      double incidence;
+      const double hit = world->castRay(laser, ground - laser, 10.0, incidence);
+      const bool hidden = out > 0.0 && hit < (ground - laser).norm() - 0.01;
+      const int what = out <= 0.0 ? 0 : hidden ? 1 : out <= 0.03 ? 2 : -1;
+      if (what < 0)
+        continue;
+      const float v = k[static_cast<std::size_t>(cy) * g.width + cx];
+      ++cells[what];
+      interpolated[what] += v == static_cast<float>(Knowledge::INTERPOLATED);
+      measured[what] += v == static_cast<float>(Knowledge::MEASURED);
+    }
+  for (int w = 0; w < 3; ++w)
+  {
+    std::printf("cube %-6s %4d cells, %4d measured, %d interpolated\n", names[w], cells[w], measured[w],
+                interpolated[w]);
+    ASSERT_GT(cells[w], 0) << names[w];
+    EXPECT_EQ(interpolated[w], 0) << names[w];
+  }
+  EXPECT_GT(measured[0], 0) << "the lines hit the top";
 }
 
 // The knowledge layer tells measured from interpolated cells, and marks the ground between 1 deg
