@@ -14,6 +14,8 @@
   <arg name="max_terrain_error_m"/>
   <arg name="min_box_tops"/>
   <arg name="min_heights"/>
+  <arg name="max_face_error_m" default="0.02" doc="faces: median and 90th percentile of |offset|"/>
+  <arg name="min_faces"/>
   <arg name="urg_link" value="/tmp/$(anon acc_urg)"/>
   <arg name="c167_link" value="/tmp/$(anon acc_c167)"/>
   <param name="robot_description" textfile="$(find rover_turn_assist)/urdf/outdoor_merlin.urdf"/>
@@ -46,5 +48,7 @@
     <param name="max_terrain_error_m" value="$(arg max_terrain_error_m)"/>
     <param name="min_box_tops" value="$(arg min_box_tops)"/>
     <param name="min_heights" value="$(arg min_heights)"/>
+    <param name="max_face_error_m" value="$(arg max_face_error_m)"/>
+    <param name="min_faces" value="$(arg min_faces)"/>
   </test>
 </launch>

@@ -1,7 +1,8 @@
 // sweep_accuracy_*.test: the same sweep (tilt range and scan-line spacing) in stop_and_scan and in
 // continuous mode through the whole chain in rover_sim (URG and servo emulators, drivers, cloud
-// assembler, mapper), each map compared with the scene's exact geometry: box tops, rock heights
-// and open terrain must be as accurate moving as stopping (issue 16). Each sweep replaces the map.
+// assembler, mapper), each map compared with the scene's exact geometry: box tops, rock heights,
+// open terrain and the objects' faces (walls not smeared) must be as accurate moving as stopping
+// (issue 16). Each sweep replaces the map.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -29,6 +30,16 @@ constexpr std::size_t MIN_TOP_CELLS = 30;
 // An object whose highest point seen stopping is this far below its top showed only its foot
 // (hidden or too far): no height to compare.
 constexpr double TOP_SEEN_M = 0.05;
+// Faces: lines across each face seen from the start, every FACE_LINE_STEP_M along it and
+// FACE_CORNER_M clear of its corners (a box) or within FACE_ARC_RAD of the direction to the rover
+// (a cylinder), searched from FACE_SEARCH_M outside to as far inside; a face counts when at least
+// MIN_FACE_LINES lines find it.
+constexpr double FACE_LINE_STEP_M = 0.01;
+constexpr double FACE_CORNER_M = 0.03;
+constexpr double FACE_ARC_RAD = 50.0 * M_PI / 180.0;
+constexpr double FACE_SEARCH_M = 0.10;
+constexpr double FACE_VISIBLE_COS = 0.5;  // a box face whose normal is within 60 deg of the rover
+constexpr std::size_t MIN_FACE_LINES = 10;
 
 double median(std::vector<double> v)
 {
@@ -46,6 +57,11 @@ struct Accuracy
   std::map<std::string, double> distance_m;      // box or cylinder: from the rover's start
   double terrain_median_m = NAN, terrain_p95_m = NAN;
   std::size_t terrain_cells = 0;
+  // Face ("block_b +x", "rock_1"): where the map puts it against the scene, over its lines: median
+  // and 90th percentile of |offset| (offset: the first cell along the line, from outside, holding
+  // a point above half the object's height over the ground; its centre's distance from the true
+  // face, positive outside).
+  std::map<std::string, double> face_median_m, face_p90_m;
 };
 
 const std::vector<float>* layer(const rover_turn_assist::ElevationMap& m, const std::string& name)
@@ -168,7 +184,101 @@ protected:
       std::printf("%-13s terrain  %zu cells, median error %.4f m, 95 %% %.4f m\n", mode, a.terrain_cells,
                   a.terrain_median_m, a.terrain_p95_m);
     }
+    faces(m, mode, a);
     return a;
+  }
+
+  /// The faces of the scene's boxes and cylinders as the map shows them (Accuracy::face_*).
+  void faces(const rover_turn_assist::ElevationMap& m, const char* mode, Accuracy& a) const
+  {
+    const auto* highest = layer(m, "max");
+    const auto* count = layer(m, "count");
+    if (!highest || !count)
+      return;
+    const double c0 = std::cos(yaw0_), s0 = std::sin(yaw0_);
+    // The highest point of the measured cell under a world point, NaN if none.
+    auto highestAt = [&](double x, double y, double& cell_x, double& cell_y) -> double {
+      const double ox = c0 * (x - x0_) + s0 * (y - y0_), oy = -s0 * (x - x0_) + c0 * (y - y0_);
+      const long cx = static_cast<long>(std::floor((ox - m.origin.position.x) / m.resolution_m));
+      const long cy = static_cast<long>(std::floor((oy - m.origin.position.y) / m.resolution_m));
+      if (cx < 0 || cy < 0 || cx >= static_cast<long>(m.width) || cy >= static_cast<long>(m.height))
+        return NAN;
+      const std::size_t i = static_cast<std::size_t>(cy) * m.width + cx;
+      const double cox = m.origin.position.x + (cx + 0.5) * m.resolution_m;
+      const double coy = m.origin.position.y + (cy + 0.5) * m.resolution_m;
+      cell_x = x0_ + c0 * cox - s0 * coy;
+      cell_y = y0_ + s0 * cox + c0 * coy;
+      return (*count)[i] > 0.0f ? static_cast<double>((*highest)[i]) : NAN;
+    };
+    // One line through face point (qx, qy) along the outward normal (nx, ny); false if no cell
+    // on it shows the face.
+    auto offsetOnLine = [&](double qx, double qy, double nx, double ny, double top, double& offset) {
+      const double above = world_->groundHeight(qx + nx * FACE_SEARCH_M, qy + ny * FACE_SEARCH_M);
+      const double threshold = above + 0.5 * (top - above);
+      for (double t = FACE_SEARCH_M; t >= -FACE_SEARCH_M; t -= 0.2 * m.resolution_m)
+      {
+        double cx = 0, cy = 0;
+        const double z = highestAt(qx + nx * t, qy + ny * t, cx, cy);
+        if (std::isfinite(z) && z > threshold)
+        {
+          offset = nx * (cx - qx) + ny * (cy - qy);
+          return true;
+        }
+      }
+      return false;
+    };
+    auto record = [&](const std::string& name, std::vector<double>& offsets) {
+      if (offsets.size() < MIN_FACE_LINES)
+        return;
+      for (double& o : offsets)
+        o = std::fabs(o);
+      std::sort(offsets.begin(), offsets.end());
+      a.face_median_m[name] = offsets[offsets.size() / 2];
+      a.face_p90_m[name] = offsets[offsets.size() * 9 / 10];
+      std::printf("%-13s face     %-13s %3zu lines, |offset| median %.4f m, 90 %% %.4f m\n", mode, name.c_str(),
+                  offsets.size(), a.face_median_m[name], a.face_p90_m[name]);
+    };
+    for (const auto& b : world_->scene().boxes)
+    {
+      const double cb = std::cos(b.yaw_rad), sb = std::sin(b.yaw_rad);
+      const struct
+      {
+        const char* side;
+        double nx, ny, half_depth, half_length;
+      } sides[4] = {{"+x", cb, sb, b.size_x_m / 2, b.size_y_m / 2},
+                    {"-x", -cb, -sb, b.size_x_m / 2, b.size_y_m / 2},
+                    {"+y", -sb, cb, b.size_y_m / 2, b.size_x_m / 2},
+                    {"-y", sb, -cb, b.size_y_m / 2, b.size_x_m / 2}};
+      for (const auto& f : sides)
+      {
+        const double fx = b.center_x_m + f.nx * f.half_depth, fy = b.center_y_m + f.ny * f.half_depth;
+        const double to_rover = std::hypot(x0_ - fx, y0_ - fy);
+        if ((f.nx * (x0_ - fx) + f.ny * (y0_ - fy)) / to_rover < FACE_VISIBLE_COS)
+          continue;
+        std::vector<double> offsets;
+        for (double t = -f.half_length + FACE_CORNER_M; t <= f.half_length - FACE_CORNER_M; t += FACE_LINE_STEP_M)
+        {
+          double o = 0;
+          if (offsetOnLine(fx - f.ny * t, fy + f.nx * t, f.nx, f.ny, b.z_base_m + b.size_z_m, o))
+            offsets.push_back(o);
+        }
+        record(b.name + " " + f.side, offsets);
+      }
+    }
+    for (const auto& c : world_->scene().cylinders)
+    {
+      const double facing = std::atan2(y0_ - c.center_y_m, x0_ - c.center_x_m);
+      std::vector<double> offsets;
+      for (double phi = facing - FACE_ARC_RAD; phi <= facing + FACE_ARC_RAD; phi += FACE_LINE_STEP_M / c.radius_m)
+      {
+        const double nx = std::cos(phi), ny = std::sin(phi);
+        double o = 0;
+        if (offsetOnLine(c.center_x_m + c.radius_m * nx, c.center_y_m + c.radius_m * ny, nx, ny,
+                         c.z_base_m + c.height_m, o))
+          offsets.push_back(o);
+      }
+      record(c.name, offsets);
+    }
   }
 
   static void updateHighest(Accuracy& a, const std::string& name, double top, float seen, double distance_m)
@@ -236,9 +346,23 @@ TEST_F(SweepAccuracy, ContinuousAsAccurateAsStopAndScan)
   EXPECT_LE(stop.terrain_p95_m, max_terrain);
   EXPECT_LE(moving.terrain_p95_m, max_terrain);
   EXPECT_LE(moving.terrain_median_m, stop.terrain_median_m + 0.002);
-  int min_tops = 0, min_heights = 0;
+  // Faces: every face seen stopping is seen moving, where it is within the bound (walls not
+  // smeared by the moving tilt): the median and the 90th percentile of its lines.
+  double max_face = 0;
+  ASSERT_TRUE(pnh.getParam("max_face_error_m", max_face));
+  for (const auto& [name, e] : stop.face_median_m)
+  {
+    EXPECT_LE(e, max_face) << name << " stop_and_scan";
+    EXPECT_LE(stop.face_p90_m.at(name), max_face) << name << " stop_and_scan";
+    ASSERT_TRUE(moving.face_median_m.count(name)) << name << ": face seen stopping, not moving";
+    EXPECT_LE(moving.face_median_m.at(name), max_face) << name << " continuous";
+    EXPECT_LE(moving.face_p90_m.at(name), max_face) << name << " continuous";
+  }
+  int min_tops = 0, min_heights = 0, min_faces = 0;
   pnh.param("min_box_tops", min_tops, 0);
   pnh.param("min_heights", min_heights, 0);
+  pnh.param("min_faces", min_faces, 0);
+  EXPECT_GE(static_cast<int>(stop.face_median_m.size()), min_faces);
   EXPECT_GE(static_cast<int>(stop.top_error_m.size()), min_tops);
   EXPECT_GE(static_cast<int>(heights), min_heights);
 }
