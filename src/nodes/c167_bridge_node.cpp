@@ -12,13 +12,11 @@
 #include <future>
 #include <limits>
 #include <optional>
-#include <sstream>
 
 #include "rover_turn_assist/base_protocol/odometry_covariance.h"
 #include "rover_turn_assist/base_protocol/twist_command.h"
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/serial_port.h"
-#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/ros_io/geometry.h"
 #include "rover_turn_assist/ros_io/maneuver.h"
@@ -32,19 +30,6 @@ namespace
 double steadyNowS()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// (lo, hi]: a zero limit, period or timeout is refused too.
-void requireAboveUpTo(double value, double lo, double hi, const std::string& key, const std::string& unit)
-{
-  const std::string name = "parameter ~" + key;
-  common::requireRange(value, lo, hi, name, unit);
-  if (value <= lo)
-  {
-    std::ostringstream s;
-    s << name << " = " << value << " must be > " << lo << " " << unit;
-    throw ConfigError(s.str());
-  }
 }
 
 // Where this node leaves its odometry for a restarted process (same ROS master, same C167 power
@@ -107,30 +92,6 @@ C167BridgeConfig readConfig(const ros::NodeHandle& pnh, const common::VehicleGeo
     c.max_steering_rad = c.urdf_max_steering_rad;
   c.validate();
   return c;
-}
-
-void C167BridgeConfig::validate() const
-{
-  if (port.empty())
-    throw ConfigError("parameter ~port is empty");
-  if (!common::SerialPort::isSupportedBaud(baud))
-    throw ConfigError("parameter ~baud = " + std::to_string(baud) + " is not a supported rate (9600 .. 921600)");
-  // 1.0 m/s is far above anything the rover may do near obstacles; a larger value is a typo.
-  requireAboveUpTo(max_speed_mps, 0.0, 1.0, "max_speed_mps", "m/s");
-  requireAboveUpTo(max_reverse_speed_mps, 0.0, 1.0, "max_reverse_speed_mps", "m/s");
-  requireAboveUpTo(max_steering_rad, 0.0, urdf_max_steering_rad, "max_steering_rad", "rad");
-  requireAboveUpTo(maneuver_speed_mps, 0.0, max_speed_mps, "maneuver_speed_mps", "m/s");
-  requireAboveUpTo(cmd_timeout_s, 0.0, 10.0, "cmd_timeout_s", "s");
-  // The C167 watchdog is 0.3 s: two heartbeats must fit into it.
-  requireAboveUpTo(heartbeat_period_s, 0.0, 0.15, "heartbeat_period_s", "s");
-  requireAboveUpTo(telemetry_timeout_s, 0.05, 10.0, "telemetry_timeout_s", "s");
-  requireAboveUpTo(reconnect_period_s, 0.0, 60.0, "reconnect_period_s", "s");
-  requireAboveUpTo(handshake_timeout_s, 0.0, 10.0, "handshake_timeout_s", "s");
-  requireAboveUpTo(command_timeout_s, 0.0, 2.0, "command_timeout_s", "s");
-  requireAboveUpTo(tilt_tolerance_rad, 0.0, 0.2, "tilt_tolerance_rad", "rad");
-  requireAboveUpTo(tilt_timeout_s, 0.0, 60.0, "tilt_timeout_s", "s");
-  if (odom_frame.empty() || base_frame.empty() || odom_frame == base_frame)
-    throw ConfigError("parameters ~odom_frame and ~base_frame must be distinct and non-empty");
 }
 
 C167BridgeNode::C167BridgeNode(ros::NodeHandle nh, ros::NodeHandle pnh)
@@ -648,7 +609,7 @@ bool C167BridgeNode::onSetTilt(rover_turn_assist::SetTilt::Request& req, rover_t
   std::future<std::string> outcome = reply->get_future();
   const double angle = req.angle_rad;
   const double timeout = config_.command_timeout_s;
-  post([reply, angle, timeout](bp::C167Device* dev) {
+  post([this, reply, angle, timeout](bp::C167Device* dev) {
     if (!dev)
     {
       reply->set_value("C167 link is down");
@@ -658,6 +619,16 @@ bool C167BridgeNode::onSetTilt(rover_turn_assist::SetTilt::Request& req, rover_t
     {
       const auto nack = dev->request(bp::Servo{angle}, timeout);
       reply->set_value(nack ? "C167 refused SERVO: " + bp::nackReasonName(nack->reason) : "");
+    }
+    catch (const TimeoutError& e)
+    {
+      // A set-point moves only the laser and a repeat replaces it, so a late reply (a stalled
+      // host or device) fails this request alone; the link is judged by its telemetry
+      // (telemetry_timeout_s), as the protocol says. Ending the session here would stop joint_states
+      // for a reconnect and fail every set-point meanwhile.
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++unanswered_servo_;
+      reply->set_value(e.what());
     }
     catch (const std::exception& e)
     {
@@ -811,7 +782,8 @@ void C167BridgeNode::onGoal(const rover_turn_assist::ExecuteManeuverGoalConstPtr
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const bp::PlanarPose pose = odometry_.state().pose;
-      outcome = executor_.outcome(pose, connected_);
+      // Once the I/O thread has stopped, no ABORT can go out any more.
+      outcome = executor_.outcome(pose, connected_ && running_);
       if (!outcome)
         f = executor_.feedback(pose);
     }
@@ -888,6 +860,7 @@ void C167BridgeNode::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s
   stat.add("garbage bytes", total.garbage_bytes);
   stat.add("NACKs", total.nacks);
   stat.add("refused commands", refused_commands_);
+  stat.add("SERVO without reply", unanswered_servo_);
   stat.add("odometry glitches", odometry_.glitches());
   stat.add("odometry outages bridged", odometry_.bridgedOutages());
   stat.add("odometry fresh references", odometry_.freshReferences());

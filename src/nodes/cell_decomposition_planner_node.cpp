@@ -7,7 +7,6 @@
 
 #include "rover_turn_assist/common/errors.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
-#include "rover_turn_assist/common/validate.h"
 #include "rover_turn_assist/nodes/params.h"
 #include "rover_turn_assist/ros_io/geometry.h"
 #include "rover_turn_assist/ros_io/occupancy_grid.h"
@@ -24,7 +23,9 @@ std::uint8_t toSrvCode(planning::PlanError e)
     case planning::PlanError::StartInvalid: return PlanHolonomic::Response::START_INVALID;
     case planning::PlanError::GoalInvalid: return PlanHolonomic::Response::GOAL_INVALID;
     case planning::PlanError::StartInObstacle: return PlanHolonomic::Response::START_IN_OBSTACLE;
-    case planning::PlanError::GoalInObstacle: return PlanHolonomic::Response::GOAL_IN_OBSTACLE;
+    case planning::PlanError::GoalInObstacle:
+    // The holonomic planner never tells unseen ground apart (its unknown cells are obstacles).
+    case planning::PlanError::GoalUnknown: return PlanHolonomic::Response::GOAL_IN_OBSTACLE;
     case planning::PlanError::NoPath: return PlanHolonomic::Response::NO_PATH;
     case planning::PlanError::NoMap: return PlanHolonomic::Response::NO_MAP;
   }
@@ -56,16 +57,6 @@ visualization_msgs::Marker lineMarker(const std::string& ns, int type, double wi
   return m;
 }
 }  // namespace
-
-void PlannerNodeConfig::validate() const
-{
-  if (base_frame.empty())
-    throw ConfigError("parameter ~base_frame must not be empty");
-  common::requireRange(radius_margin_m, 0.0, 10.0, "parameter ~radius_margin_m", "m");
-  if (lethal_threshold < 1 || lethal_threshold > 100)
-    throw ConfigError("parameter ~lethal_threshold = " + std::to_string(lethal_threshold) + " must lie in [1, 100]");
-  common::requireRange(transform_timeout_s, 0.0, 10.0, "parameter ~transform_timeout_s", "s");
-}
 
 PlannerNodeConfig readConfig(const ros::NodeHandle& pnh)
 {

@@ -21,22 +21,11 @@
 #include "rover_turn_assist/SaveMap.h"
 #include "rover_turn_assist/common/vehicle_geometry.h"
 #include "rover_turn_assist/elevation/mapper.h"
+#include "rover_turn_assist/elevation/mapper_node_config.h"
 
 namespace rover_turn_assist::nodes
 {
-/// The node's own private parameters (docs/elevation.md), read by readConfig() in the node; the
-/// mapper's thresholds and the filter chain are the core's (readSettings(), also on reload_config).
-struct ElevationMapperNodeConfig
-{
-  std::string fixed_frame = "odom";
-  std::string robot_frame = "base_link";
-  bool follow_robot = true;
-  int mesh_cell_stride = 4;  ///< cells between mesh vertices, 1..100
-  std::vector<std::string> map_layers{"mean", "variance", "count", "min", "max", "filtered", "class"};
-
-  /// @throw ConfigError naming the first bad parameter.
-  void validate() const;
-};
+using elevation::ElevationMapperNodeConfig;
 
 /// Subscribes `sweep_cloud` and `odom` (ages the fused map, marks the driven path); publishes `elevation_map`, `traversability` (latched),
 /// `elevation_cloud`, `elevation_mesh`; services `save_map`, `~reload_config`; dynamic_reconfigure
@@ -97,8 +86,8 @@ private:
   std::optional<elevation::RobotPose> last_robot_;
   std::optional<Eigen::Vector3d> last_laser_;
   bool cloud_current_ = false, mesh_current_ = false;  ///< the latched view shows last_
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;         ///< sized by ~tf_cache_time_s, hence made after readConfig
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber cloud_sub_, odom_sub_;
   ros::Publisher map_pub_, trav_pub_, knowledge_pub_, cloud_pub_, mesh_pub_;
   ros::ServiceServer save_srv_, reload_srv_;
