@@ -54,7 +54,6 @@ ElevationMapperNodeConfig readConfig(const ros::NodeHandle& pnh)
 ElevationMapperNode::ElevationMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh),
     pnh_(pnh),
-    tf_listener_(tf_buffer_),
     diagnostics_(nh, pnh)
 {
   vehicle_ = vehicleFromParamServer(nh_);
