@@ -126,16 +126,20 @@ ShadowStats classifyShadows(ElevationMap& map, const Eigen::Vector3d& laser, con
           failRun();
         else
         {
-          // The ray that reached this cell passed over the run: the bound. A horizon above it
-          // (noise in the filtered heights) would mean the ray could not have come through, so
-          // the higher of the two is kept.
+          // The ray that reached this cell passed over the run: the bound. A horizon slightly
+          // above it (range noise) would mean the ray could not have come through, so the higher
+          // of the two is kept.
           const double s = std::max(slope, horizon_at_run);
           const double d0 = run.front().d;
           const bool is_shadow = zl + horizon_at_run * d0 > z + config.min_occluder_m;
           // The shadow proper ends where the horizon meets P's height; the rest of the run is the
           // gap to the next scan line. Each stretch must be one the wheels bridge.
           const double d_end = horizon_at_run < 0.0 ? std::clamp((z - zl) / horizon_at_run, d_f, d) : d;
-          const bool ok = d_end - d_f <= config.crossable_gap_m && d - d_end <= config.crossable_gap_m &&
+          // A horizon passing above P itself means the ray that reached P did not cross the
+          // horizon's cell but passed beside it (rays are a cell apart): the run lies along an
+          // occluder's edge, where the hidden cells may be on the occluder, above the line.
+          const bool beside = zl + horizon_at_run * d > z + config.min_occluder_m;
+          const bool ok = !beside && d_end - d_f <= config.crossable_gap_m && d - d_end <= config.crossable_gap_m &&
                           zl + s * d0 - std::min<double>(z_f, z) <= config.max_rise_m;
           for (const RunCell& c : run)
           {

@@ -55,7 +55,9 @@ struct ShadowStats
 /// layer::SHADOW_BOUND when every ray through it finds its run bounded: a measured cell P beyond,
 /// the shadow proper (from F to where the horizon meets P's height) and the rest of the run (the
 /// gap to the next scan line) each no longer than crossable_gap_m, and the bound at the run's
-/// first cell at most max_rise_m above the lower of F and P. Other unknown cells keep their label.
+/// first cell at most max_rise_m above the lower of F and P, and the horizon at most
+/// min_occluder_m above P (higher, the ray to P passed beside the occluder, along its edge, and
+/// the run's cells may lie on it). Other unknown cells keep their label.
 /// @throw ConfigError for a bad config, DataError if the map lacks the height or knowledge layer.
 ShadowStats classifyShadows(ElevationMap& map, const Eigen::Vector3d& laser, const ShadowConfig& config);
 }  // namespace rover_turn_assist::elevation
