@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "rover_turn_assist/elevation/config.h"
 #include "rover_turn_assist/elevation/filters.h"
 #include "rover_turn_assist/elevation/mapper.h"
 #include "rover_turn_assist/ros_io/elevation.h"
@@ -318,6 +319,21 @@ int main(int argc, char** argv)
         entry("shadow classification over 800x800 (a ray per cell at the far corner)", ms[0],
               "traversability on the same map", median(ms[1]), "<= 3 x traversability",
               std::to_string(found.shadowed) + " shadowed, " + std::to_string(found.bounded) + " bounded cells"));
+  }
+
+  // The default chain (two fill_gaps passes) with the laser origin, which makes fill_gaps refuse
+  // shadows and the shadow stage run, against the same chain without it, in turn.
+  {
+    const auto specs = loadFilterChainFile(std::string(RTA_SOURCE_DIR) + "/config/elevation_filters.yaml");
+    Mapper with(config, FilterChain(specs), g), without(config, FilterChain(specs), g);
+    with.integrate(pts);
+    without.integrate(pts);
+    const Eigen::Vector3d laser(0.45, 0.0, 0.35);
+    const auto ms =
+        timeInterleaved({[&] { with.compute("odom", std::nullopt, laser); }, [&] { without.compute("odom"); }}, 20);
+    results.push_back(entry("compute with the default chain and the laser origin (shadow-aware fill_gaps)", ms[0],
+                            "the same without the laser origin", median(ms[1]), "(no target)",
+                            "config/elevation_filters.yaml, laser at (0.45, 0, 0.35)"));
   }
 
   return bench::writeResults("elevation", results, cli->output) ? 0 : 1;

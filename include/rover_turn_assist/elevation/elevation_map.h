@@ -3,8 +3,10 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -97,6 +99,10 @@ public:
   /// Where the laser stood for the sweep (map frame), if known: fill_gaps leaves the laser's
   /// shadows unknown (Mapper::compute sets it from its laser argument before the chain).
   std::optional<Eigen::Vector3d> laser;
+  /// fill_gaps' shadow masks by min_occluder_m (shadowCells, gap_fill.h), a cache: the first pass
+  /// computes its mask (about 50 ms on 800 x 800 cells), the chain's later passes reuse it.
+  /// FilterChain::apply empties it before its first filter.
+  mutable std::map<double, std::vector<std::uint8_t>> fill_shadow_masks;
 
   /// Add a layer filled with fill, or reset an existing one to fill. @return the layer; the
   /// reference stays valid when more layers are added.

@@ -58,6 +58,8 @@ std::vector<float> knowledgeLayer(const GridGeometry& geometry, const std::vecto
 
 /// The fill_gaps filter: params {max_gap_m (0.15), max_height_difference_m (0.05), max_slope_rad
 /// (0.8), edge_window_m (0.05), min_occluder_m (0.05)}. Shadows are refused only where the map
-/// knows its laser (ElevationMap::laser; the mapper sets it from the sweep's laser origin).
+/// knows its laser (ElevationMap::laser; the mapper sets it from the sweep's laser origin); the
+/// first pass's shadowCells mask is kept in ElevationMap::fill_shadow_masks and reused by a later
+/// pass with the same min_occluder_m.
 std::unique_ptr<MapFilter> makeFillGapsFilter();
 }  // namespace rover_turn_assist::elevation

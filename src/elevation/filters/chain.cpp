@@ -38,6 +38,7 @@ void FilterChain::apply(ElevationMap& map) const
   // The first filter reads the elevation layer itself; two buffers take turns after it and the
   // last result becomes the filtered layer without a copy.
   const std::vector<float>& elevation = map.layer(layer::ELEVATION);
+  map.fill_shadow_masks.clear();
   if (filters_.empty())
   {
     map.add(layer::FILTERED, std::vector<float>(elevation));

@@ -199,9 +199,17 @@ public:
   }
   void apply(const ElevationMap& map, const std::vector<float>& in, std::vector<float>& out) const override
   {
-    const std::vector<std::uint8_t> shadow =
-        map.laser ? shadowCells(map, in, *map.laser, min_occluder_m_) : std::vector<std::uint8_t>();
-    fillScanGaps(map.geometry(), in, limits_, shadow, out);
+    if (!map.laser)
+    {
+      fillScanGaps(map.geometry(), in, limits_, {}, out);
+      return;
+    }
+    // A later pass reuses the first pass's mask: its unknown cells are a subset of the first
+    // pass's, and the cells it filled hold no points, so they are no evidence of a ray either.
+    auto mask = map.fill_shadow_masks.find(min_occluder_m_);
+    if (mask == map.fill_shadow_masks.end())
+      mask = map.fill_shadow_masks.emplace(min_occluder_m_, shadowCells(map, in, *map.laser, min_occluder_m_)).first;
+    fillScanGaps(map.geometry(), in, limits_, mask->second, out);
   }
 
 private:

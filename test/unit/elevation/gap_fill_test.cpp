@@ -168,6 +168,14 @@ TEST(FillScanGaps, LeavesTheLasersShadowsUnknown)
   ElevationMap tolerant = m;
   FilterChain({{"gaps", "fill_gaps", ParamMap("gaps")}}).apply(tolerant);
   EXPECT_TRUE(filled(tolerant, 1.08, 0.0));
+  // Two passes share one mask, which each application of the chain computes afresh (a stale one,
+  // here all clear, is not used).
+  ElevationMap twice = m;
+  twice.fill_shadow_masks.at(0.01).assign(g.cells(), 0);
+  FilterChain({{"a", "fill_gaps", strict}, {"b", "fill_gaps", strict}}).apply(twice);
+  ASSERT_EQ(twice.fill_shadow_masks.size(), 1u);
+  EXPECT_FALSE(filled(twice, 1.08, 0.0));
+  EXPECT_TRUE(filled(twice, 0.605, 0.0));
 }
 
 TEST(FillScanGaps, TakesTheShortestBracketAndOnlyBridgesInputCells)
