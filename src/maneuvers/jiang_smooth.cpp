@@ -301,6 +301,7 @@ public:
     // Beyond the swept width at full lock D_min no longer limits the steering.
     const double cap = sweptWidthM(v, v.max_steering_rad) + checker.grid().resolution_m;
     spacing_ = checker.grid().resolution_m;
+    const double march = 0.5 * checker.grid().resolution_m;  // across the path, in half cells
     for (std::size_t i = 0; i + 1 < pts_.size(); ++i)
     {
       const double heading = legHeading(i);
@@ -309,11 +310,12 @@ public:
       {
         const Pose2 p = at(s_[i] + (s_[i + 1] - s_[i]) * j / n);
         samples_.push_back({s_[i] + (s_[i + 1] - s_[i]) * j / n, p.x_m, p.y_m,
-                            freeWidthM(checker, p.x_m, p.y_m, -std::sin(heading), std::cos(heading), cap)});
+                            freeWidthM(checker, p.x_m, p.y_m, -std::sin(heading), std::cos(heading), cap, march)});
       }
     }
     if (samples_.empty())  // start and goal at one point
-      samples_.push_back({0.0, pts_[0].x_m, pts_[0].y_m, freeWidthM(checker, pts_[0].x_m, pts_[0].y_m, 0.0, 1.0, cap)});
+      samples_.push_back(
+          {0.0, pts_[0].x_m, pts_[0].y_m, freeWidthM(checker, pts_[0].x_m, pts_[0].y_m, 0.0, 1.0, cap, march)});
   }
 
   struct Sample
@@ -734,15 +736,15 @@ double largestSteeringRad(const VehicleModel& v, double d_min_m)
   return std::atan(v.wheelbase_m / (std::max(radius, b) * (1.0 + 1e-9) + 1e-9));
 }
 
-double freeWidthM(const FootprintChecker& checker, double x_m, double y_m, double nx, double ny, double cap_m)
+double freeWidthM(const FootprintChecker& checker, double x_m, double y_m, double nx, double ny, double cap_m,
+                  double step_m)
 {
   const auto& g = checker.grid();
-  const double step = 0.5 * g.resolution_m;
   double width = 0.0;
   for (double side : {1.0, -1.0})
   {
     double d = 0.0;
-    for (; d < cap_m; d += step)
+    for (; d < cap_m; d += step_m)
     {
       int cx, cy;
       g.worldToCell(x_m + side * d * nx, y_m + side * d * ny, cx, cy);

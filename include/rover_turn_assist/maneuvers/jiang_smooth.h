@@ -73,8 +73,9 @@ double sweptWidthM(const VehicleModel& vehicle, double steering_rad);
 /// a negative value if even straight motion does not fit (D_min <= 2b).
 double largestSteeringRad(const VehicleModel& vehicle, double d_min_m);
 /// D_min at (x, y): the free width between the obstacles on either side along the unit normal
-/// (nx, ny), each side marched in half cells and capped at cap_m [m].
-double freeWidthM(const FootprintChecker& checker, double x_m, double y_m, double nx, double ny, double cap_m);
+/// (nx, ny), each side marched in steps of step_m and capped at cap_m [m].
+double freeWidthM(const FootprintChecker& checker, double x_m, double y_m, double nx, double ny, double cap_m,
+                  double step_m);
 
 /// Shortest collision-free forward transfer between two configurations at turning radius radius_m
 /// (Dubins words: LSL, RSR, LSR, RSL, LRL, RLR), classified as Direct or Indirect by its

@@ -9,6 +9,7 @@
 #include "cusp_repair.h"
 #include "lattice_search.h"
 #include "methods.h"
+#include "rover_turn_assist/maneuvers/jiang_smooth.h"
 #include "rover_turn_assist/maneuvers/reeds_shepp.h"
 #include "shortcut.h"
 
@@ -19,48 +20,24 @@ namespace
 // Most distance between consecutive configurations along a leg [m].
 constexpr double CONFIG_SPACING_M = 1.0;
 
-// Swept width of the turning rover at steering alpha (planning.md 2.6) [m].
-double sweptWidth(const PlanningContext& ctx, double alpha)
-{
-  const double b = ctx.vehicle.footprint_half_width_m;
-  const double l = std::max(ctx.vehicle.footprint_max_x_m, -ctx.vehicle.footprint_min_x_m);
-  const double r = ctx.vehicle.wheelbase_m / std::tan(alpha);
-  return std::hypot(r + b, l) - (r - b);
-}
-
-// D_min of the thesis: distance between the obstacles on either side of (x, y) along the unit
-// normal (nx, ny) of the path, marched cell by cell. Each side stops at the swept width at full
-// lock: beyond it D_min no longer changes the steering (radiusForFreeWidth gives rho).
+// D_min of the thesis across the path at (x, y), marched cell by cell. Each side stops at the
+// swept width at full lock: beyond it D_min no longer changes the steering (radiusForFreeWidth
+// gives rho).
 double freeWidth(const PlanningContext& ctx, double x, double y, double nx, double ny)
 {
-  const auto& g = ctx.checker.grid();
-  const double step = g.resolution_m, cap = sweptWidth(ctx, ctx.vehicle.max_steering_rad) + step;
-  double width = 0.0;
-  for (double side : {1.0, -1.0})
-  {
-    double d = 0.0;
-    for (; d < cap; d += step)
-    {
-      int cx, cy;
-      g.worldToCell(x + side * d * nx, y + side * d * ny, cx, cy);
-      if (ctx.checker.blocked(cx, cy))
-        break;
-    }
-    width += d;
-  }
-  return width;
+  const double step = ctx.checker.grid().resolution_m;
+  return freeWidthM(ctx.checker, x, y, nx, ny, sweptWidthM(ctx.vehicle, ctx.vehicle.max_steering_rad) + step, step);
 }
 
-// Largest steering with D_min - w_s(alpha) > 0 (the thesis' inequality), as a turning radius.
 double radiusForFreeWidth(const PlanningContext& ctx, double d_min)
 {
-  if (sweptWidth(ctx, ctx.vehicle.max_steering_rad) < d_min)
+  if (sweptWidthM(ctx.vehicle, ctx.vehicle.max_steering_rad) < d_min)
     return ctx.vehicle.min_radius_m;
   double lo = 1e-3, hi = ctx.vehicle.max_steering_rad;  // w_s grows with alpha
   for (int i = 0; i < 40; ++i)
   {
     const double mid = 0.5 * (lo + hi);
-    (sweptWidth(ctx, mid) < d_min ? lo : hi) = mid;
+    (sweptWidthM(ctx.vehicle, mid) < d_min ? lo : hi) = mid;
   }
   return ctx.vehicle.wheelbase_m / std::tan(lo);
 }

@@ -160,8 +160,8 @@ TEST(JiangSmooth, FreeWidthIsTheGapAcrossThePath)
   fillRect(g, 0.0, 0.0, 6.0, 1.0);  // walls: faces at y = 1.0 (cell edge) and y = 2.5
   fillRect(g, 0.0, 2.5, 6.0, 4.0);
   const FootprintChecker checker(g, t::roverModel());
-  EXPECT_NEAR(freeWidthM(checker, 3.0, 1.8, 0.0, 1.0, 10.0), 1.5, 0.05);
-  EXPECT_NEAR(freeWidthM(checker, 3.0, 1.8, 0.0, 1.0, 0.4), 0.8, 1e-12);  // capped on each side
+  EXPECT_NEAR(freeWidthM(checker, 3.0, 1.8, 0.0, 1.0, 10.0, 0.025), 1.5, 0.05);
+  EXPECT_NEAR(freeWidthM(checker, 3.0, 1.8, 0.0, 1.0, 0.4, 0.025), 0.8, 1e-12);  // capped on each side
 }
 
 TEST(JiangSmooth, ForwardTransfersAreTheShortestDubinsWords)
