@@ -30,6 +30,10 @@ constexpr std::size_t LOOK_AHEAD = 24;
 // Spacing and reach of the configurations laid along the start's and goal's headings [m].
 constexpr double APPROACH_STEP_M = 0.25;
 constexpr double APPROACH_MAX_M = 2.0;
+// Spacing and reach of the configurations laid on the start's and goal's full-lock circles
+// (heading change along the arc) [rad].
+constexpr double ARC_STEP_RAD = M_PI / 12.0;
+constexpr double ARC_MAX_RAD = M_PI / 2.0;
 
 // Angle in [0, 2 pi), with values a rounding error below 2 pi snapped to 0 (no spurious full loops).
 double mod2pi(double a)
@@ -478,6 +482,55 @@ public:
     return q;
   }
 
+  // A configuration on the start's or the goal's full-lock circle with the arc that joins it to
+  // its end (from the start, or into the goal).
+  struct TurningArc
+  {
+    JiangConfiguration q;
+    Path arc;
+    bool from_start = true;
+  };
+
+  // Configurations on the start's and the goal's full-lock circles, both senses and both gears:
+  // every ARC_STEP_RAD of heading change, and the longest swing, as far as the footprint stays free
+  // (at most ARC_MAX_RAD). Where the start faces away from the path's first leg, or the goal's
+  // heading is far off the street the path ends in, no bend joins the end to the configurations
+  // laid on the path; a swing on the spot, the arc, may (backing out of the start: one cusp where
+  // a K-turn to the first configuration has two).
+  std::vector<TurningArc> turningArcs(const Pose2& start, const Pose2& goal) const
+  {
+    std::vector<TurningArc> out;
+    const double rho = v_.min_radius_m, length = path_.length(), step = checker_.sampleStepM();
+    const int max_steps = static_cast<int>(std::floor(ARC_MAX_RAD * rho / step));
+    const int every = std::max(1, static_cast<int>(std::lround(ARC_STEP_RAD * rho / step)));
+    for (const bool from_start : {true, false})
+      for (int sense : {1, -1})
+        for (int gear : {1, -1})
+        {
+          // Swinging away from the end (into the goal: its arc driven backwards from the goal).
+          const Pose2& end = from_start ? start : goal;
+          const double curvature = sense / rho, away = from_start ? gear : -gear;
+          int free_steps = 0;
+          while (free_steps < max_steps &&
+                 !collides(v_, checker_, integrate(end, curvature, away * (free_steps + 1) * step)))
+            ++free_steps;
+          for (int k = every; k <= free_steps + every - 1; k += every)
+          {
+            const double distance = gear * std::min(k, free_steps) * step;
+            const Pose2 from = from_start ? start : integrate(goal, curvature, -distance);
+            PathBuilder arc(from, v_.wheelbase_m);
+            arc.drive(curvature, distance);
+            if (!pathFree(v_, checker_, arc.path()))  // at the path's own samples
+              break;
+            // Next to its end in path order (the DAG's order), so that it reaches, or is reached
+            // from, every laid configuration.
+            const double s = std::clamp(from_start ? MIN_CONFIG_GAP_M : length - MIN_CONFIG_GAP_M, 0.0, length);
+            out.push_back({{from_start ? arc.pose() : from, s, 0.0, 0.0}, arc.path(), from_start});
+          }
+        }
+    return out;
+  }
+
   // The tangent points of the turn made by corners first..m, appended to q.
   void layTurn(std::size_t first, std::size_t m, std::vector<JiangConfiguration>& q) const
   {
@@ -604,6 +657,13 @@ public:
   }
 
   double radiusFor(double steering) const { return std::max(v_.min_radius_m, v_.wheelbase_m / std::tan(steering)); }
+
+  // A turning arc as the transfer from a (= q.back()) to b.
+  void arcTransfer(const Path& arc, const JiangConfiguration& b, std::vector<JiangConfiguration>& q,
+                   std::vector<Path>& pieces, std::vector<JiangTransfer>& transfers) const
+  {
+    add(arc, v_.max_steering_rad, b, q, pieces, transfers);
+  }
 
 private:
   // The first free forward transfer at the stretch's steering limit, the largest angle first:
@@ -803,13 +863,23 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   // order, so this is a shortest path in a DAG.
   const Construction construction(v, checker, path, config);
   auto laid = construction.lay(start, goal);
-  // extra[i]: laid[i] is one of the approaches, joined by forward transfers only; the DAG over the
-  // other configurations keeps every edge it had, so the cheapest chain can only get cheaper.
+  // extra[i]: laid[i] is one of the approaches or turning arcs, joined by forward transfers (and
+  // a turning arc to its end by its arc) only; the DAG over the other configurations keeps every
+  // edge it had, so the cheapest chain can only get cheaper. arc[i]: laid[i]'s turning arc, if any.
   std::vector<bool> extra(laid.size(), false);
+  std::vector<const Construction::TurningArc*> arc(laid.size(), nullptr);
+  const auto arcs = construction.turningArcs(start, goal);
   {
     const auto more = construction.approaches(start, goal);
     laid.insert(laid.end() - 1, more.begin(), more.end());
     extra.insert(extra.end() - 1, more.size(), true);
+    arc.insert(arc.end() - 1, more.size(), nullptr);
+    for (const auto& a : arcs)
+    {
+      laid.insert(laid.end() - 1, a.q);
+      extra.insert(extra.end() - 1, true);
+      arc.insert(arc.end() - 1, &a);
+    }
     std::vector<std::size_t> order(laid.size());
     for (std::size_t k = 0; k < order.size(); ++k)
       order[k] = k;
@@ -817,14 +887,18 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
                      [&](std::size_t a, std::size_t b) { return laid[a].path_s_m < laid[b].path_s_m; });
     std::vector<JiangConfiguration> sorted;
     std::vector<bool> sorted_extra;
+    std::vector<const Construction::TurningArc*> sorted_arc;
     for (std::size_t k : order)
     {
       sorted.push_back(laid[k]);
       sorted_extra.push_back(extra[k]);
+      sorted_arc.push_back(arc[k]);
     }
     laid = std::move(sorted);
     extra = std::move(sorted_extra);
+    arc = std::move(sorted_arc);
   }
+  const std::size_t goal_i = laid.size() - 1;
   struct Chain
   {
     std::vector<JiangConfiguration> q;  // from the edge's first configuration on
@@ -840,6 +914,14 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   std::vector<std::array<std::pair<std::size_t, int>, 2>> parent(laid.size());
   std::vector<std::map<std::size_t, Chain>> edges(laid.size());
   best[0] = {0.0, 0.0};
+  // No chain through laid[j] reaches the goal for less than this: its arc into the goal, else the
+  // Reeds-Shepp distance at full lock (no path within the curvature bound is shorter).
+  std::vector<double> to_goal(laid.size());
+  for (std::size_t j = 0; j < laid.size(); ++j)
+    to_goal[j] =
+        std::max(0.0, (arc[j] && !arc[j]->from_start ? arc[j]->arc.lengthM()
+                                                     : reedsSheppDistance(laid[j].pose, goal, v.min_radius_m)) -
+                          1e-9);
   std::size_t reached = 0;
   for (std::size_t i = 0; i + 1 < laid.size(); ++i)
   {
@@ -853,11 +935,19 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
         break;
       Chain e;
       e.q.push_back(laid[i]);
-      if (!connected && !extra[i] && !extra[j])
+      // A turning arc is joined to its own end by its arc, to everything else by forward transfers.
+      const bool arc_edge = (i == 0 && arc[j] && arc[j]->from_start) || (j == goal_i && arc[i] && !arc[i]->from_start);
+      if (arc_edge)
+        construction.arcTransfer(arc[i == 0 ? j : i]->arc, laid[j], e.q, e.pieces, e.transfers);
+      else if ((arc[j] && arc[j]->from_start) || (arc[i] && !arc[i]->from_start))
+        continue;
+      else if (!connected && !extra[i] && !extra[j])
         connected = construction.connect(laid[i], laid[j], 0, e.q, e.pieces, e.transfers);
       // A forward transfer ends in forward gear: where even its lower bound cannot beat the
-      // cheapest forward arrival at laid[j] so far, its footprint checks are skipped (same result).
-      else if (std::min(best[i][0], best[i][1]) + construction.forwardLowerBound(laid[i], laid[j]) >= best[j][1] ||
+      // cheapest forward arrival at laid[j] so far, or the cheapest arrival at the goal with what
+      // remains after laid[j], its footprint checks are skipped (same result).
+      else if (const double lb = std::min(best[i][0], best[i][1]) + construction.forwardLowerBound(laid[i], laid[j]);
+               lb >= best[j][1] || lb + to_goal[j] >= std::min(best[goal_i][0], best[goal_i][1]) ||
                !construction.forward(laid[i], laid[j], e.q, e.pieces, e.transfers))
         continue;
       if (e.pieces.empty() && e.q.size() == 1)
@@ -886,7 +976,6 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
       edges[i][j] = std::move(e);
     }
   }
-  const std::size_t goal_i = laid.size() - 1;
   if (best[goal_i][0] == NONE && best[goal_i][1] == NONE)
     return fail(r, "no direct, indirect or reversal transfer from " + poseText(laid[reached].pose) + " to " +
                        poseText(laid[reached + 1].pose));

@@ -132,6 +132,37 @@ TEST(BenchMapsCusps, ABendNeedsNoReversal)
   EXPECT_LT(r.path.lengthM(), 24.9);  // 24.93 m with the reversal
 }
 
+// The three bench scenarios where smooth (Jiang et al.) had more cusps than lattice: the start
+// faces away from the street (Berlin: a K-turn to the first configuration, 2 cusps, where one
+// swing back out of the start needs 1), and the goal heading is far off the street the path ends
+// in (Boston: 2 and 3 cusps). The configurations on the start's and goal's full-lock circles give
+// no more cusps than lattice's search.
+TEST(BenchMapsCusps, SmoothTurnsAtTheEndsOnTheirFullLockCircles)
+{
+  struct Case
+  {
+    const char* map;
+    double sx, sy, gx, gy;
+    int cusps;
+  };
+  for (const Case& c :
+       {Case{"Berlin_0_256", 3.75, 12.75, 20.45, 21.65, 1}, Case{"Boston_2_512", 20.55, 46.05, 9.85, 27.75, 0},
+        Case{"Boston_2_512", 2.25, 16.45, 30.65, 11.55, 1}})
+  {
+    BenchMap map(c.map);
+    const double yaw = std::atan2(c.gy - c.sy, c.gx - c.sx);
+    const Pose2 start{c.sx, c.sy, yaw}, goal{c.gx, c.gy, yaw};
+    const auto paths = map.paths(start, goal, 3);
+    const auto smooth = map.planner.plan(Method::Smooth, start, goal, paths);
+    const auto lattice = map.planner.plan(Method::Lattice, start, goal, paths);
+    ASSERT_EQ(smooth.error, PlanError::Ok) << c.map << " " << smooth.message;
+    ASSERT_EQ(lattice.error, PlanError::Ok) << c.map << " " << lattice.message;
+    EXPECT_EQ(t::pathViolation(smooth.path, start, goal, map.grid, map.v), "") << c.map;
+    EXPECT_EQ(smooth.path.cusps(), c.cusps) << c.map << " (" << c.sx << ", " << c.sy << ") " << smooth.message;
+    EXPECT_LE(smooth.path.cusps(), lattice.path.cusps()) << c.map << " (" << c.sx << ", " << c.sy << ")";
+  }
+}
+
 namespace
 {
 // A Berlin_0_256 bench scenario, both headings the start->goal direction.
