@@ -109,6 +109,7 @@ OperatorConsoleNode::OperatorConsoleNode(ros::NodeHandle nh, ros::NodeHandle pnh
   executor_timer_ =
       nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { watchExecutor(); });
   markers_ = std::make_unique<interactive_markers::InteractiveMarkerServer>(nh_.resolveName("operator_console"));
+  action_spinner_.start();
 
   // The marker server calls these with its own lock held, while our other callbacks take our lock
   // and then the server's: handling the click later, from the callback queue, keeps one lock order.
@@ -330,9 +331,13 @@ void OperatorConsoleNode::startExecution()
   action_client_->sendGoal(
       goal,
       [this, id](const actionlib::SimpleClientGoalState& state,
-                 const rover_turn_assist::ExecuteManeuverResultConstPtr& result) { onActionDone(id, state, result); },
+                 const rover_turn_assist::ExecuteManeuverResultConstPtr& result) {
+        later([this, id, state, result] { onActionDone(id, state, result); });
+      },
       ActionClient::SimpleActiveCallback(),
-      [this, id](const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f) { onActionFeedback(id, f); });
+      [this, id](const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& f) {
+        later([this, id, f] { onActionFeedback(id, f); });
+      });
   publishStatus("executing " + summary(executing_));
   publishProgressText("executing " + summary(executing_));
   publishExecution();
@@ -440,6 +445,32 @@ teleop::Decision OperatorConsoleNode::replan(const std::string& method)
   return {true, "replanned: " + summary(srv.response.maneuver)};
 }
 
+void OperatorConsoleNode::onSweepDone(const actionlib::SimpleClientGoalState& state,
+                                      const rover_turn_assist::SweepResultConstPtr& result)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string why = result ? result->message : state.getText();
+  sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
+  publishProgressText(state == actionlib::SimpleClientGoalState::SUCCEEDED ? "sweep done"
+                                                                           : "sweep " + state.toString());
+  publishStatus(teleop::sweepOutcomeText(state.toString(), why));
+}
+
+void OperatorConsoleNode::onSweepFeedback(const rover_turn_assist::SweepFeedbackConstPtr& f)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_RUNNING;
+  sweep_scans_done_ = f->scans_done;
+  sweep_scans_total_ = f->scans_expected;
+  sweep_progress_ = f->scans_expected > 0 ? std::min(1.0, static_cast<double>(f->scans_done) / f->scans_expected) : 0.0;
+  publishProgressText(teleop::sweepProgressText(f->scans_done, f->scans_expected));
+}
+
+void OperatorConsoleNode::later(std::function<void()> f)
+{
+  action_events_.addCallback(boost::make_shared<DeferredCall>(std::move(f)));
+}
+
 teleop::Decision OperatorConsoleNode::requestSweep()
 {
   // Right after start-up the action client may not have met the driver yet (the spinner's other
@@ -458,23 +489,10 @@ teleop::Decision OperatorConsoleNode::requestSweep()
   sweep_client_->sendGoal(
       rover_turn_assist::SweepGoal(),
       [this](const actionlib::SimpleClientGoalState& state, const rover_turn_assist::SweepResultConstPtr& result) {
-        std::lock_guard<std::mutex> l(mutex_);
-        const std::string why = result ? result->message : state.getText();
-        sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_IDLE;
-        publishProgressText(state == actionlib::SimpleClientGoalState::SUCCEEDED ? "sweep done"
-                                                                                 : "sweep " + state.toString());
-        publishStatus(teleop::sweepOutcomeText(state.toString(), why));
+        later([this, state, result] { onSweepDone(state, result); });
       },
       actionlib::SimpleActionClient<rover_turn_assist::SweepAction>::SimpleActiveCallback(),
-      [this](const rover_turn_assist::SweepFeedbackConstPtr& f) {
-        std::lock_guard<std::mutex> l(mutex_);
-        sweep_state_ = rover_turn_assist::OperatorStatus::SWEEP_RUNNING;
-        sweep_scans_done_ = f->scans_done;
-        sweep_scans_total_ = f->scans_expected;
-        sweep_progress_ =
-            f->scans_expected > 0 ? std::min(1.0, static_cast<double>(f->scans_done) / f->scans_expected) : 0.0;
-        publishProgressText(teleop::sweepProgressText(f->scans_done, f->scans_expected));
-      });
+      [this](const rover_turn_assist::SweepFeedbackConstPtr& f) { later([this, f] { onSweepFeedback(f); }); });
   publishStatus("sweep requested");
   return {true, "sweep requested"};
 }

@@ -6,11 +6,13 @@
 #include <actionlib/client/simple_action_client.h>
 #include <interactive_markers/interactive_marker_server.h>
 #include <interactive_markers/menu_handler.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/InteractiveMarkerFeedback.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -33,7 +35,8 @@ namespace rover_turn_assist::nodes
 using teleop::OperatorConsoleConfig;
 
 /// See docs/teleop.md for topics, services and parameters. Callbacks may run on several spinner
-/// threads: the state is guarded by one mutex, which is never held across a service call.
+/// threads: the state is guarded by one mutex, which is never held across a service call, and
+/// which no actionlib callback waits for (they queue their work on one thread of their own).
 class OperatorConsoleNode
 {
 public:
@@ -79,6 +82,10 @@ private:
   void onActionDone(std::uint32_t id, const actionlib::SimpleClientGoalState& state,
                     const rover_turn_assist::ExecuteManeuverResultConstPtr& result);
   void onActionFeedback(std::uint32_t id, const rover_turn_assist::ExecuteManeuverFeedbackConstPtr& feedback);
+  void onSweepDone(const actionlib::SimpleClientGoalState& state, const rover_turn_assist::SweepResultConstPtr& result);
+  void onSweepFeedback(const rover_turn_assist::SweepFeedbackConstPtr& feedback);
+  /// Runs f on action_events_'s thread, after the work queued before it.
+  void later(std::function<void()> f);
 
   ros::NodeHandle nh_;
   const OperatorConsoleConfig config_;
@@ -123,5 +130,11 @@ private:
   bool executor_connected_ = false;  ///< execute_maneuver's server, as last seen by watchExecutor()
   bool executor_warned_ = false;
   ros::WallTime started_ = ros::WallTime::now();
+
+  // actionlib calls the done and feedback callbacks with its goal list locked, and sendGoal and
+  // cancelGoal, which run under mutex_, lock that list too: a callback waiting for mutex_ there
+  // deadlocks the console. The callbacks only queue their work here, for one thread, in order.
+  ros::CallbackQueue action_events_;
+  ros::AsyncSpinner action_spinner_{1, &action_events_};
 };
 }  // namespace rover_turn_assist::nodes
