@@ -9,8 +9,8 @@ namespace rover_turn_assist::maneuvers
 {
 void CustomiserNodeConfig::validate() const
 {
-  maneuvers::validate(limits);
-  maneuvers::validate(planner);
+  maneuvers::validate(limits, "parameter ~");
+  maneuvers::validate(planner, "parameter ~");
   Method unused;
   if (!parseMethod(default_method, unused))
     throw ConfigError("parameter ~default_method '" + default_method + "' is not a method");

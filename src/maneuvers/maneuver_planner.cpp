@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "methods/methods.h"
 #include "rover_turn_assist/common/errors.h"
@@ -16,14 +17,16 @@ namespace
 bool finitePose(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad); }
 }  // namespace
 
-void validate(const ManeuverPlannerConfig& config)
+void validate(const ManeuverPlannerConfig& config, const std::string& context)
 {
-  if (config.checker.lethal_threshold < 1 || config.checker.lethal_threshold > 100)
-    throw ConfigError("lethal_threshold must be in 1..100");
-  if (config.max_turn_pieces < 1 || config.max_turn_pieces > 64)
-    throw ConfigError("max_turn_pieces must be in 1..64");
-  if (config.max_subdivision_depth < 0 || config.max_subdivision_depth > 8)
-    throw ConfigError("max_subdivision_depth must be in 0..8");
+  const auto require = [&](int value, int lo, int hi, const char* name) {
+    if (value < lo || value > hi)
+      throw ConfigError(context + name + " = " + std::to_string(value) + " must be in " + std::to_string(lo) + ".." +
+                        std::to_string(hi));
+  };
+  require(config.checker.lethal_threshold, 1, 100, "lethal_threshold");
+  require(config.max_turn_pieces, 1, 64, "max_turn_pieces");
+  require(config.max_subdivision_depth, 0, 8, "max_subdivision_depth");
 }
 
 // The methods live in methods/ (one file each, listed in methods/registry.cpp).

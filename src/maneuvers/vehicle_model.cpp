@@ -3,20 +3,24 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "rover_turn_assist/common/errors.h"
+#include "rover_turn_assist/common/validate.h"
 
 namespace rover_turn_assist::maneuvers
 {
-void validate(const VehicleLimits& limits)
+void validate(const VehicleLimits& limits, const std::string& context)
 {
-  if (!(std::isfinite(limits.maneuver_speed_mps) && limits.maneuver_speed_mps > 0.0))
-    throw ConfigError("customiser.maneuver_speed_mps must be > 0");
-  if (!(std::isfinite(limits.cusp_penalty_m) && limits.cusp_penalty_m >= 0.0))
-    throw ConfigError("customiser.cusp_penalty_m must be >= 0");
-  if (!(std::isfinite(limits.clearance_margin_m) && limits.clearance_margin_m >= 0.0 &&
-        limits.clearance_margin_m < 1.0))
-    throw ConfigError("customiser.clearance_margin_m must be in [0, 1)");
+  common::requirePositive(limits.maneuver_speed_mps, context + "maneuver_speed_mps");
+  common::requireNonNegative(limits.cusp_penalty_m, context + "cusp_penalty_m");
+  common::requireNonNegative(limits.clearance_margin_m, context + "clearance_margin_m");
+  if (!(limits.clearance_margin_m < 1.0))
+  {
+    std::ostringstream m;
+    m << context << "clearance_margin_m = " << limits.clearance_margin_m << " must be below 1 m";
+    throw ConfigError(m.str());
+  }
 }
 
 VehicleLimits loadVehicleLimits(const std::string& yaml_path)

@@ -61,8 +61,9 @@ struct ManeuverPlannerConfig
   int max_turn_pieces = 24;       ///< most repetitions of the turning maneuver tried, >= 1
   int max_subdivision_depth = 5;  ///< smooth, lattice: halvings of a blocked transfer, 0..8
 };
-/// @throw ConfigError naming the bad field.
-void validate(const ManeuverPlannerConfig& config);
+/// @param[in] context  prefixed to the field's name, e.g. "parameter ~" in the customiser node
+/// @throw ConfigError naming the bad field and its value.
+void validate(const ManeuverPlannerConfig& config, const std::string& context = "");
 
 class ManeuverPlanner
 {

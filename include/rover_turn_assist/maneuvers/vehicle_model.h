@@ -15,8 +15,10 @@ struct VehicleLimits
   double clearance_margin_m = 0.0;   ///< footprint grown by this on every side, >= 0 [m]
 };
 
-/// @throw ConfigError naming the bad field.
-void validate(const VehicleLimits& limits);
+/// @param[in] context  what the fields are called where they were set: "customiser." (the
+///                     vehicle file's section) or "parameter ~" (the node's)
+/// @throw ConfigError naming the bad field (context + name) and its value.
+void validate(const VehicleLimits& limits, const std::string& context = "customiser.");
 
 /// Read the `customiser:` section of a vehicle YAML file; missing keys keep their defaults.
 /// @throw ConfigError if the file cannot be read, is not YAML, or holds a bad value.

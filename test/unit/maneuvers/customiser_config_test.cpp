@@ -1,5 +1,5 @@
 // ackermann_path_customiser_node's parameters, checked without a master. The embedded core
-// configs (VehicleLimits, ManeuverPlannerConfig) name their keys in their own wording.
+// configs (VehicleLimits, ManeuverPlannerConfig) name their fields as the node's parameters too.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -36,12 +36,12 @@ TEST(CustomiserNodeConfig, TheEmbeddedCoreConfigsAreValidatedFirst)
   CustomiserNodeConfig also_bad_frame;
   also_bad_frame.base_frame = "";  // the core's refusal comes first
   const std::vector<Bad> bad{
-      {"maneuver_speed_mps", [](auto& c) { c.limits.maneuver_speed_mps = 0.0; }},
-      {"cusp_penalty_m", [](auto& c) { c.limits.cusp_penalty_m = -1.0; }},
-      {"clearance_margin_m", [](auto& c) { c.limits.clearance_margin_m = 1.0; }},
-      {"lethal_threshold", [](auto& c) { c.planner.checker.lethal_threshold = 0; }},
-      {"max_turn_pieces", [](auto& c) { c.planner.max_turn_pieces = 0; }},
-      {"max_subdivision_depth", [](auto& c) { c.planner.max_subdivision_depth = 9; }},
+      {"parameter ~maneuver_speed_mps = 0 ", [](auto& c) { c.limits.maneuver_speed_mps = 0.0; }},
+      {"parameter ~cusp_penalty_m = -1 ", [](auto& c) { c.limits.cusp_penalty_m = -1.0; }},
+      {"parameter ~clearance_margin_m = 1 ", [](auto& c) { c.limits.clearance_margin_m = 1.0; }},
+      {"parameter ~lethal_threshold = 0 ", [](auto& c) { c.planner.checker.lethal_threshold = 0; }},
+      {"parameter ~max_turn_pieces = 0 ", [](auto& c) { c.planner.max_turn_pieces = 0; }},
+      {"parameter ~max_subdivision_depth = 9 ", [](auto& c) { c.planner.max_subdivision_depth = 9; }},
   };
   expectEachRefused(also_bad_frame, bad);
 }
