@@ -35,6 +35,15 @@ protected:
     client_ = std::make_unique<Client>(nh_, "sweep", false);
     ASSERT_TRUE(client_->waitForServer(ros::Duration(60.0)));
   }
+  // The callbacks write to the members declared after the spinner, which go first: stop them
+  // before (a failed ASSERT returns while a sweep may still stream scans).
+  void TearDown() override
+  {
+    spinner_.stop();
+    client_.reset();
+    for (ros::Subscriber* s : {&scan_sub_, &sweep_sub_, &joint_sub_, &diag_sub_})
+      s->shutdown();
+  }
 
   void onScan(const sensor_msgs::LaserScan::ConstPtr& m)
   {
