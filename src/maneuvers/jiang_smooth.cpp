@@ -495,8 +495,8 @@ public:
   // every ARC_STEP_RAD of heading change, and the longest swing, as far as the footprint stays free
   // (at most ARC_MAX_RAD). Where the start faces away from the path's first leg, or the goal's
   // heading is far off the street the path ends in, no bend joins the end to the configurations
-  // laid on the path; a swing on the spot, the arc, may (backing out of the start: one cusp where
-  // a K-turn to the first configuration has two).
+  // laid on the path; a full-lock swing at the end, the arc, may (backing out of the start: one
+  // cusp where a K-turn to the first configuration has two).
   std::vector<TurningArc> turningArcs(const Pose2& start, const Pose2& goal) const
   {
     std::vector<TurningArc> out;
@@ -514,6 +514,7 @@ public:
           while (free_steps < max_steps &&
                  !collides(v_, checker_, integrate(end, curvature, away * (free_steps + 1) * step)))
             ++free_steps;
+          // Every ARC_STEP_RAD; the last one is the longest free swing.
           for (int k = every; k <= free_steps + every - 1; k += every)
           {
             const double distance = gear * std::min(k, free_steps) * step;
