@@ -60,11 +60,14 @@ template <typename Predicate>
 bool FootprintChecker::overlapsCell(const Pose2& pose, Predicate is) const
 {
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-  const double px = pose.x_m + centre_offset_m_ * c;
-  const double py = pose.y_m + centre_offset_m_ * s;
-  const double res = grid_.resolution_m;
+  return overlapsRect(pose.x_m + centre_offset_m_ * c, pose.y_m + centre_offset_m_ * s, c, s, half_length_m_,
+                      half_width_m_, is);
+}
 
-  const double hl = half_length_m_, hw = half_width_m_, r = 0.5 * res;
+template <typename Predicate>
+bool FootprintChecker::overlapsRect(double px, double py, double c, double s, double hl, double hw, Predicate is) const
+{
+  const double res = grid_.resolution_m, r = 0.5 * res;
   const double ex = hl * std::abs(c) + hw * std::abs(s);
   const double ey = hl * std::abs(s) + hw * std::abs(c);
   int x0, y0, x1, y1;
@@ -95,19 +98,39 @@ bool FootprintChecker::overlapsCell(const Pose2& pose, Predicate is) const
   return false;
 }
 
+bool FootprintChecker::blockedNear(double px, double py, double c, double s, double hl, double hw, double radius) const
+{
+  int pcx, pcy;
+  grid_.worldToCell(px, py, pcx, pcy);
+  // The cell holding the centre overlaps the interior.
+  if (blocked(pcx, pcy))
+    return true;
+  // Every obstacle cell the rectangle touches has its centre within its circumcircle + half a cell
+  // diagonal of the rectangle's centre, which itself lies within half a diagonal of its cell's
+  // centre.
+  const double res = grid_.resolution_m;
+  if (distance_m_[static_cast<std::size_t>(pcy) * grid_.width + pcx] > radius + res * M_SQRT2 + 1e-9)
+    return false;
+  // Near an obstacle: the halves along the longer side, each on its own, down to a few cells,
+  // then every cell. The halves tile the rectangle, so a cell overlaps its interior exactly when
+  // it overlaps one half's: only the part near the obstacle visits cells.
+  constexpr double LEAF_CELLS = 4.0;
+  if (std::max(hl, hw) <= LEAF_CELLS * res)
+    return overlapsRect(px, py, c, s, hl, hw, [this](int cx, int cy) { return blocked(cx, cy); });
+  if (hl >= hw)
+  {
+    const double h = 0.5 * hl, rh = std::hypot(h, hw);
+    return blockedNear(px - h * c, py - h * s, c, s, h, hw, rh) || blockedNear(px + h * c, py + h * s, c, s, h, hw, rh);
+  }
+  const double h = 0.5 * hw, rh = std::hypot(hl, h);
+  return blockedNear(px + h * s, py - h * c, c, s, hl, h, rh) || blockedNear(px - h * s, py + h * c, c, s, hl, h, rh);
+}
+
 bool FootprintChecker::collides(const Pose2& pose) const
 {
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-  int pcx, pcy;
-  grid_.worldToCell(pose.x_m + centre_offset_m_ * c, pose.y_m + centre_offset_m_ * s, pcx, pcy);
-  if (blocked(pcx, pcy))
-    return true;
-  // Every obstacle cell the rectangle touches has its centre within circle + half a cell diagonal
-  // of the rectangle centre, which itself lies within half a diagonal of its cell's centre.
-  if (distance_m_[static_cast<std::size_t>(pcy) * grid_.width + pcx] >
-      circle_radius_m_ + grid_.resolution_m * M_SQRT2 + 1e-9)
-    return false;
-  return overlapsCell(pose, [this](int cx, int cy) { return blocked(cx, cy); });
+  return blockedNear(pose.x_m + centre_offset_m_ * c, pose.y_m + centre_offset_m_ * s, c, s, half_length_m_,
+                     half_width_m_, circle_radius_m_);
 }
 
 FootprintContact FootprintChecker::contact(const Pose2& pose) const

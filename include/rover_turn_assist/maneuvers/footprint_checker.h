@@ -58,6 +58,13 @@ private:
   /// true if a cell (possibly outside the grid) with is(cx, cy) overlaps the footprint's interior.
   template <typename Predicate>
   bool overlapsCell(const Pose2& pose, Predicate is) const;
+  /// The same for the rectangle of centre (px, py), axis (c, s) = (cos, sin) of its heading and
+  /// half extents hl along it, hw across it [m].
+  template <typename Predicate>
+  bool overlapsRect(double px, double py, double c, double s, double hl, double hw, Predicate is) const;
+  /// true if a blocked cell overlaps that rectangle's interior (radius: hypot(hl, hw)); the
+  /// distance transform clears every part far from the obstacles without visiting its cells.
+  bool blockedNear(double px, double py, double c, double s, double hl, double hw, double radius) const;
 
   common::OccupancyGrid grid_;
   VehicleModel vehicle_;
@@ -67,6 +74,6 @@ private:
   double half_length_m_;
   double half_width_m_;
   double centre_offset_m_;  ///< footprint centre ahead of base_link
-  double circle_radius_m_;
+  double circle_radius_m_;  ///< the footprint's circumradius
 };
 }  // namespace rover_turn_assist::maneuvers

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -49,6 +50,39 @@ TEST(FootprintChecker, AgreesWithPolygonClippingOnRandomMaps)
     EXPECT_GT(hits, 100);
     EXPECT_GT(misses, 100);
   }
+}
+
+// At 1 cm the test splits the rectangle near an obstacle and visits cells only in the parts
+// close to it: poses beside walls and blocks (free within a few cells of them, or touching them
+// with a corner) must get the polygon clipping's answer.
+TEST(FootprintChecker, AgreesWithPolygonClippingBesideWallsAtOneCentimetre)
+{
+  const VehicleModel v = t::roverModel();
+  std::mt19937 rng(7);
+  OccupancyGrid g = t::freeGrid(4.0, 3.0, 0.01);
+  std::uniform_int_distribution<int> cx(0, g.width - 1), cy(0, g.height - 1), side(2, 60);
+  for (int k = 0; k < 12; ++k)
+  {
+    const int x0 = cx(rng), y0 = cy(rng), w = side(rng), h = side(rng);
+    for (int y = y0; y < std::min(g.height, y0 + h); ++y)
+      for (int x = x0; x < std::min(g.width, x0 + w); ++x)
+        g.at(x, y) = OccupancyGrid::LETHAL;
+  }
+  for (int k = 0; k < 200; ++k)  // a diagonal wall
+    g.at(100 + k, 50 + k) = OccupancyGrid::LETHAL;
+  const FootprintChecker checker(g, v);
+  std::uniform_real_distribution<double> x(0.0, 4.0), y(0.0, 3.0), yaw(-M_PI, M_PI);
+  int hits = 0, near_misses = 0;
+  for (int i = 0; i < 4000; ++i)
+  {
+    const Pose2 p{x(rng), y(rng), yaw(rng)};
+    const bool expected = t::footprintTouchesObstacle(g, v, p);
+    ASSERT_EQ(checker.collides(p), expected) << "pose " << p.x_m << " " << p.y_m << " " << p.yaw_rad;
+    hits += expected;
+    near_misses += !expected && checker.clearanceM(p) < 0.1;
+  }
+  EXPECT_GT(hits, 200);
+  EXPECT_GT(near_misses, 200);  // free poses within 10 cm of an obstacle: the split decides those
 }
 
 TEST(FootprintChecker, OneObstacleCellUnderACornerCollides)
