@@ -138,51 +138,11 @@ std::vector<Path> dubinsPaths(const VehicleModel& v, const Pose2& from, const Po
   return out;
 }
 
-// Discs along the footprint that cover it: each covers one of COVER_DISCS equal lengths.
-constexpr int COVER_DISCS = 4;
-
-// true if the footprint at the pose is surely free: every covering disc is farther from the
-// nearest obstacle (or the grid's edge) than its radius, with the margin the checker's own
-// shortcut uses (the point and the obstacle each within half a cell diagonal of their cell
-// centres). A few distance look-ups where the exact test visits every cell under the footprint;
-// that shortcut (one disc round the whole rectangle) leaves every pose within 0.4 m of a wall to
-// the exact test, and transfers along a wall have hundreds of those.
-bool surelyFree(const VehicleModel& v, const FootprintChecker& checker, const Pose2& pose)
-{
-  const auto& g = checker.grid();
-  const double piece = (v.footprint_max_x_m - v.footprint_min_x_m) / COVER_DISCS;
-  const double clear = std::hypot(0.5 * piece, v.footprint_half_width_m) + g.resolution_m * M_SQRT2 + 1e-9;
-  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-  for (int k = 0; k < COVER_DISCS; ++k)
-  {
-    const double along = v.footprint_min_x_m + (k + 0.5) * piece;
-    int cx, cy;
-    g.worldToCell(pose.x_m + along * c, pose.y_m + along * s, cx, cy);
-    if (!g.inside(cx, cy) || !(checker.cellDistanceM(cx, cy) > clear))
-      return false;
-  }
-  return true;
-}
-
-// checker.collides(pose), the sure free cases first (the same answer).
-bool collides(const VehicleModel& v, const FootprintChecker& checker, const Pose2& pose)
-{
-  return !surelyFree(v, checker, pose) && checker.collides(pose);
-}
-
-// checker.pathFree(p) with collides() above: the same samples (a coarse pass, then every sample at
-// sampleStepM), the same answer.
-bool pathFree(const VehicleModel& v, const FootprintChecker& checker, const Path& p)
-{
-  const auto free = [&](const PathSample& x) { return !collides(v, checker, x.pose); };
-  return visitSamples(p, 8.0 * checker.sampleStepM(), free) && visitSamples(p, checker.sampleStepM(), free);
-}
-
 // First free path of a length-sorted list; empty if none.
-Path firstFree(const VehicleModel& v, const FootprintChecker& checker, const std::vector<Path>& candidates)
+Path firstFree(const FootprintChecker& checker, const std::vector<Path>& candidates)
 {
   for (const Path& p : candidates)
-    if (!p.empty() && pathFree(v, checker, p))
+    if (!p.empty() && checker.pathFree(p))
       return p;
   return {};
 }
@@ -249,8 +209,8 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
   auto finishFrom = [&](const PathBuilder& head) {
     bool found = false;
     for (int gear : {-1, 1})
-      found = consider(head.path(), firstFree(v, checker, dubinsPaths(v, head.pose(), to, rho, gear))) || found;
-    return consider(head.path(), firstFree(v, checker, {reedsSheppPath(v, head.pose(), to, rho)})) || found;
+      found = consider(head.path(), firstFree(checker, dubinsPaths(v, head.pose(), to, rho, gear))) || found;
+    return consider(head.path(), firstFree(checker, {reedsSheppPath(v, head.pose(), to, rho)})) || found;
   };
   for (int sense : {1, -1})
     for (int first_gear : {-1, 1})
@@ -266,7 +226,7 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
         const int max_steps = static_cast<int>(std::floor(M_PI * rho / step));
         int free_steps = 0;
         while (free_steps < max_steps &&
-               !collides(v, checker, integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
+               !checker.collides(integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
           ++free_steps;
         if (free_steps < 2)
           break;  // wedged: this variant cannot swing
@@ -512,7 +472,7 @@ public:
           const double curvature = sense / rho, away = from_start ? gear : -gear;
           int free_steps = 0;
           while (free_steps < max_steps &&
-                 !collides(v_, checker_, integrate(end, curvature, away * (free_steps + 1) * step)))
+                 !checker_.collides(integrate(end, curvature, away * (free_steps + 1) * step)))
             ++free_steps;
           // Every ARC_STEP_RAD; the last one is the longest free swing.
           for (int k = every; k <= free_steps + every - 1; k += every)
@@ -521,7 +481,7 @@ public:
             const Pose2 from = from_start ? start : integrate(goal, curvature, -distance);
             PathBuilder arc(from, v_.wheelbase_m);
             arc.drive(curvature, distance);
-            if (!pathFree(v_, checker_, arc.path()))  // at the path's own samples
+            if (!checker_.pathFree(arc.path()))  // at the path's own samples
               break;
             // Next to its end in path order (the DAG's order), so that it reaches, or is reached
             // from, every laid configuration.
@@ -677,7 +637,7 @@ private:
     const double radius = radiusFor(path_.steering(a.path_s_m, b.path_s_m));
     for (double scale : {1.0, 1.5, 2.0})
     {
-      const Path p = firstFree(v_, checker_, dubinsPaths(v_, a.pose, b.pose, scale * radius, 1));
+      const Path p = firstFree(checker_, dubinsPaths(v_, a.pose, b.pose, scale * radius, 1));
       if (p.empty())
         continue;
       steering_rad = std::atan(v_.wheelbase_m / (scale * radius));
@@ -822,7 +782,7 @@ Path forwardTransfer(const VehicleModel& v, const FootprintChecker& checker, con
 {
   if (samePose(from, to))
     return {};
-  return firstFree(v, checker, dubinsPaths(v, from, to, std::max(radius_m, v.min_radius_m), 1));
+  return firstFree(checker, dubinsPaths(v, from, to, std::max(radius_m, v.min_radius_m), 1));
 }
 
 JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, const Pose2& start, const Pose2& goal,

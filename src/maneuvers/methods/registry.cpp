@@ -14,7 +14,7 @@ const std::vector<MethodEntry>& methodRegistry()
       {Method::Lattice, "lattice", planLattice, true},
       // Not in auto: its cheaper paths trade length for cusps (an open-ground pair: 1.21 x the
       // Reeds-Shepp distance without a cusp instead of 1.05 with one, where auto promises 1.1 x the
-      // bound) and auto's 1 cm U-turn goes from 10 to 200 ms (docs/maneuvers.md, "Jiang et al.").
+      // bound) and auto's 1 cm U-turn goes from about 10 ms to 0.2 s (docs/maneuvers.md, "Jiang et al.").
       {Method::Smooth, "smooth", planSmooth, false},
       {Method::SevenAtomic, "seven_atomic", planSevenAtomic, true},
       {Method::SixAtomic, "six_atomic", planSixAtomic, true},
