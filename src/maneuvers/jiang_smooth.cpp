@@ -181,6 +181,17 @@ TransferKind classify(const Path& p)
   return TransferKind::Direct;
 }
 
+// How many steps of signed length step_m the rover swings from `from` at the curvature, up to
+// max_steps, before its footprint collides.
+int freeSwingSteps(const FootprintChecker& checker, const Pose2& from, double curvature_1pm, double step_m,
+                   int max_steps)
+{
+  int steps = 0;
+  while (steps < max_steps && !checker.collides(integrate(from, curvature_1pm, (steps + 1) * step_m)))
+    ++steps;
+  return steps;
+}
+
 // A reversal between two configurations: full-lock swings in alternating gears (each turning the
 // heading the same way, as in a K-turn), each as long as the footprint stays free (at most half a
 // turn), until a Dubins path at full lock in either gear or the Reeds-Shepp curve reaches the
@@ -224,10 +235,7 @@ Path reversalTransfer(const VehicleModel& v, const FootprintChecker& checker, co
         // heading change = curvature * signed distance = sense * length / rho in either gear
         const double curvature = sense * gear / rho;
         const int max_steps = static_cast<int>(std::floor(M_PI * rho / step));
-        int free_steps = 0;
-        while (free_steps < max_steps &&
-               !checker.collides(integrate(head.pose(), curvature, gear * (free_steps + 1) * step)))
-          ++free_steps;
+        const int free_steps = freeSwingSteps(checker, head.pose(), curvature, gear * step, max_steps);
         if (free_steps < 2)
           break;  // wedged: this variant cannot swing
         const double length = free_steps * step;
@@ -470,10 +478,7 @@ public:
           // Swinging away from the end (into the goal: its arc driven backwards from the goal).
           const Pose2& end = from_start ? start : goal;
           const double curvature = sense / rho, away = from_start ? gear : -gear;
-          int free_steps = 0;
-          while (free_steps < max_steps &&
-                 !checker_.collides(integrate(end, curvature, away * (free_steps + 1) * step)))
-            ++free_steps;
+          const int free_steps = freeSwingSteps(checker_, end, curvature, away * step, max_steps);
           // Every ARC_STEP_RAD; the last one is the longest free swing.
           for (int k = every; k <= free_steps + every - 1; k += every)
           {
@@ -823,43 +828,31 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   // between transfers a cusp too) from start to goal is kept. Laid configurations are in path
   // order, so this is a shortest path in a DAG.
   const Construction construction(v, checker, path, config);
-  auto laid = construction.lay(start, goal);
-  // extra[i]: laid[i] is one of the approaches or turning arcs, joined by forward transfers (and
-  // a turning arc to its end by its arc) only; the DAG over the other configurations keeps every
-  // edge it had, so the cheapest chain can only get cheaper. arc[i]: laid[i]'s turning arc, if any.
-  std::vector<bool> extra(laid.size(), false);
-  std::vector<const Construction::TurningArc*> arc(laid.size(), nullptr);
+  // Every configuration in path order: the laid ones, and the approaches and turning arcs
+  // (extra), joined by forward transfers (and a turning arc to its end by its arc) only; the DAG
+  // over the laid configurations keeps every edge it had, so the cheapest chain can only get
+  // cheaper.
+  struct Node
+  {
+    JiangConfiguration q;
+    bool extra = false;
+    const Construction::TurningArc* arc = nullptr;  ///< the turning arc it lies on, if any
+  };
+  std::vector<Node> nodes;
+  for (const JiangConfiguration& q : construction.lay(start, goal))
+    nodes.push_back({q});
   const auto arcs = construction.turningArcs(start, goal);
   {
-    const auto more = construction.approaches(start, goal);
-    laid.insert(laid.end() - 1, more.begin(), more.end());
-    extra.insert(extra.end() - 1, more.size(), true);
-    arc.insert(arc.end() - 1, more.size(), nullptr);
+    std::vector<Node> more;
+    for (const JiangConfiguration& q : construction.approaches(start, goal))
+      more.push_back({q, true});
     for (const auto& a : arcs)
-    {
-      laid.insert(laid.end() - 1, a.q);
-      extra.insert(extra.end() - 1, true);
-      arc.insert(arc.end() - 1, &a);
-    }
-    std::vector<std::size_t> order(laid.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-      order[k] = k;
-    std::stable_sort(order.begin() + 1, order.end() - 1,
-                     [&](std::size_t a, std::size_t b) { return laid[a].path_s_m < laid[b].path_s_m; });
-    std::vector<JiangConfiguration> sorted;
-    std::vector<bool> sorted_extra;
-    std::vector<const Construction::TurningArc*> sorted_arc;
-    for (std::size_t k : order)
-    {
-      sorted.push_back(laid[k]);
-      sorted_extra.push_back(extra[k]);
-      sorted_arc.push_back(arc[k]);
-    }
-    laid = std::move(sorted);
-    extra = std::move(sorted_extra);
-    arc = std::move(sorted_arc);
+      more.push_back({a.q, true, &a});
+    nodes.insert(nodes.end() - 1, more.begin(), more.end());
+    std::stable_sort(nodes.begin() + 1, nodes.end() - 1,
+                     [](const Node& x, const Node& y) { return x.q.path_s_m < y.q.path_s_m; });
   }
-  const std::size_t goal_i = laid.size() - 1;
+  const std::size_t goal_i = nodes.size() - 1;
   struct Chain
   {
     std::vector<JiangConfiguration> q;  // from the edge's first configuration on
@@ -870,50 +863,52 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   };
   constexpr double NONE = std::numeric_limits<double>::infinity();
   const double penalty = v.limits.cusp_penalty_m;
-  // best[i][g]: cheapest chain start -> laid[i] whose last motion is in gear g (index 0: reverse).
-  std::vector<std::array<double, 2>> best(laid.size(), {NONE, NONE});
-  std::vector<std::array<std::pair<std::size_t, int>, 2>> parent(laid.size());
-  std::vector<std::map<std::size_t, Chain>> edges(laid.size());
+  // best[i][g]: cheapest chain start -> nodes[i].q whose last motion is in gear g (index 0: reverse).
+  std::vector<std::array<double, 2>> best(nodes.size(), {NONE, NONE});
+  std::vector<std::array<std::pair<std::size_t, int>, 2>> parent(nodes.size());
+  std::vector<std::map<std::size_t, Chain>> edges(nodes.size());
   best[0] = {0.0, 0.0};
-  // No chain through laid[j] reaches the goal for less than this: its arc into the goal, else the
+  // No chain through nodes[j].q reaches the goal for less than this: its arc into the goal, else the
   // Reeds-Shepp distance at full lock (no path within the curvature bound is shorter).
-  std::vector<double> to_goal(laid.size());
-  for (std::size_t j = 0; j < laid.size(); ++j)
-    to_goal[j] =
-        std::max(0.0, (arc[j] && !arc[j]->from_start ? arc[j]->arc.lengthM()
-                                                     : reedsSheppDistance(laid[j].pose, goal, v.min_radius_m)) -
-                          1e-9);
+  std::vector<double> to_goal(nodes.size());
+  for (std::size_t j = 0; j < nodes.size(); ++j)
+    to_goal[j] = std::max(0.0, (nodes[j].arc && !nodes[j].arc->from_start
+                                    ? nodes[j].arc->arc.lengthM()
+                                    : reedsSheppDistance(nodes[j].q.pose, goal, v.min_radius_m)) -
+                                   1e-9);
   std::size_t reached = 0;
-  for (std::size_t i = 0; i + 1 < laid.size(); ++i)
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
   {
     if (best[i][0] == NONE && best[i][1] == NONE)
       continue;
     reached = i;
     bool connected = false;  // by connect() to the first configuration it reaches
-    for (std::size_t j = i + 1, ahead = 0; j < laid.size(); ++j)
+    for (std::size_t j = i + 1, ahead = 0; j < nodes.size(); ++j)
     {
-      if (!extra[j] && ++ahead > LOOK_AHEAD)
+      if (!nodes[j].extra && ++ahead > LOOK_AHEAD)
         break;
       Chain e;
-      e.q.push_back(laid[i]);
+      e.q.push_back(nodes[i].q);
       // A turning arc is joined to its own end by its arc, to everything else by forward transfers.
-      const bool arc_edge = (i == 0 && arc[j] && arc[j]->from_start) || (j == goal_i && arc[i] && !arc[i]->from_start);
+      const bool arc_edge = (i == 0 && nodes[j].arc && nodes[j].arc->from_start) ||
+                            (j == goal_i && nodes[i].arc && !nodes[i].arc->from_start);
       if (arc_edge)
-        construction.arcTransfer(arc[i == 0 ? j : i]->arc, laid[j], e.q, e.pieces, e.transfers);
-      else if ((arc[j] && arc[j]->from_start) || (arc[i] && !arc[i]->from_start))
+        construction.arcTransfer(nodes[i == 0 ? j : i].arc->arc, nodes[j].q, e.q, e.pieces, e.transfers);
+      else if ((nodes[j].arc && nodes[j].arc->from_start) || (nodes[i].arc && !nodes[i].arc->from_start))
         continue;
-      else if (!connected && !extra[i] && !extra[j])
-        connected = construction.connect(laid[i], laid[j], 0, e.q, e.pieces, e.transfers);
+      else if (!connected && !nodes[i].extra && !nodes[j].extra)
+        connected = construction.connect(nodes[i].q, nodes[j].q, 0, e.q, e.pieces, e.transfers);
       // A forward transfer ends in forward gear: where even its lower bound cannot beat the
-      // cheapest forward arrival at laid[j] so far, or the cheapest arrival at the goal with what
-      // remains after laid[j], its footprint checks are skipped (same result).
-      else if (const double lb = std::min(best[i][0], best[i][1]) + construction.forwardLowerBound(laid[i], laid[j]);
+      // cheapest forward arrival at nodes[j].q so far, or the cheapest arrival at the goal with what
+      // remains after nodes[j].q, its footprint checks are skipped (same result).
+      else if (const double lb =
+                   std::min(best[i][0], best[i][1]) + construction.forwardLowerBound(nodes[i].q, nodes[j].q);
                lb >= best[j][1] || lb + to_goal[j] >= std::min(best[goal_i][0], best[goal_i][1]) ||
-               !construction.forward(laid[i], laid[j], e.q, e.pieces, e.transfers))
+               !construction.forward(nodes[i].q, nodes[j].q, e.q, e.pieces, e.transfers))
         continue;
       if (e.pieces.empty() && e.q.size() == 1)
         continue;
-      PathBuilder joined(laid[i].pose, v.wheelbase_m);
+      PathBuilder joined(nodes[i].q.pose, v.wheelbase_m);
       for (const Path& p : e.pieces)
         joined.append(p);
       e.cost = construction.cost(joined.path());
@@ -938,8 +933,8 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
     }
   }
   if (best[goal_i][0] == NONE && best[goal_i][1] == NONE)
-    return fail(r, "no direct, indirect or reversal transfer from " + poseText(laid[reached].pose) + " to " +
-                       poseText(laid[reached + 1].pose));
+    return fail(r, "no direct, indirect or reversal transfer from " + poseText(nodes[reached].q.pose) + " to " +
+                       poseText(nodes[reached + 1].q.pose));
   std::vector<std::size_t> chain{goal_i};
   for (int g = best[goal_i][1] <= best[goal_i][0] ? 1 : 0; chain.back() != 0;)
   {
@@ -950,7 +945,7 @@ JiangResult jiangSmooth(const VehicleModel& v, const FootprintChecker& checker, 
   std::reverse(chain.begin(), chain.end());
   std::vector<Path> pieces;
   auto& q = r.report.configurations;
-  q.push_back(laid.front());
+  q.push_back(nodes.front().q);
   for (std::size_t k = 0; k + 1 < chain.size(); ++k)
   {
     const Chain& e = edges[chain[k]].at(chain[k + 1]);
